@@ -1,0 +1,276 @@
+// cli/fcv.cpp — the `fcv` executable (DESIGN.md §5).
+//   fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--quiet]
+//   fcv enumerate FILE --method NAME --out OUT [--quiet]
+//   fcv classify FILE --method NAME --quads QFILE [--out OUT]
+//   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--quiet]
+//   fcv methods
+// Bad input: one line `fcv: FILE:LINE: what is wrong`, exit status 2. Usage errors: `fcv: ...`, exit status 2.
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "harness/compare.hpp"
+#include "harness/registry.hpp"
+#include "harness/report.hpp"
+#include "model/contacts_io.hpp"
+
+namespace {
+
+using namespace fcv;
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+const char* kUsage =
+    "usage:\n"
+    "  fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--quiet]\n"
+    "  fcv enumerate FILE --method NAME --out OUT [--quiet]\n"
+    "  fcv classify FILE --method NAME --quads QFILE [--out OUT]\n"
+    "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--quiet]\n"
+    "  fcv methods\n";
+
+struct Args {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> opts;
+  std::vector<std::string> flags;
+  bool flag(const std::string& f) const { return std::find(flags.begin(), flags.end(), f) != flags.end(); }
+  std::string opt(const std::string& k, const std::string& def = "") const {
+    auto it = opts.find(k);
+    return it == opts.end() ? def : it->second;
+  }
+  std::string need(const std::string& k) const {
+    auto it = opts.find(k);
+    if (it == opts.end()) throw UsageError("missing option " + k);
+    return it->second;
+  }
+};
+
+Args parse_args(int argc, char** argv, int start, const std::vector<std::string>& with_value,
+                const std::vector<std::string>& bare) {
+  Args a;
+  for (int i = start; i < argc; ++i) {
+    std::string s = argv[i];
+    if (s.rfind("--", 0) == 0) {
+      if (std::find(with_value.begin(), with_value.end(), s) != with_value.end()) {
+        if (i + 1 >= argc) throw UsageError("option " + s + " needs a value");
+        a.opts[s] = argv[++i];
+      } else if (std::find(bare.begin(), bare.end(), s) != bare.end()) {
+        a.flags.push_back(s);
+      } else {
+        throw UsageError("unknown option " + s);
+      }
+    } else {
+      a.positional.push_back(s);
+    }
+  }
+  return a;
+}
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  if (!f) throw InputError(path, 0, "cannot write file");
+}
+
+const Method& method_or_usage(const std::string& name) {
+  const Method* m = find_method(name);
+  if (!m) throw UsageError("unknown method '" + name + "' (fcv methods lists them)");
+  return *m;
+}
+
+ContactSet one_file(const Args& a) {
+  if (a.positional.size() != 1) throw UsageError("expected one contacts FILE");
+  return read_contacts_file(a.positional[0]);
+}
+
+int cmd_compare(int argc, char** argv) {
+  Args a = parse_args(argc, argv, 2, {"--methods", "--oracle", "--json"}, {"--quiet"});
+  ContactSet cs = one_file(a);
+  CompareOptions co;
+  co.oracle = a.opt("--oracle", cs.dim == 3 ? "complete" : "exact");
+  co.progress = !a.flag("--quiet");
+  const auto methods = split_commas(a.need("--methods"));
+  if (methods.empty()) throw UsageError("--methods needs at least one method");
+  CompareResult r = compare(cs, methods, co);
+  std::fputs(compare_table(r).c_str(), stdout);
+  if (a.opts.count("--json")) {
+    Json j;
+    compare_json(j, r);
+    write_text(a.opt("--json"), j.str() + "\n");
+  }
+  return 0;
+}
+
+int cmd_enumerate(int argc, char** argv) {
+  Args a = parse_args(argc, argv, 2, {"--method", "--out"}, {"--quiet"});
+  ContactSet cs = one_file(a);
+  const Method& m = method_or_usage(a.need("--method"));
+  const std::string out = a.need("--out");
+  BitVec v = run_method(m, cs, !a.flag("--quiet"));
+  std::ofstream f(out, std::ios::binary);
+  const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
+  std::uint64_t count = 0;
+  char line[64];
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j)
+      for (std::uint32_t k = j + 1; k < n; ++k)
+        for (std::uint32_t l = k + 1; l < n; ++l)
+          if (v.get(quad_rank(Quad{i, j, k, l}))) {
+            const int len = std::snprintf(line, sizeof line, "%u %u %u %u\n", i, j, k, l);
+            f.write(line, len);
+            ++count;
+          }
+  if (!f) throw InputError(out, 0, "cannot write file");
+  std::fprintf(stderr, "fcv: %s: %llu FC quadruples of %llu written to %s\n", m.name.c_str(),
+               static_cast<unsigned long long>(count), static_cast<unsigned long long>(quad_count(n)), out.c_str());
+  return 0;
+}
+
+std::vector<Quad> read_quads(const std::string& path, std::uint32_t n) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(path, 0, "cannot open file");
+  std::vector<Quad> qs;
+  std::string line;
+  long ln = 0;
+  while (std::getline(f, line)) {
+    ++ln;
+    auto hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream ss(line);
+    std::vector<long long> v;
+    std::string tok;
+    while (ss >> tok) {
+      if (tok.empty() || tok.size() > 9 || tok.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError(path, ln, "bad index '" + tok.substr(0, 20) + "'");
+      v.push_back(std::stoll(tok));
+    }
+    if (v.empty()) continue;
+    if (v.size() != 4) throw InputError(path, ln, "a quadruple line has 4 indices, this one " + std::to_string(v.size()));
+    for (auto x : v)
+      if (x >= n) throw InputError(path, ln, "index " + std::to_string(x) + " out of range (n = " + std::to_string(n) + ")");
+    if (!(v[0] < v[1] && v[1] < v[2] && v[2] < v[3])) throw InputError(path, ln, "indices must satisfy i < j < k < l");
+    qs.push_back(Quad{static_cast<std::uint32_t>(v[0]), static_cast<std::uint32_t>(v[1]),
+                      static_cast<std::uint32_t>(v[2]), static_cast<std::uint32_t>(v[3])});
+  }
+  return qs;
+}
+
+int cmd_classify(int argc, char** argv) {
+  Args a = parse_args(argc, argv, 2, {"--method", "--quads", "--out"}, {});
+  ContactSet cs = one_file(a);
+  const Method& m = method_or_usage(a.need("--method"));
+  if (!m.is_available()) throw UsageError("method '" + m.name + "' is not available: " + m.why_unavailable);
+  if (cs.dim != 2 || cs.mu != 0.0) throw UsageError("method '" + m.name + "' takes planar frictionless contacts");
+  const auto qs = read_quads(a.need("--quads"), static_cast<std::uint32_t>(cs.size()));
+  std::string out;
+  for (const auto& q : qs) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%u %u %u %u %d\n", q[0], q[1], q[2], q[3], m.decide(cs, q) ? 1 : 0);
+    out += b;
+  }
+  if (a.opts.count("--out")) write_text(a.opt("--out"), out);
+  else std::fputs(out.c_str(), stdout);
+  return 0;
+}
+
+int cmd_report(int argc, char** argv) {
+  Args a = parse_args(argc, argv, 2, {"--corpus", "--out", "--sample"}, {"--no-timing", "--quiet"});
+  if (!a.positional.empty()) throw UsageError("report takes no positional arguments");
+  ReportOptions ro;
+  ro.out_dir = a.opt("--out", ".");
+  ro.timing = !a.flag("--no-timing");
+  ro.progress = !a.flag("--quiet");
+  if (a.opts.count("--sample")) {
+    const std::string s = a.opt("--sample");
+    if (s.empty() || s.size() > 8 || s.find_first_not_of("0123456789") != std::string::npos)
+      throw UsageError("--sample takes a count");
+    ro.oracle_sample = static_cast<unsigned>(std::stoul(s));
+  }
+  std::vector<ContactSet> objects;
+  if (a.opts.count("--corpus")) {
+    const std::string dir = a.opt("--corpus");
+    std::vector<std::string> files;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+      if (e.path().extension() == ".contacts") files.push_back(e.path().string());
+    if (ec) throw InputError(dir, 0, "cannot read directory");
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      ContactSet cs = read_contacts_file(f);
+      if (cs.dim != 2 || cs.mu != 0.0) {
+        std::fprintf(stderr, "fcv: %s: not planar frictionless (dim %d, mu %g): not in this 2D report\n", f.c_str(),
+                     cs.dim, cs.mu);
+        continue;
+      }
+      objects.push_back(std::move(cs));
+    }
+    if (objects.empty()) throw InputError(dir, 0, "no planar frictionless .contacts files");
+    ro.corpus_label = dir;
+  } else {
+    objects = embedded_objects();
+  }
+  std::filesystem::create_directories(ro.out_dir);
+  run_report(objects, ro);
+  std::fprintf(stderr, "fcv: wrote %s/report.md and %s/report.json\n", ro.out_dir.c_str(), ro.out_dir.c_str());
+  return 0;
+}
+
+int cmd_methods() {
+  for (const auto& m : registry())
+    std::printf("%-16s %-6s %-10s %-22s %s%s\n", m.name.c_str(), tier_name(m.tier), contract_name(m.contract),
+                m.input.c_str(), m.source.c_str(), m.is_available() ? "" : "  [unavailable on this machine]");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc < 2) throw UsageError("no command");
+    const std::string cmd = argv[1];
+    if (cmd == "compare") return cmd_compare(argc, argv);
+    if (cmd == "enumerate") return cmd_enumerate(argc, argv);
+    if (cmd == "classify") return cmd_classify(argc, argv);
+    if (cmd == "report") return cmd_report(argc, argv);
+    if (cmd == "methods") return cmd_methods();
+    if (cmd == "help" || cmd == "--help" || cmd == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (cmd == "fuzz" || cmd == "shrink")
+      throw UsageError("'" + cmd + "' is not implemented yet (open issue: differential fuzzing and shrinking)");
+    throw UsageError("unknown command '" + cmd + "'");
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "fcv: %s:%ld: %s\n", e.file().c_str(), e.line(), e.message().c_str());
+    return 2;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "fcv: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "fcv: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "fcv: out of memory\n");
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fcv: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,65 @@
+// exact/planar_fc_memo.hpp — method `exact`: the fast path of the exact positive-span decision.
+// Source: DESIGN.md §6 / seed 004 Lemma 1: four wrenches positively span R³ ⇔ their four signed cofactors
+// (−1)^i det(W without row i) are non-zero and of one sign. Contract: decides FC, planar frictionless, four contacts.
+//
+// Every cofactor is the orientation sign of a triple of wrenches, so the decision of a quadruple only needs the
+// signs of its four triples. SignTable computes sign det(w_i, w_j, w_k) once for every triple i<j<k (O(n³) exact
+// signs), and classifying all C(n,4) quadruples is then O(n⁴) table look-ups. Each sign is exact:
+//   1. interval filter (CGAL::Interval_nt, directed rounding) on the torque a·b − c·d and the determinant;
+//   2. when the interval contains 0, an exact re-evaluation with CGAL::Mpzf (multiprecision dyadic floats: the
+//      inputs are doubles, so +, −, × are exact).
+// No decimal strings, no square roots, no division. Shares no code with the plain path (planar_fc_gmp).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "model/contacts.hpp"
+#include "model/quad.hpp"
+#include "model/wrench.hpp"
+
+namespace fcv::ex {
+
+struct SignStats {
+  std::uint64_t signs = 0;      // orientation signs computed
+  std::uint64_t fallbacks = 0;  // of which the interval filter could not decide (exact Mpzf evaluation)
+};
+
+// Exact sign of det(rows a, b, c) of three planar wrenches.
+int orientation(const PlanarWrenchExpr& a, const PlanarWrenchExpr& b, const PlanarWrenchExpr& c,
+                SignStats* stats = nullptr);
+
+// Four wrenches positively span R³, decided from their four orientation signs.
+inline bool fc_from_signs(int s123, int s023, int s013, int s012) {
+  return s123 != 0 && s023 == -s123 && s013 == s123 && s012 == -s123;
+}
+
+class SignTable {
+ public:
+  explicit SignTable(const std::vector<PlanarWrenchExpr>& w);
+  // i < j < k
+  int sign(std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
+    return s_[c3_[k] + c2_[j] + i];
+  }
+  std::uint32_t size() const { return n_; }
+  const SignStats& stats() const { return stats_; }
+  bool fc(const Quad& q) const {
+    return fc_from_signs(sign(q[1], q[2], q[3]), sign(q[0], q[2], q[3]), sign(q[0], q[1], q[3]),
+                         sign(q[0], q[1], q[2]));
+  }
+  // Every quadruple in colex order, one bit each.
+  void run_all(BitVec& out, const Progress& progress) const;
+
+ private:
+  std::uint32_t n_;
+  std::vector<std::uint64_t> c2_, c3_;
+  std::vector<std::int8_t> s_;
+  SignStats stats_;
+};
+
+bool planar_fc_exact(const ContactSet& cs, const Quad& q);
+void planar_fc_exact_all(const ContactSet& cs, BitVec& out, const Progress& progress, SignStats* stats = nullptr);
+// The same exact decision on given wrenches (for example a float method's rounded wrenches).
+void planar_fc_exact_all(const std::vector<PlanarWrenchExpr>& w, BitVec& out, const Progress& progress,
+                         SignStats* stats = nullptr);
+
+}  // namespace fcv::ex

@@ -1,0 +1,48 @@
+// float/naive_variant.inc — the batch driver shared by the naive variants' translation units.
+// Expects: naive_algorithm.hpp included in an unnamed namespace, and the macros FCV_SCALAR (double or long double)
+// and FCV_CORRECTED (0 or 1). Defines, in the same unnamed namespace, the functions a PlanarFloatMethod points to.
+// Included (not compiled on its own) so each variant is one code text compiled under its own flags.
+
+using Scalar = FCV_SCALAR;
+constexpr bool kCorrected = FCV_CORRECTED;
+
+std::vector<Vec3<Scalar>> all_wrenches(const fcv::ContactSet& cs) {
+  std::vector<Vec3<Scalar>> w;
+  w.reserve(cs.size());
+  for (const auto& c : cs.contacts) w.push_back(planar_wrench<Scalar>(c));
+  return w;
+}
+
+void run_all(const fcv::ContactSet& cs, fcv::BitVec& out, const fcv::Progress& progress) {
+  const auto w = all_wrenches(cs);
+  const std::uint32_t n = static_cast<std::uint32_t>(w.size());
+  fcv::BitWriter bits(out);
+  for (std::uint32_t l = 3; l < n; ++l) {
+    for (std::uint32_t k = 2; k < l; ++k)
+      for (std::uint32_t j = 1; j < k; ++j)
+        for (std::uint32_t i = 0; i < j; ++i) bits.push(naive_fc<Scalar, kCorrected>(w[i], w[j], w[k], w[l]));
+    progress(fcv::quad_count(l + 1), fcv::quad_count(n));
+  }
+}
+
+bool decide(const fcv::ContactSet& cs, const fcv::Quad& q) {
+  const auto& c = cs.contacts;
+  return naive_fc<Scalar, kCorrected>(planar_wrench<Scalar>(c[q[0]]), planar_wrench<Scalar>(c[q[1]]),
+                                      planar_wrench<Scalar>(c[q[2]]), planar_wrench<Scalar>(c[q[3]]));
+}
+
+std::vector<fcv::FloatWrench> float_wrenches(const fcv::ContactSet& cs) {
+  std::vector<fcv::FloatWrench> out;
+  for (const auto& v : all_wrenches(cs))
+    out.push_back({static_cast<double>(v.x), static_cast<double>(v.y), static_cast<double>(v.z)});
+  return out;
+}
+
+// Exact evaluation: the algorithm uses +, −, × and comparisons only, so CGAL::Mpzf (exact multiprecision dyadic
+// floats; every double is one) evaluates it without any rounding.
+bool decide_exactly(const fcv::ContactSet& cs, const fcv::Quad& q) {
+  using E = CGAL::Mpzf;
+  const auto& c = cs.contacts;
+  return naive_fc<E, kCorrected>(planar_wrench<E>(c[q[0]]), planar_wrench<E>(c[q[1]]), planar_wrench<E>(c[q[2]]),
+                                 planar_wrench<E>(c[q[3]]));
+}

@@ -1,0 +1,238 @@
+// harness/compare.cpp — see compare.hpp.
+#include "harness/compare.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+
+#include "exact/planar_fc_memo.hpp"
+#include "harness/progress.hpp"
+#include "model/wrench.hpp"
+
+namespace fcv {
+
+namespace {
+constexpr std::uint64_t kMaxQueries = 4000000000ULL;  // 500 MB per verdict vector
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string pct(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.5f", x * 100.0);
+  return b;
+}
+}  // namespace
+
+Quad quad_unrank(std::uint64_t r) {
+  Quad q{};
+  for (int m = 4; m >= 1; --m) {
+    std::uint64_t x = static_cast<std::uint64_t>(m) - 1;
+    // largest x with C(x, m) <= r
+    std::uint64_t lo = x, hi = x + 1;
+    while (binom(hi, static_cast<unsigned>(m)) <= r) hi *= 2;
+    while (hi - lo > 1) {
+      const std::uint64_t mid = lo + (hi - lo) / 2;
+      if (binom(mid, static_cast<unsigned>(m)) <= r) lo = mid;
+      else hi = mid;
+    }
+    q[static_cast<std::size_t>(m - 1)] = static_cast<std::uint32_t>(lo);
+    r -= binom(lo, static_cast<unsigned>(m));
+  }
+  return q;
+}
+
+BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* seconds) {
+  if (!m.is_available()) throw std::invalid_argument("method '" + m.name + "' is not available: " + m.why_unavailable);
+  if (m.input == "planar-frictionless-4" && (cs.dim != 2 || cs.mu != 0.0))
+    throw std::invalid_argument("method '" + m.name + "' takes planar frictionless contacts (dim 2, mu 0)");
+  const std::uint64_t q = quad_count(cs.size());
+  if (q > kMaxQueries)
+    throw std::invalid_argument(std::to_string(cs.size()) + " contacts give " + std::to_string(q) +
+                                " quadruples; an all-quadruple run takes at most " + std::to_string(kMaxQueries));
+  BitVec out(q);
+  ProgressPrinter pp(m.name, progress);
+  const double t0 = now_s();
+  m.run_all(cs, out, pp.hook());
+  if (seconds) *seconds = now_s() - t0;
+  return out;
+}
+
+CompareResult compare(const ContactSet& cs, const std::vector<std::string>& names, const CompareOptions& opt) {
+  CompareResult r;
+  r.file = cs.file;
+  r.object = cs.object;
+  r.dim = cs.dim;
+  r.mu = cs.mu;
+  r.n = cs.size();
+  r.queries = quad_count(cs.size());
+  r.oracle = find_method(opt.oracle);
+  if (!r.oracle) throw std::invalid_argument("unknown oracle '" + opt.oracle + "'");
+  std::vector<const Method*> ms;
+  for (const auto& n : names) {
+    const Method* m = find_method(n);
+    if (!m) throw std::invalid_argument("unknown method '" + n + "' (fcv methods lists them)");
+    if (!m->is_available()) throw std::invalid_argument("method '" + n + "' is not available: " + m->why_unavailable);
+    ms.push_back(m);
+  }
+  const BitVec oracle = run_method(*r.oracle, cs, opt.progress, &r.oracle_seconds);
+  r.oracle_fc = oracle.count();
+
+  std::map<std::vector<double>, BitVec> fw_cache;  // exact verdicts on a given set of float wrenches
+  for (const Method* m : ms) {
+    MethodResult mr;
+    mr.method = m;
+    const BitVec v = m == r.oracle ? oracle : run_method(*m, cs, opt.progress, &mr.seconds);
+    if (m == r.oracle) mr.seconds = r.oracle_seconds;
+    mr.fc = v.count();
+    mr.false_positive = v.count_and_not(oracle);
+    mr.false_negative = oracle.count_and_not(v);
+
+    const BitVec* fw = nullptr;
+    if (m->float_ops) {
+      mr.attributed = true;
+      const auto wr = m->float_ops->wrenches(cs);
+      std::vector<double> key;
+      for (const auto& w : wr) key.insert(key.end(), {w.fx, w.fy, w.t});
+      auto it = fw_cache.find(key);
+      if (it == fw_cache.end()) {
+        BitVec b(r.queries);
+        ProgressPrinter pp(m->name + " (exact verdict on its float wrenches)", opt.progress);
+        ex::planar_fc_exact_all(given_wrench_exprs(wr), b, pp.hook());
+        it = fw_cache.emplace(std::move(key), std::move(b)).first;
+      }
+      fw = &it->second;
+      mr.fw_fc = fw->count();
+      mr.fw_false_positive = v.count_and_not(*fw);
+      mr.fw_false_negative = fw->count_and_not(v);
+    }
+    // Walk the faults: attribution and examples.
+    const auto& a = v.words();
+    const auto& o = oracle.words();
+    std::vector<Quad> ex;
+    for (std::size_t wi = 0; wi < a.size(); ++wi) {
+      std::uint64_t x = a[wi] ^ o[wi];
+      while (x) {
+        const unsigned b = static_cast<unsigned>(__builtin_ctzll(x));
+        x &= x - 1;
+        const std::uint64_t rank = wi * 64 + b;
+        const Quad q = quad_unrank(rank);
+        const bool said = v.get(rank), truth = oracle.get(rank);
+        if (ex.size() < 1000) ex.push_back(q);
+        if (!mr.attributed) continue;
+        Attribution& at = said ? mr.fp_attr : mr.fn_attr;
+        if (m->float_ops->decide_exactly(cs, q) != truth) ++at.algorithmic;
+        else if (fw->get(rank) != truth) ++at.input;
+        else ++at.rounding;
+      }
+    }
+    std::sort(ex.begin(), ex.end());
+    if (ex.size() > opt.max_examples) ex.resize(opt.max_examples);
+    mr.examples = ex;
+    r.methods.push_back(std::move(mr));
+  }
+  return r;
+}
+
+void compare_json(Json& j, const CompareResult& r, bool with_timing) {
+  j.begin_object();
+  j.key("input");
+  j.begin_object();
+  j.field("file", r.file);
+  j.field("object", r.object);
+  j.field("dim", r.dim);
+  j.field("n", r.n);
+  j.field("mu", r.mu);
+  j.end_object();
+  j.field("queries", r.queries);
+  j.field("oracle", r.oracle->name);
+  j.field("oracle_fc", r.oracle_fc);
+  if (with_timing) j.field("oracle_seconds", r.oracle_seconds);
+  j.key("methods");
+  j.begin_array();
+  for (const auto& m : r.methods) {
+    j.begin_object();
+    j.field("name", m.method->name);
+    j.field("tier", tier_name(m.method->tier));
+    j.field("contract", contract_name(m.method->contract));
+    j.field("source", m.method->source);
+    j.field("fc", m.fc);
+    j.field("false_positive", m.false_positive);
+    j.field("false_negative", m.false_negative);
+    j.field("fault_ratio", r.queries ? static_cast<double>(m.faults()) / static_cast<double>(r.queries) : 0.0);
+    j.key("faults_per_fc");
+    if (r.oracle_fc) j.value(static_cast<double>(m.faults()) / static_cast<double>(r.oracle_fc));
+    else j.null();
+    if (with_timing) j.field("seconds", m.seconds);
+    else j.key("seconds"), j.null();
+    if (m.attributed) {
+      j.key("attribution");
+      j.begin_object();
+      for (int s = 0; s < 2; ++s) {
+        const Attribution& a = s == 0 ? m.fp_attr : m.fn_attr;
+        j.key(s == 0 ? "false_positive" : "false_negative");
+        j.begin_object();
+        j.field("input", a.input);
+        j.field("rounding", a.rounding);
+        j.field("algorithmic", a.algorithmic);
+        j.end_object();
+      }
+      j.end_object();
+      j.key("float_wrench_reference");
+      j.begin_object();
+      j.field("fc", m.fw_fc);
+      j.field("false_positive", m.fw_false_positive);
+      j.field("false_negative", m.fw_false_negative);
+      j.field("fault_ratio", r.queries ? static_cast<double>(m.fw_false_positive + m.fw_false_negative) /
+                                             static_cast<double>(r.queries)
+                                       : 0.0);
+      j.end_object();
+    }
+    j.key("examples");
+    j.begin_array();
+    for (const auto& q : m.examples) {
+      j.begin_array();
+      for (auto i : q) j.value(static_cast<std::uint64_t>(i));
+      j.end_array();
+    }
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+}
+
+std::string compare_table(const CompareResult& r) {
+  std::string s;
+  char b[512];
+  std::snprintf(b, sizeof b, "%s: object %s, n = %llu, queries = %llu (all C(n,4) quadruples), oracle %s: %llu FC\n",
+                r.file.c_str(), r.object.c_str(), static_cast<unsigned long long>(r.n),
+                static_cast<unsigned long long>(r.queries), r.oracle->name.c_str(),
+                static_cast<unsigned long long>(r.oracle_fc));
+  s += b;
+  std::snprintf(b, sizeof b, "%-16s %-6s %-10s %12s %10s %10s %12s %9s  %s\n", "method", "tier", "contract", "fc",
+                "FP", "FN", "fault %", "seconds", "attribution FP / FN (input, rounding, algorithmic)");
+  s += b;
+  for (const auto& m : r.methods) {
+    std::string attr = "-";
+    if (m.attributed) {
+      char a[160];
+      std::snprintf(a, sizeof a, "FP %llu/%llu/%llu  FN %llu/%llu/%llu", (unsigned long long)m.fp_attr.input,
+                    (unsigned long long)m.fp_attr.rounding, (unsigned long long)m.fp_attr.algorithmic,
+                    (unsigned long long)m.fn_attr.input, (unsigned long long)m.fn_attr.rounding,
+                    (unsigned long long)m.fn_attr.algorithmic);
+      attr = a;
+    }
+    std::snprintf(b, sizeof b, "%-16s %-6s %-10s %12llu %10llu %10llu %12s %9.3f  %s\n", m.method->name.c_str(),
+                  tier_name(m.method->tier), contract_name(m.method->contract), (unsigned long long)m.fc,
+                  (unsigned long long)m.false_positive, (unsigned long long)m.false_negative,
+                  pct(r.queries ? double(m.faults()) / double(r.queries) : 0.0).c_str(), m.seconds, attr.c_str());
+    s += b;
+  }
+  return s;
+}
+
+}  // namespace fcv

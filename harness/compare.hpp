@@ -1,0 +1,67 @@
+// harness/compare.hpp — the side-by-side runner and fault classification (DESIGN.md §3).
+// Every method runs on every C(n,4) quadruple of one contact set; its verdicts are compared with the oracle's.
+// For float methods, each fault is attributed:
+//   algorithmic — the same algorithm evaluated in exact rational arithmetic on the exact wrenches still
+//                 disagrees with the oracle (the paper's algorithm, or our reading of it, is wrong there);
+//   input       — otherwise, if the exact verdict on the method's own rounded wrenches already differs from the
+//                 oracle (rounding the wrench alone flips the answer);
+//   rounding    — otherwise (the arithmetic inside the method).
+// The second reference of §3, the exact verdict on the float wrenches, is reported beside the first.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "harness/json.hpp"
+#include "harness/registry.hpp"
+#include "model/contacts.hpp"
+#include "model/quad.hpp"
+
+namespace fcv {
+
+struct Attribution {
+  std::uint64_t input = 0, rounding = 0, algorithmic = 0;
+};
+
+struct MethodResult {
+  const Method* method = nullptr;
+  std::uint64_t fc = 0, false_positive = 0, false_negative = 0;
+  double seconds = 0;
+  bool attributed = false;            // float methods
+  Attribution fp_attr, fn_attr;
+  std::uint64_t fw_fc = 0;            // exact verdict on this method's float wrenches: FC count
+  std::uint64_t fw_false_positive = 0, fw_false_negative = 0;  // method vs that reference
+  std::vector<Quad> examples;         // a few faulting quadruples (lexicographically first), for reproduction
+  std::uint64_t faults() const { return false_positive + false_negative; }
+};
+
+struct CompareOptions {
+  std::string oracle = "exact";
+  bool progress = true;
+  std::size_t max_examples = 5;
+};
+
+struct CompareResult {
+  std::string file, object;
+  int dim = 2;
+  double mu = 0;
+  std::uint64_t n = 0, queries = 0;
+  const Method* oracle = nullptr;
+  std::uint64_t oracle_fc = 0;
+  double oracle_seconds = 0;
+  std::vector<MethodResult> methods;
+};
+
+// Throws std::invalid_argument for unknown/unavailable methods or unsupported input (message for the CLI).
+CompareResult compare(const ContactSet& cs, const std::vector<std::string>& methods, const CompareOptions& opt);
+
+// All verdicts of one method, colex order; checks the method fits the input.
+BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* seconds = nullptr);
+
+void compare_json(Json& j, const CompareResult& r, bool with_timing = true);
+std::string compare_table(const CompareResult& r);
+
+// Colex rank → quadruple.
+Quad quad_unrank(std::uint64_t r);
+
+}  // namespace fcv

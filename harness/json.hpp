@@ -1,0 +1,55 @@
+// harness/json.hpp — a small deterministic JSON writer (fixed key order, fixed number formatting).
+#pragma once
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace fcv {
+
+class Json {
+ public:
+  void begin_object() { sep(); out_ += '{'; first_.push_back(true); }
+  void end_object() { out_ += '}'; first_.pop_back(); }
+  void begin_array() { sep(); out_ += '['; first_.push_back(true); }
+  void end_array() { out_ += ']'; first_.pop_back(); }
+  void key(const std::string& k) { sep(); str_raw(k); out_ += ':'; pending_value_ = true; }
+  void value(const std::string& s) { sep(); str_raw(s); }
+  void value(const char* s) { value(std::string(s)); }
+  void value(std::uint64_t v) { sep(); out_ += std::to_string(v); }
+  void value(int v) { sep(); out_ += std::to_string(v); }
+  void value(bool b) { sep(); out_ += b ? "true" : "false"; }
+  void value(double d) {
+    sep();
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.10g", d);
+    out_ += buf;
+  }
+  void null() { sep(); out_ += "null"; }
+  template <class T>
+  void field(const std::string& k, const T& v) { key(k); value(v); }
+  const std::string& str() const { return out_; }
+
+ private:
+  void sep() {
+    if (pending_value_) { pending_value_ = false; return; }
+    if (!first_.empty()) {
+      if (!first_.back()) out_ += ',';
+      first_.back() = false;
+    }
+  }
+  void str_raw(const std::string& s) {
+    out_ += '"';
+    for (unsigned char c : s) {
+      if (c == '"' || c == '\\') { out_ += '\\'; out_ += static_cast<char>(c); }
+      else if (c < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); out_ += b; }
+      else out_ += static_cast<char>(c);
+    }
+    out_ += '"';
+  }
+  std::string out_;
+  std::vector<bool> first_;
+  bool pending_value_ = false;
+};
+
+}  // namespace fcv

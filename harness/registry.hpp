@@ -1,0 +1,36 @@
+// harness/registry.hpp — the method registry (DESIGN.md §1). A method is a small value: name, tier, source,
+// contract, input kind, and functions. The runner knows nothing about any single method.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "float/planar_float_method.hpp"
+#include "model/contacts.hpp"
+#include "model/quad.hpp"
+
+namespace fcv {
+
+enum class Tier { Float, Exact, Oracle };
+enum class Contract { DecidesFC, Necessary, Sufficient };
+
+const char* tier_name(Tier t);
+const char* contract_name(Contract c);
+
+struct Method {
+  std::string name;
+  Tier tier;
+  std::string source;    // paper + section
+  Contract contract;
+  std::string input;     // "planar-frictionless-4", ...
+  void (*run_all)(const ContactSet&, BitVec&, const Progress&);
+  bool (*decide)(const ContactSet&, const Quad&);
+  const flt::PlanarFloatMethod* float_ops = nullptr;  // float methods: wrenches + exact evaluation, for attribution
+  bool (*available)() = nullptr;                      // null: always available
+  std::string why_unavailable;
+  bool is_available() const { return available == nullptr || available(); }
+};
+
+const std::vector<Method>& registry();
+const Method* find_method(const std::string& name);  // null when unknown
+
+}  // namespace fcv

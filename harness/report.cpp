@@ -1,0 +1,233 @@
+// harness/report.cpp — see report.hpp.
+#include "harness/report.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include "harness/compare.hpp"
+#include "harness/embedded_corpus.hpp"
+#include "harness/json.hpp"
+#include "model/contacts_io.hpp"
+#include "model/sample.hpp"
+
+namespace fcv {
+
+namespace {
+
+// Thesis ch. IV, Tables 4.1–4.3, as published (their object letters; "-" in the tables is printed as 0 faults,
+// an empty cell as null). The thesis' own samples are not available: ours differ.
+struct Thesis {
+  const char* letter;
+  long grasps;
+  const char* nscal;  // fault ratio %, as printed
+  const char* naive;
+  const char* qd;
+  const char* nscal_seconds;
+  const char* naive_ratio;  // running-time ratio naive / NSC-AL, %
+  const char* qd_ratio;
+};
+const std::map<std::string, Thesis>& thesis() {
+  static const std::map<std::string, Thesis> t = {
+      {"circle", {"(a)", 8199395, "0.330", "-", "0.099", "19.65", "1,139", "10,146"}},
+      {"donut", {"(c)", 8247103, "0.309", "-", "0.00024", "19.53", "1,147", "10,268"}},
+      {"hexagon", {"(h)", 5402545, "0.980", "1.009", "0.140", "16.57", "1,317", "8,753"}},
+      {"rectangle", {"(i)", 3036240, "0.121", "", "0.00006", "11.65", "1,799", "11,773"}},
+      {"rectangle-tilted", {"(j)", 974340, "2.50", "3.03", "0.33", "", "", ""}},
+  };
+  return t;
+}
+
+const std::vector<std::string> kMethods = {"exact", "naive", "naive-fma", "naive-corrected"};
+
+std::string fmt(const char* f, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+std::string num(std::uint64_t x) {  // 1234567 -> 1,234,567
+  std::string s = std::to_string(x), o;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (i && (s.size() - i) % 3 == 0) o += ',';
+    o += s[i];
+  }
+  return o;
+}
+std::string pct(std::uint64_t a, std::uint64_t q) { return q ? fmt("%.5f", 100.0 * double(a) / double(q)) : "-"; }
+std::string cell(const char* s) { return *s ? s : " "; }
+
+struct ObjectRun {
+  CompareResult cmp;
+  std::uint64_t sample = 0, qh_agree = 0, gmp_agree = 0;
+  const MethodResult* m(const std::string& name) const {
+    for (const auto& r : cmp.methods)
+      if (r.method->name == name) return &r;
+    return nullptr;
+  }
+};
+
+}  // namespace
+
+std::vector<ContactSet> embedded_objects() {
+  std::vector<ContactSet> v;
+  for (const auto& f : embedded_corpus()) v.push_back(parse_contacts(std::string_view(f.data, f.size), f.name));
+  return v;
+}
+
+std::string run_report(const std::vector<ContactSet>& objects, const ReportOptions& opt) {
+  std::vector<ObjectRun> runs;
+  const Method* qh = find_method("quickhull");
+  const Method* gmp = find_method("exact-gmp");
+  const Method* ex = find_method("exact");
+  for (std::size_t oi = 0; oi < objects.size(); ++oi) {
+    const ContactSet& cs = objects[oi];
+    if (opt.progress) std::fprintf(stderr, "fcv report: %s (%zu contacts)\n", cs.object.c_str(), cs.size());
+    CompareOptions co;
+    co.progress = opt.progress;
+    ObjectRun run{compare(cs, kMethods, co)};
+    // Independent oracles re-check the exact verdict on a fixed sample of quadruples.
+    SplitMix64 rng(0x5eedULL + oi);
+    for (unsigned s = 0; s < opt.oracle_sample; ++s) {
+      const Quad q = random_quad(rng, static_cast<std::uint32_t>(cs.size()));
+      const bool e = ex->decide(cs, q);
+      run.qh_agree += qh->decide(cs, q) == e;
+      run.gmp_agree += gmp->decide(cs, q) == e;
+      ++run.sample;
+    }
+    runs.push_back(std::move(run));
+  }
+
+  // ---------- report.md ----------
+  std::string md;
+  md += "# fcv report — planar frictionless four-contact force closure\n\n";
+  md += "Corpus: " + opt.corpus_label + ", " + std::to_string(objects.size()) + " objects. ";
+  md += "Every method is run on **every** C(n,4) quadruple of each object (n = 200: 64,684,950 queries per object), "
+        "as in the thesis' §4.4. The judge is `exact` (exact positive-span signs on the contact doubles, torques "
+        "computed exactly). Fault ratio = faults / queries (%). Our contact samples are not the thesis' samples "
+        "(its samples are not published; ours are regenerable byte for byte): compare the columns for their "
+        "character (which objects and methods fail, and how), not digit by digit.\n\n";
+  md += "The thesis' NSC-AL (FINDINTS) columns arrive with the FINDINTS issue; until then the running-time "
+        "reference in Table 4.1 is `exact`.\n\n";
+
+  md += "## Table 4.1 — running time, frictionless cases\n\n";
+  md += "| Test object | thesis | `exact` (s) | `naive` (s) | ratio `naive`/`exact` (%) | ratio `naive-fma`/`exact` (%) "
+        "| thesis NSC-AL (s) | thesis Naive/NSC-AL (%) | thesis QD/NSC-AL (%) |\n";
+  md += "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& r : runs) {
+    auto it = thesis().find(r.cmp.object);
+    const Thesis* t = it == thesis().end() ? nullptr : &it->second;
+    const double te = r.m("exact")->seconds, tn = r.m("naive")->seconds, tf = r.m("naive-fma")->seconds;
+    md += "| " + r.cmp.object + " | " + (t ? t->letter : "ours") + " | " +
+          (opt.timing ? fmt("%.3f", te) : "—") + " | " + (opt.timing ? fmt("%.3f", tn) : "—") + " | " +
+          (opt.timing ? fmt("%.0f", 100 * tn / te) : "—") + " | " + (opt.timing ? fmt("%.0f", 100 * tf / te) : "—") +
+          " | " + (t ? cell(t->nscal_seconds) : " ") + " | " + (t ? cell(t->naive_ratio) : " ") + " | " +
+          (t ? cell(t->qd_ratio) : " ") + " |\n";
+  }
+  md += "\nThesis: Pentium 4, 3.0 GHz (2008); ours: this machine, same run for every column. `exact` time includes "
+        "building its O(n³) table of exact orientation signs.\n\n";
+
+  auto fault_table = [&](bool tilted_only) {
+    std::string s;
+    s += "| Test object | thesis | Number of grasps (`exact`) | Fault ratio (%) `naive` | `naive-fma` | "
+         "`naive-corrected` | thesis grasps | thesis NSC-AL (%) | thesis Naive (%) | thesis QD (%) |\n";
+    s += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& r : runs) {
+      if ((r.cmp.object == "rectangle-tilted") != tilted_only) continue;
+      auto it = thesis().find(r.cmp.object);
+      const Thesis* t = it == thesis().end() ? nullptr : &it->second;
+      s += "| " + r.cmp.object + " | " + (t ? t->letter : "ours") + " | " + num(r.cmp.oracle_fc) + " | " +
+           pct(r.m("naive")->faults(), r.cmp.queries) + " | " + pct(r.m("naive-fma")->faults(), r.cmp.queries) +
+           " | " + pct(r.m("naive-corrected")->faults(), r.cmp.queries) + " | " + (t ? num(t->grasps) : " ") +
+           " | " + (t ? cell(t->nscal) : " ") + " | " + (t ? cell(t->naive) : " ") + " | " + (t ? cell(t->qd) : " ") +
+           " |\n";
+    }
+    return s;
+  };
+  md += "## Table 4.2 — faults on frictionless cases\n\n" + fault_table(false);
+  md += "\nThesis cells printed \"-\" are reproduced as printed (no faults); an empty thesis cell is empty there too. "
+        "The thesis does not state its fault-ratio denominator; ours is the query count.\n\n";
+  md += "## Table 4.3 — the rectangle tilted by 45° (thesis Fig. 4.5)\n\n" + fault_table(true) + "\n";
+
+  md += "## Faults in detail\n\n";
+  md += "FP: the method says FC, `exact` says not. FN: the reverse. Attribution of each fault (DESIGN.md §3): "
+        "**algorithmic** — the same algorithm in exact rational arithmetic still disagrees with `exact`; **input** — "
+        "otherwise, if the exact verdict on the method's own rounded wrenches already disagrees; **rounding** — the "
+        "rest. \"vs float wrenches\" is the second reference of §3: the exact verdict on the wrenches as this method "
+        "rounded them (the reference the thesis' QuickHull most likely used).\n\n";
+  md += "| Test object | method | FC said | FP | FN | FP input / rounding / algorithmic | FN input / rounding / "
+        "algorithmic | faults / grasps (%) | float-wrench grasps | FP, FN vs float wrenches |\n";
+  md += "|---|---|---:|---:|---:|---|---|---:|---:|---|\n";
+  for (const auto& r : runs)
+    for (const auto& m : r.cmp.methods) {
+      if (!m.attributed) continue;
+      md += "| " + r.cmp.object + " | `" + m.method->name + "` | " + num(m.fc) + " | " + num(m.false_positive) +
+            " | " + num(m.false_negative) + " | " + num(m.fp_attr.input) + " / " + num(m.fp_attr.rounding) + " / " +
+            num(m.fp_attr.algorithmic) + " | " + num(m.fn_attr.input) + " / " + num(m.fn_attr.rounding) + " / " +
+            num(m.fn_attr.algorithmic) + " | " + pct(m.faults(), r.cmp.oracle_fc) + " | " + num(m.fw_fc) + " | " +
+            num(m.fw_false_positive) + ", " + num(m.fw_false_negative) + " |\n";
+    }
+  md += "\n## Oracle cross-check\n\n";
+  md += "On a fixed random sample of quadruples per object, the independent oracle `quickhull` (CGAL quickhull, "
+        "exact kernel) and the plain GMP path `exact-gmp` re-decide every quadruple; the full C(40,4) and 10^5 "
+        "random-quadruple agreement runs are in the test suite.\n\n";
+  md += "| Test object | sampled quadruples | `quickhull` agrees | `exact-gmp` agrees |\n|---|---:|---:|---:|\n";
+  for (const auto& r : runs)
+    md += "| " + r.cmp.object + " | " + num(r.sample) + " | " + num(r.qh_agree) + " | " + num(r.gmp_agree) + " |\n";
+  md += "\n## How to read this report\n\n"
+        "* A fault is a quadruple on which a float method's answer differs from the exact answer on the same input "
+        "doubles. `naive` is the thesis' §4.4.1 test in IEEE double without FMA; `naive-fma` is the same code with "
+        "FMA contraction; `naive-corrected` is fcv's corrected variant (a flat cone — three coplanar wrenches — has "
+        "no interior and is rejected), placed beside the faithful one, which stays as written.\n"
+        "* Algorithmic faults are the paper's (or our reading's) own: they survive exact arithmetic. Input and "
+        "rounding faults are numerical.\n"
+        "* report.json holds every number of this page, plus example faulting quadruples (0-based indices into the "
+        "object's contacts file) for reproduction with `fcv compare`.\n";
+
+  // ---------- report.json ----------
+  Json j;
+  j.begin_object();
+  j.field("corpus", opt.corpus_label);
+  j.field("oracle", "exact");
+  j.key("objects");
+  j.begin_array();
+  for (const auto& r : runs) {
+    j.begin_object();
+    j.key("compare");
+    compare_json(j, r.cmp, opt.timing);
+    j.key("oracle_check");
+    j.begin_object();
+    j.field("sample", r.sample);
+    j.field("quickhull_agrees", r.qh_agree);
+    j.field("exact_gmp_agrees", r.gmp_agree);
+    j.end_object();
+    auto it = thesis().find(r.cmp.object);
+    j.key("thesis");
+    if (it == thesis().end()) j.null();
+    else {
+      const Thesis& t = it->second;
+      j.begin_object();
+      j.field("object", t.letter);
+      j.field("grasps", static_cast<std::uint64_t>(t.grasps));
+      j.field("fault_ratio_percent_nscal", t.nscal);
+      j.field("fault_ratio_percent_naive", t.naive);
+      j.field("fault_ratio_percent_qd", t.qd);
+      j.end_object();
+    }
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+
+  auto write = [&](const std::string& name, const std::string& text) {
+    const std::string path = opt.out_dir + "/" + name;
+    std::ofstream f(path, std::ios::binary);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + path);
+  };
+  write("report.md", md);
+  write("report.json", j.str() + "\n");
+  return md;
+}
+
+}  // namespace fcv

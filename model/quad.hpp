@@ -1,0 +1,94 @@
+// model/quad.hpp — quadruples of contacts, their colex ranks, and verdict bit vectors.
+// Every "all quadruples" run in fcv visits i<j<k<l in colex order (l outermost, i innermost): the colex rank
+// C(l,4)+C(k,3)+C(j,2)+i is then a running counter, so a verdict per quadruple is one bit of a dense vector.
+// Quadruple lists (DESIGN.md §4) are written in lexicographic order; quad_rank converts.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace fcv {
+
+using Quad = std::array<std::uint32_t, 4>;  // i < j < k < l, 0-based
+
+// C(n, k) for small k; saturates at UINT64_MAX instead of overflowing.
+inline std::uint64_t binom(std::uint64_t n, unsigned k) {
+  if (n < k) return 0;
+  unsigned __int128 r = 1;
+  for (unsigned i = 1; i <= k; ++i) {
+    r = r * (n - k + i) / i;  // exact: r·(n−k+i) is divisible by i at every step
+    if (r > ~std::uint64_t{0}) return ~std::uint64_t{0};
+  }
+  return static_cast<std::uint64_t>(r);
+}
+
+inline std::uint64_t quad_rank(const Quad& q) {
+  return binom(q[3], 4) + binom(q[2], 3) + binom(q[1], 2) + q[0];
+}
+
+inline std::uint64_t quad_count(std::uint64_t n) { return binom(n, 4); }
+
+class BitVec {
+ public:
+  BitVec() = default;
+  explicit BitVec(std::uint64_t n) : n_(n), w_((n + 63) / 64, 0) {}
+  std::uint64_t size() const { return n_; }
+  bool get(std::uint64_t i) const { return (w_[i >> 6] >> (i & 63)) & 1u; }
+  void set(std::uint64_t i, bool v) {
+    const std::uint64_t m = std::uint64_t{1} << (i & 63);
+    if (v) w_[i >> 6] |= m;
+    else w_[i >> 6] &= ~m;
+  }
+  std::uint64_t count() const {
+    std::uint64_t c = 0;
+    for (auto x : w_) c += static_cast<std::uint64_t>(__builtin_popcountll(x));
+    return c;
+  }
+  // Number of positions where this is 1 and other is 0.
+  std::uint64_t count_and_not(const BitVec& o) const {
+    std::uint64_t c = 0;
+    for (std::size_t i = 0; i < w_.size(); ++i) c += static_cast<std::uint64_t>(__builtin_popcountll(w_[i] & ~o.w_[i]));
+    return c;
+  }
+  std::vector<std::uint64_t>& words() { return w_; }
+  const std::vector<std::uint64_t>& words() const { return w_; }
+  bool operator==(const BitVec& o) const { return n_ == o.n_ && w_ == o.w_; }
+
+ private:
+  std::uint64_t n_ = 0;
+  std::vector<std::uint64_t> w_;
+};
+
+// Sequential writer used by the colex loops: packs 64 verdicts per word store.
+class BitWriter {
+ public:
+  explicit BitWriter(BitVec& v) : v_(v) {}
+  void push(bool b) {
+    cur_ |= static_cast<std::uint64_t>(b) << fill_;
+    if (++fill_ == 64) flush();
+  }
+  void flush() {
+    if (fill_ == 0) return;
+    v_.words()[word_++] = cur_;
+    cur_ = 0;
+    fill_ = 0;
+  }
+  ~BitWriter() { flush(); }
+
+ private:
+  BitVec& v_;
+  std::uint64_t cur_ = 0;
+  unsigned fill_ = 0;
+  std::size_t word_ = 0;
+};
+
+// Progress of a long run, reported by the callee as done/total; may be empty.
+struct Progress {
+  void (*fn)(void* ctx, std::uint64_t done, std::uint64_t total) = nullptr;
+  void* ctx = nullptr;
+  void operator()(std::uint64_t done, std::uint64_t total) const {
+    if (fn) fn(ctx, done, total);
+  }
+};
+
+}  // namespace fcv

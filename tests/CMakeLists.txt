@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+set(FCV_TESTS test_contacts_io test_degenerate test_agreement test_lp test_naive test_harness)
+foreach(t ${FCV_TESTS})
+  add_executable(${t} ${t}.cpp)
+  target_link_libraries(${t} PRIVATE fcv_harness GTest::gtest_main)
+  target_compile_definitions(${t} PRIVATE FCV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endforeach()
+add_test(NAME pytest COMMAND ${FCV_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/python
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(pytest PROPERTIES ENVIRONMENT "FCV_BIN=$<TARGET_FILE:fcv>" TIMEOUT 1200)

@@ -1,0 +1,121 @@
+// tests/test_agreement.cpp — the exact paths and the quickhull oracle agree:
+//  * on all C(40,4) quadruples of every corpus object (every 5th contact of its 200), batch runs compared bit for bit;
+//  * on 10^5 random quadruples from four generators (corpus objects, small-integer grids rich in exact
+//    degeneracies, random doubles, near-concurrent circles), single-quadruple decisions compared one by one.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "exact/planar_fc_gmp.hpp"
+#include "exact/planar_fc_memo.hpp"
+#include "harness/registry.hpp"
+#include "harness/report.hpp"
+#include "model/sample.hpp"
+#include "oracle/quickhull.hpp"
+
+using namespace fcv;
+
+namespace {
+ContactSet every_fifth(const ContactSet& cs) {
+  ContactSet s = cs;
+  s.contacts.clear();
+  for (std::size_t i = 0; i < cs.size(); i += 5) s.contacts.push_back(cs.contacts[i]);
+  return s;
+}
+}  // namespace
+
+TEST(Agreement, AllQuadruplesOf40CorpusContacts) {
+  std::uint64_t total_fc = 0;
+  for (const auto& obj : embedded_objects()) {
+    const ContactSet cs = every_fifth(obj);
+    ASSERT_EQ(cs.size(), 40u);
+    const std::uint64_t q = quad_count(40);
+    BitVec fast(q), gmp(q), hull(q);
+    ex::planar_fc_exact_all(cs, fast, Progress{});
+    ex::planar_fc_gmp_all(cs, gmp, Progress{});
+    orc::quickhull_fc_all(cs, hull, Progress{});
+    EXPECT_EQ(fast.count(), gmp.count()) << obj.object;
+    EXPECT_TRUE(fast == gmp) << obj.object << ": exact vs exact-gmp";
+    EXPECT_TRUE(fast == hull) << obj.object << ": exact vs quickhull, " << fast.count() << " vs " << hull.count();
+    total_fc += fast.count();
+    std::printf("  %-18s C(40,4) = %llu quadruples, %llu FC: exact = exact-gmp = quickhull\n", obj.object.c_str(),
+                static_cast<unsigned long long>(q), static_cast<unsigned long long>(fast.count()));
+  }
+  EXPECT_GT(total_fc, 0u);  // the comparison is not vacuous
+}
+
+namespace {
+Contact grid_contact(SplitMix64& r) {
+  Contact c;
+  c.p = {static_cast<double>(static_cast<int>(r.below(5)) - 2), static_cast<double>(static_cast<int>(r.below(5)) - 2), 0};
+  do {
+    c.n = {static_cast<double>(static_cast<int>(r.below(3)) - 1), static_cast<double>(static_cast<int>(r.below(3)) - 1), 0};
+  } while (c.n[0] == 0 && c.n[1] == 0);
+  return c;
+}
+Contact random_contact(SplitMix64& r) {
+  Contact c;
+  c.p = {2 * r.unit() - 1, 2 * r.unit() - 1, 0};
+  c.n = {2 * r.unit() - 1, 2 * r.unit() - 1, 0};
+  if (c.n[0] == 0 && c.n[1] == 0) c.n[0] = 1;
+  return c;
+}
+Contact circle_contact(SplitMix64& r) {  // centred at the origin: exact lines of action nearly concurrent
+  const double t = 6.283185307179586 * r.unit();
+  Contact c;
+  c.p = {std::cos(t), std::sin(t), 0};
+  c.n = {-std::cos(t), -std::sin(t), 0};
+  return c;
+}
+}  // namespace
+
+TEST(Agreement, HundredThousandRandomQuadruples) {
+  const auto objects = embedded_objects();
+  SplitMix64 rng(424242);
+  std::uint64_t fc = 0, n_queries = 0;
+  const Method* ex = find_method("exact");
+  const Method* gm = find_method("exact-gmp");
+  const Method* qh = find_method("quickhull");
+  for (int g = 0; g < 4; ++g) {
+    for (int i = 0; i < 25000; ++i) {
+      ContactSet cs;
+      Quad q{0, 1, 2, 3};
+      if (g == 0) {
+        cs = objects[static_cast<std::size_t>(i) % objects.size()];
+        q = random_quad(rng, 200);
+      } else {
+        for (int k = 0; k < 4; ++k)
+          cs.contacts.push_back(g == 1 ? grid_contact(rng) : g == 2 ? random_contact(rng) : circle_contact(rng));
+      }
+      const bool e = ex->decide(cs, q);
+      ASSERT_EQ(e, gm->decide(cs, q)) << "generator " << g << " #" << i;
+      ASSERT_EQ(e, qh->decide(cs, q)) << "generator " << g << " #" << i;
+      fc += e;
+      ++n_queries;
+    }
+  }
+  EXPECT_EQ(n_queries, 100000u);
+  EXPECT_GT(fc, 1000u);
+  EXPECT_LT(fc, 99000u);
+  std::printf("  100000 random quadruples, %llu FC: exact = exact-gmp = quickhull\n", static_cast<unsigned long long>(fc));
+}
+
+// The fast path's two entry points (sign table and single quadruple) and the batch/single paths of exact-gmp agree.
+TEST(Agreement, TableAndSinglePathsAgreeOnSmallSets) {
+  SplitMix64 rng(99);
+  for (int s = 0; s < 300; ++s) {
+    ContactSet cs;
+    for (int k = 0; k < 9; ++k) cs.contacts.push_back(s % 2 ? grid_contact(rng) : random_contact(rng));
+    BitVec t(quad_count(9)), g(quad_count(9));
+    ex::planar_fc_exact_all(cs, t, Progress{});
+    ex::planar_fc_gmp_all(cs, g, Progress{});
+    ASSERT_TRUE(t == g);
+    for (std::uint32_t l = 3; l < 9; ++l)
+      for (std::uint32_t k = 2; k < l; ++k)
+        for (std::uint32_t j = 1; j < k; ++j)
+          for (std::uint32_t i = 0; i < j; ++i) {
+            const Quad q{i, j, k, l};
+            ASSERT_EQ(t.get(quad_rank(q)), ex::planar_fc_exact(cs, q));
+          }
+  }
+}

@@ -1,0 +1,107 @@
+// tests/test_naive.cpp — the faithful §4.4.1 float test and its variants.
+#include <gtest/gtest.h>
+
+#include "exact/planar_fc_memo.hpp"
+#include "float/planar_float_method.hpp"
+#include "harness/report.hpp"
+#include "model/sample.hpp"
+
+using namespace fcv;
+
+namespace {
+ContactSet object(const std::string& name) {
+  for (auto& o : embedded_objects())
+    if (o.object == name) return o;
+  throw std::runtime_error("no object " + name);
+}
+}  // namespace
+
+TEST(Naive, ClearCases) {
+  const Quad q{0, 1, 2, 3};
+  const ContactSet fc = make_planar("fc", {{0.5, -1, 0, 1}, {0.6, 1, 0, -1}, {-1, -0.5, 1, 0}, {1, 0.1, -1, 0}});
+  const ContactSet no = make_planar("no", {{0.5, -1, 0, 1}, {-0.6, 1, 0, -1}, {-1, -0.5, 1, 0}, {1, 0.1, -1, 0}});
+  for (const auto* m : {&flt::naive, &flt::naive_corrected, &flt::naive_ld}) {
+    EXPECT_TRUE(m->decide(fc, q));
+    EXPECT_FALSE(m->decide(no, q));
+  }
+}
+
+// Away from degeneracies the faithful algorithm is right: evaluated exactly it matches the oracle on random
+// (generic) quadruples; with exact arithmetic the corrected variant matches everywhere it was tried.
+TEST(Naive, ExactEvaluationMatchesOracleOnGenericInput) {
+  SplitMix64 rng(3);
+  int fc = 0;
+  for (int it = 0; it < 20000; ++it) {
+    ContactSet cs;
+    for (int k = 0; k < 4; ++k) {
+      Contact c;
+      c.p = {2 * rng.unit() - 1, 2 * rng.unit() - 1, 0};
+      c.n = {2 * rng.unit() - 1, 2 * rng.unit() - 1, 0};
+      cs.contacts.push_back(c);
+    }
+    const Quad q{0, 1, 2, 3};
+    const bool o = ex::planar_fc_exact(cs, q);
+    ASSERT_EQ(flt::naive.decide_exactly(cs, q), o);
+    ASSERT_EQ(flt::naive_corrected.decide_exactly(cs, q), o);
+    fc += o;
+  }
+  EXPECT_GT(fc, 500);
+}
+
+TEST(Naive, BatchAndSingleAgree) {
+  const ContactSet hex = object("hexagon");
+  ContactSet cs = hex;
+  cs.contacts.resize(30);
+  for (std::size_t i = 0; i < 30; ++i) cs.contacts[i] = hex.contacts[i * 6 + 1];
+  for (const auto* m : {&flt::naive, &flt::naive_fma, &flt::naive_corrected, &flt::naive_ld}) {
+    if (!m->available()) continue;
+    BitVec b(quad_count(30));
+    m->run_all(cs, b, Progress{});
+    for (std::uint64_t r = 0; r < b.size(); ++r) {
+      Quad q{};
+      // colex unrank by search (test-local, independent of the harness)
+      std::uint64_t rest = r;
+      for (int k = 4; k >= 1; --k) {
+        std::uint32_t x = static_cast<std::uint32_t>(k) - 1;
+        while (binom(x + 1, static_cast<unsigned>(k)) <= rest) ++x;
+        q[static_cast<std::size_t>(k - 1)] = x;
+        rest -= binom(x, static_cast<unsigned>(k));
+      }
+      ASSERT_EQ(b.get(r), m->decide(cs, q)) << r;
+    }
+  }
+}
+
+// naive-fma is really compiled with contraction: on the hexagon (slanted sides) its verdicts differ from naive's.
+TEST(Naive, FmaVariantDiffersFromPlainDouble) {
+  if (!flt::naive_fma.available()) GTEST_SKIP() << "CPU without FMA: naive-fma is unavailable (reported as such)";
+  // torques on the circle (on the hexagon one product is exact, n_y being 0 or ±1/2, so contraction cannot show)
+  const ContactSet circle = object("circle");
+  const auto w0 = flt::naive.wrenches(circle);
+  const auto w1 = flt::naive_fma.wrenches(circle);
+  int torque_differs = 0;
+  for (std::size_t i = 0; i < w0.size(); ++i) torque_differs += w0[i].t != w1[i].t;
+  EXPECT_GT(torque_differs, 0) << "FMA contraction changed no torque";
+  const ContactSet hex = object("hexagon");
+  ContactSet cs = hex;
+  cs.contacts.resize(60);
+  for (std::size_t i = 0; i < 60; ++i) cs.contacts[i] = hex.contacts[i * 3 + 2];
+  BitVec a(quad_count(60)), b(quad_count(60));
+  flt::naive.run_all(cs, a, Progress{});
+  flt::naive_fma.run_all(cs, b, Progress{});
+  EXPECT_FALSE(a == b);
+}
+
+// The float wrenches are the IEEE-rounded torques: the torque of naive (double) is fl(fl(px ny) − fl(py nx)).
+TEST(Naive, FloatWrenchesAreTheRoundedOnes) {
+  const ContactSet c = object("circle");
+  const auto w = flt::naive.wrenches(c);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const auto& k = c.contacts[i];
+    volatile double a = k.p[0] * k.n[1];
+    volatile double b = k.p[1] * k.n[0];
+    EXPECT_EQ(w[i].t, a - b);
+    EXPECT_EQ(w[i].fx, k.n[0]);
+    EXPECT_EQ(w[i].fy, k.n[1]);
+  }
+}
