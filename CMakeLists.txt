@@ -35,7 +35,8 @@ target_link_libraries(fcv_exact PUBLIC fcv_model CGAL::CGAL)
 
 # oracle/: independent ground truth (model/ and CGAL only).
 add_library(fcv_oracle STATIC oracle/quickhull.cpp oracle/positive_span_lp.cpp)
-target_link_libraries(fcv_oracle PUBLIC fcv_model CGAL::CGAL)
+find_package(Threads REQUIRED)
+target_link_libraries(fcv_oracle PUBLIC fcv_model CGAL::CGAL Threads::Threads)
 
 # The embedded corpus: corpus/2d/*.contacts compiled into the binary, so `fcv report` runs anywhere.
 file(GLOB FCV_CORPUS_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/corpus/2d/*.contacts)

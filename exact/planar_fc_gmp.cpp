@@ -41,14 +41,10 @@ bool PlanarGmp::fc(const Quad& q) const {
 }
 
 void PlanarGmp::run_all(BitVec& out, const Progress& progress) const {
-  const std::uint32_t n = static_cast<std::uint32_t>(w_.size());
-  BitWriter bits(out);
-  for (std::uint32_t l = 3; l < n; ++l) {
-    for (std::uint32_t k = 2; k < l; ++k)
-      for (std::uint32_t j = 1; j < k; ++j)
-        for (std::uint32_t i = 0; i < j; ++i) bits.push(fc(Quad{i, j, k, l}));
-    progress(quad_count(l + 1), quad_count(n));
-  }
+  for_each_quad_colex(static_cast<std::uint32_t>(w_.size()), out, progress,
+                      [&](std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) {
+                        return fc(Quad{i, j, k, l});
+                      });
 }
 
 bool planar_fc_gmp(const ContactSet& cs, const Quad& q) {

@@ -15,14 +15,10 @@ std::vector<Vec3<Scalar>> all_wrenches(const fcv::ContactSet& cs) {
 
 void run_all(const fcv::ContactSet& cs, fcv::BitVec& out, const fcv::Progress& progress) {
   const auto w = all_wrenches(cs);
-  const std::uint32_t n = static_cast<std::uint32_t>(w.size());
-  fcv::BitWriter bits(out);
-  for (std::uint32_t l = 3; l < n; ++l) {
-    for (std::uint32_t k = 2; k < l; ++k)
-      for (std::uint32_t j = 1; j < k; ++j)
-        for (std::uint32_t i = 0; i < j; ++i) bits.push(naive_fc<Scalar, kCorrected>(w[i], w[j], w[k], w[l]));
-    progress(fcv::quad_count(l + 1), fcv::quad_count(n));
-  }
+  fcv::for_each_quad_colex(static_cast<std::uint32_t>(w.size()), out, progress,
+                           [&](std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) {
+                             return naive_fc<Scalar, kCorrected>(w[i], w[j], w[k], w[l]);
+                           });
 }
 
 bool decide(const fcv::ContactSet& cs, const fcv::Quad& q) {

@@ -130,23 +130,39 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
   auto fault_table = [&](bool tilted_only) {
     std::string s;
     s += "| Test object | thesis | Number of grasps (`exact`) | Fault ratio (%) `naive` | `naive-fma` | "
-         "`naive-corrected` | thesis grasps | thesis NSC-AL (%) | thesis Naive (%) | thesis QD (%) |\n";
-    s += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+         "`naive-corrected` | grasps on float wrenches | vs float wrenches: `naive` | `naive-fma` | `naive-corrected` "
+         "| thesis grasps | thesis NSC-AL (%) | thesis Naive (%) | thesis QD (%) |\n";
+    s += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& r : runs) {
       if ((r.cmp.object == "rectangle-tilted") != tilted_only) continue;
       auto it = thesis().find(r.cmp.object);
       const Thesis* t = it == thesis().end() ? nullptr : &it->second;
+      auto fw = [&](const char* name) {
+        const MethodResult* m = r.m(name);
+        return pct(m->fw_false_positive + m->fw_false_negative, r.cmp.queries);
+      };
       s += "| " + r.cmp.object + " | " + (t ? t->letter : "ours") + " | " + num(r.cmp.oracle_fc) + " | " +
            pct(r.m("naive")->faults(), r.cmp.queries) + " | " + pct(r.m("naive-fma")->faults(), r.cmp.queries) +
-           " | " + pct(r.m("naive-corrected")->faults(), r.cmp.queries) + " | " + (t ? num(t->grasps) : " ") +
+           " | " + pct(r.m("naive-corrected")->faults(), r.cmp.queries) + " | " + num(r.m("naive")->fw_fc) + " | " +
+           fw("naive") + " | " + fw("naive-fma") + " | " + fw("naive-corrected") + " | " + (t ? num(t->grasps) : " ") +
            " | " + (t ? cell(t->nscal) : " ") + " | " + (t ? cell(t->naive) : " ") + " | " + (t ? cell(t->qd) : " ") +
            " |\n";
     }
     return s;
   };
   md += "## Table 4.2 — faults on frictionless cases\n\n" + fault_table(false);
-  md += "\nThesis cells printed \"-\" are reproduced as printed (no faults); an empty thesis cell is empty there too. "
-        "The thesis does not state its fault-ratio denominator; ours is the query count.\n\n";
+  md += "\nTwo references (DESIGN.md §3): \"Fault ratio\" is against `exact` on the contact doubles; \"vs float "
+        "wrenches\" is against the exact verdict on the wrenches as `naive` (resp. each method) rounded them — the "
+        "like-for-like comparison with the thesis, whose QuickHull most likely ran on float wrenches. \"grasps on "
+        "float wrenches\" counts FC quadruples of `naive`'s rounded wrenches. Thesis cells printed \"-\" are "
+        "reproduced as printed (no faults); an empty thesis cell is empty there too. The thesis does not state its "
+        "fault-ratio denominator; ours is the query count.\n\n"
+        "Circle and donut are near-degenerate in *every* quadruple: all lines of action pass within rounding of the "
+        "centre, so any four wrenches lie within rounding of a plane and the exact verdict is decided by the rounding "
+        "of the contact doubles themselves (the circle's centre is off the origin, so its torques are O(0.1) and the "
+        "four cofactors are pure rounding residue). Float methods then answer at random on a large share of "
+        "quadruples; the thesis' circle (probably centred at the origin, judged on float wrenches) shows far fewer "
+        "faults.\n\n";
   md += "## Table 4.3 — the rectangle tilted by 45° (thesis Fig. 4.5)\n\n" + fault_table(true) + "\n";
 
   md += "## Faults in detail\n\n";

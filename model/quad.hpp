@@ -91,4 +91,17 @@ struct Progress {
   }
 };
 
+// Visits every quadruple i<j<k<l of n indices in colex order (so the k-th call has colex rank k) and reports
+// progress once per value of l. f(i, j, k, l) returns the verdict, which is appended to out.
+template <class F>
+void for_each_quad_colex(std::uint32_t n, BitVec& out, const Progress& progress, F&& f) {
+  BitWriter bits(out);
+  for (std::uint32_t l = 3; l < n; ++l) {
+    for (std::uint32_t k = 2; k < l; ++k)
+      for (std::uint32_t j = 1; j < k; ++j)
+        for (std::uint32_t i = 0; i < j; ++i) bits.push(f(i, j, k, l));
+    progress(quad_count(l + 1), quad_count(n));
+  }
+}
+
 }  // namespace fcv

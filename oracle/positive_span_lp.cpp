@@ -62,14 +62,10 @@ bool lp_planar_fc(const ContactSet& cs, const Quad& q) {
 void lp_planar_fc_all(const ContactSet& cs, BitVec& out, const Progress& progress) {
   std::vector<std::vector<mpq_class>> w;
   for (const auto& c : cs.contacts) w.push_back(planar_wrench_q(c));
-  const std::uint32_t n = static_cast<std::uint32_t>(w.size());
-  BitWriter bits(out);
-  for (std::uint32_t l = 3; l < n; ++l) {
-    for (std::uint32_t k = 2; k < l; ++k)
-      for (std::uint32_t j = 1; j < k; ++j)
-        for (std::uint32_t i = 0; i < j; ++i) bits.push(positively_spans({w[i], w[j], w[k], w[l]}, 3));
-    progress(quad_count(l + 1), quad_count(n));
-  }
+  for_each_quad_colex(static_cast<std::uint32_t>(w.size()), out, progress,
+                      [&](std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) {
+                        return positively_spans({w[i], w[j], w[k], w[l]}, 3);
+                      });
 }
 
 }  // namespace fcv::orc

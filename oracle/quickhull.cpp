@@ -5,6 +5,9 @@
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <algorithm>
+#include <atomic>
+#include <thread>
 #include <vector>
 
 namespace fcv::orc {
@@ -48,24 +51,40 @@ bool quickhull_fc(const ContactSet& cs, const Quad& q) {
   return origin_strictly_inside(pts);
 }
 
+// All quadruples, colex order. A hull of four points costs ~16 µs in CGAL (the hull machinery, not the predicates),
+// so the l-range is split between the machine's cores; each thread builds its own lazy-exact points (no lazy
+// object is shared between threads) and sets its verdict bits with atomic ORs.
 void quickhull_fc_all(const ContactSet& cs, BitVec& out, const Progress& progress) {
-  std::vector<P3> w;
-  for (const auto& c : cs.contacts) w.push_back(wrench_point(c));
-  const std::uint32_t n = static_cast<std::uint32_t>(w.size());
-  BitWriter bits(out);
-  std::vector<P3> pts(4);
-  for (std::uint32_t l = 3; l < n; ++l) {
-    for (std::uint32_t k = 2; k < l; ++k)
-      for (std::uint32_t j = 1; j < k; ++j)
-        for (std::uint32_t i = 0; i < j; ++i) {
-          pts[0] = w[i];
-          pts[1] = w[j];
-          pts[2] = w[k];
-          pts[3] = w[l];
-          bits.push(origin_strictly_inside(pts));
-        }
-    progress(quad_count(l + 1), quad_count(n));
-  }
+  const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
+  const unsigned threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+  std::atomic<std::uint64_t> done{0};
+  const std::uint64_t total = quad_count(n);
+  auto work = [&](unsigned t) {
+    std::vector<P3> w;
+    for (const auto& c : cs.contacts) w.push_back(wrench_point(c));
+    std::vector<P3> pts(4);
+    for (std::uint32_t l = 3 + t; l < n; l += threads) {  // interleaved l: balanced work
+      std::uint64_t rank = quad_count(l);
+      for (std::uint32_t k = 2; k < l; ++k)
+        for (std::uint32_t j = 1; j < k; ++j)
+          for (std::uint32_t i = 0; i < j; ++i, ++rank) {
+            pts[0] = w[i];
+            pts[1] = w[j];
+            pts[2] = w[k];
+            pts[3] = w[l];
+            if (origin_strictly_inside(pts))
+              std::atomic_ref<std::uint64_t>(out.words()[rank >> 6]).fetch_or(std::uint64_t{1} << (rank & 63));
+          }
+      const std::uint64_t d = done.fetch_add(quad_count(l + 1) - quad_count(l)) + quad_count(l + 1) - quad_count(l);
+      if (t == 0) progress(d, total);
+    }
+  };
+  std::fill(out.words().begin(), out.words().end(), 0);
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& th : pool) th.join();
+  progress(total, total);
 }
 
 }  // namespace fcv::orc

@@ -10,3 +10,5 @@ endforeach()
 add_test(NAME pytest COMMAND ${FCV_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/python
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(pytest PROPERTIES ENVIRONMENT "FCV_BIN=$<TARGET_FILE:fcv>" TIMEOUT 1200)
+# The benchmark must keep running (its numbers are printed, never asserted).
+add_test(NAME bench_smoke COMMAND fcv_bench_exact ${CMAKE_SOURCE_DIR}/corpus/2d/star.contacts --reps 1 --gmp-quads 2000)

@@ -1,0 +1,162 @@
+"""The fcv command line: exit codes and one-line errors, the compare JSON contract, enumerate, classify, report."""
+import json
+import pathlib
+import re
+
+import pytest
+
+from conftest import ROOT, run
+
+ERR = re.compile(r'^fcv: (.+):(\d+): (.+)$')
+HEAD = 'fcv-contacts 1\nobject t\ndim 2\nmu 0\ncount 4\n'
+ROWS = '0 -1 0 1\n0.5 1 0 -1\n-1 0.25 1 0\n1 -0.5 -1 0\n'
+
+
+def subset(tmp_path, name, step, count):
+    """Every step-th contact of a corpus object, as a new contacts file."""
+    lines = (ROOT / 'corpus' / '2d' / (name + '.contacts')).read_text().splitlines()
+    rows = [l for l in lines if l and not l.startswith('#')][5:]
+    picked = rows[::step][:count]
+    p = tmp_path / ('%s-%d.contacts' % (name, count))
+    p.write_text('fcv-contacts 1\nobject %s-sub\ndim 2\nmu 0x0p+0\ncount %d\n%s\n' % (name, len(picked), '\n'.join(picked)))
+    return p
+
+
+@pytest.mark.parametrize('text,line,msg', [
+    ('', 1, 'missing'),
+    ('fcv-contacts 9\n', 1, 'version'),
+    ('bogus 1\n', 1, 'unknown header'),
+    (HEAD.replace('dim 2', 'dim 5'), 3, 'dim must be 2 or 3'),
+    (HEAD.replace('count 4', 'count 2'), 5, 'at least 4'),
+    (HEAD + ROWS.replace('0.5 1 0 -1', '0.5 1 0'), 7, 'numbers'),
+    (HEAD + ROWS.replace('0.5', 'nan'), 7, 'bad number'),
+    (HEAD + ROWS.replace('0.5', 'inf'), 7, 'bad number'),
+    (HEAD + ROWS.replace('0.5', '1e999'), 7, 'out of range'),
+    (HEAD + ROWS.replace('0 -1 0 1', '0 -1 0 0'), 6, 'zero normal'),
+    (HEAD + ROWS + '1 1 1 1\n', 10, 'more contact lines'),
+    (HEAD + ROWS[:-12], 5, 'count says 4'),
+    ('\x00\xff\xfe garbage', 1, 'NUL'),
+])
+@pytest.mark.parametrize('cmd', [['compare', '--methods', 'exact'], ['enumerate', '--method', 'exact', '--out', '/dev/null']])
+def test_bad_input_is_one_line_and_exit_2(tmp_path, fcv, text, line, msg, cmd):
+    f = tmp_path / 'bad.contacts'
+    f.write_bytes(text.encode('latin-1'))
+    out = run(fcv, cmd[0], f, *cmd[1:])
+    assert out.returncode == 2, out
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1, out.stderr
+    m = ERR.match(lines[0])
+    assert m, lines[0]
+    assert m.group(1) == str(f) and int(m.group(2)) == line and msg in m.group(3), lines[0]
+    assert out.stdout == ''
+
+
+def test_usage_errors_exit_2(fcv, tmp_path):
+    f = tmp_path / 'ok.contacts'
+    f.write_text(HEAD + ROWS)
+    for args in (['compare', f], ['compare', f, '--methods', 'nope'], ['frobnicate'], [],
+                 ['enumerate', f, '--method', 'exact'], ['compare', f, '--methods', 'exact', '--bogus']):
+        out = run(fcv, *args)
+        assert out.returncode == 2, args
+        assert out.stderr.startswith('fcv: '), out.stderr
+
+
+def test_compare_json_contract(fcv, tmp_path):
+    f = subset(tmp_path, 'hexagon', 7, 24)
+    js = tmp_path / 'c.json'
+    out = run(fcv, 'compare', f, '--methods', 'naive,naive-fma,exact,quickhull,exact-gmp,lp', '--json', js)
+    assert out.returncode == 0, out.stderr
+    d = json.loads(js.read_text())
+    assert set(d['input']) >= {'file', 'object', 'dim', 'n', 'mu'}
+    assert d['input']['n'] == 24 and d['input']['dim'] == 2 and d['input']['mu'] == 0
+    assert d['queries'] == 10626 and d['oracle'] == 'exact'
+    rows = {m['name']: m for m in d['methods']}
+    assert list(rows) == ['naive', 'naive-fma', 'exact', 'quickhull', 'exact-gmp', 'lp']
+    for m in d['methods']:
+        assert set(m) >= {'name', 'tier', 'contract', 'fc', 'false_positive', 'false_negative', 'fault_ratio', 'seconds'}
+        assert m['fault_ratio'] == pytest.approx((m['false_positive'] + m['false_negative']) / d['queries'])
+    for exact_tier in ('exact', 'quickhull', 'exact-gmp', 'lp'):
+        assert rows[exact_tier]['fc'] == rows['exact']['fc']
+        assert rows[exact_tier]['false_positive'] == rows[exact_tier]['false_negative'] == 0
+    assert rows['exact']['fc'] > 0
+    a = rows['naive']['attribution']
+    assert sum(a['false_positive'].values()) == rows['naive']['false_positive']
+    assert sum(a['false_negative'].values()) == rows['naive']['false_negative']
+    assert rows['naive']['tier'] == 'float' and rows['quickhull']['tier'] == 'oracle'
+    assert rows['naive']['contract'] == 'decides-FC'
+    assert 'queries' in out.stdout and 'quickhull' in out.stdout
+
+
+def test_compare_with_quickhull_as_oracle(fcv, tmp_path):
+    f = subset(tmp_path, 'rectangle', 9, 20)
+    js = tmp_path / 'c.json'
+    assert run(fcv, 'compare', f, '--methods', 'exact,naive', '--oracle', 'quickhull', '--json', js).returncode == 0
+    d = json.loads(js.read_text())
+    assert d['oracle'] == 'quickhull'
+    assert d['methods'][0]['false_positive'] == d['methods'][0]['false_negative'] == 0
+
+
+def test_enumerate_exact_equals_quickhull_and_is_sorted(fcv, tmp_path):
+    f = subset(tmp_path, 'star', 6, 30)
+    a, b = tmp_path / 'a.quads', tmp_path / 'b.quads'
+    assert run(fcv, 'enumerate', f, '--method', 'exact', '--out', a).returncode == 0
+    assert run(fcv, 'enumerate', f, '--method', 'quickhull', '--out', b).returncode == 0
+    assert a.read_bytes() == b.read_bytes()
+    quads = [tuple(map(int, l.split())) for l in a.read_text().splitlines()]
+    assert quads and quads == sorted(quads)
+    assert all(len(q) == 4 and 0 <= q[0] < q[1] < q[2] < q[3] < 30 for q in quads)
+    # classify agrees with enumerate on every quadruple
+    allq = tmp_path / 'all.quads'
+    allq.write_text(''.join('%d %d %d %d\n' % (i, j, k, l) for i in range(30) for j in range(i + 1, 30)
+                            for k in range(j + 1, 30) for l in range(k + 1, 30)))
+    out = run(fcv, 'classify', f, '--method', 'exact', '--quads', allq)
+    assert out.returncode == 0
+    fc = {tuple(map(int, l.split()[:4])) for l in out.stdout.splitlines() if l.endswith(' 1')}
+    assert fc == set(quads)
+
+
+def test_classify_rejects_bad_quadruples(fcv, tmp_path):
+    f = tmp_path / 'ok.contacts'
+    f.write_text(HEAD + ROWS)
+    for body, msg in (('0 1 2 9\n', 'out of range'), ('1 0 2 3\n', 'i < j < k < l'), ('0 1 2\n', '4 indices'),
+                      ('0 1 x 3\n', 'bad index')):
+        q = tmp_path / 'q.quads'
+        q.write_text('0 1 2 3\n' + body)
+        out = run(fcv, 'classify', f, '--method', 'exact', '--quads', q)
+        assert out.returncode == 2
+        m = ERR.match(out.stderr.strip())
+        assert m and m.group(1) == str(q) and m.group(2) == '2' and msg in m.group(3), out.stderr
+
+
+def test_report_is_deterministic_without_timing(fcv, tmp_path):
+    corpus = tmp_path / 'corpus'
+    corpus.mkdir()
+    for name in ('hexagon', 'rectangle', 'circle'):
+        p = subset(tmp_path, name, 8, 25)
+        (corpus / p.name).write_bytes(p.read_bytes())
+    (corpus / 'readme.txt').write_text('not a contacts file')
+    outs = []
+    for k in range(2):
+        o = tmp_path / ('out%d' % k)
+        r = run(fcv, 'report', '--corpus', corpus, '--out', o, '--no-timing', '--sample', '300')
+        assert r.returncode == 0, r.stderr
+        outs.append(o)
+    for name in ('report.md', 'report.json'):
+        assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes()
+    md = (outs[0] / 'report.md').read_text()
+    for heading in ('Table 4.1', 'Table 4.2', 'Table 4.3', 'Faults in detail', 'Oracle cross-check'):
+        assert heading in md
+    d = json.loads((outs[0] / 'report.json').read_text())
+    assert len(d['objects']) == 3
+    for o in d['objects']:
+        assert o['oracle_check']['quickhull_agrees'] == o['oracle_check']['sample'] == 300
+        names = [m['name'] for m in o['compare']['methods']]
+        assert names == ['exact', 'naive', 'naive-fma', 'naive-corrected']
+
+
+def test_report_rejects_a_bad_corpus_file(fcv, tmp_path):
+    corpus = tmp_path / 'corpus'
+    corpus.mkdir()
+    (corpus / 'bad.contacts').write_text(HEAD + ROWS.replace('0.5', 'zz'))
+    r = run(fcv, 'report', '--corpus', corpus, '--out', tmp_path / 'o')
+    assert r.returncode == 2 and ERR.match(r.stderr.strip()), r.stderr
