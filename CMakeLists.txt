@@ -25,12 +25,13 @@ target_include_directories(fcv_model PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(fcv_model PUBLIC ${GMPXX_LIB} ${GMP_LIB})
 
 # float/: faithful float implementations, one file per method.
-add_library(fcv_float STATIC float/naive.cpp float/naive_corrected.cpp float/naive_ld.cpp float/naive_fma.cpp)
+add_library(fcv_float STATIC float/naive.cpp float/naive_corrected.cpp float/naive_ld.cpp float/naive_fma.cpp
+            float/findints.cpp float/findints_corrected.cpp)
 target_link_libraries(fcv_float PUBLIC fcv_model)
 set_source_files_properties(float/naive_fma.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
 
 # exact/: exact counterparts (never calls float/).
-add_library(fcv_exact STATIC exact/planar_fc_gmp.cpp exact/planar_fc_memo.cpp)
+add_library(fcv_exact STATIC exact/planar_fc_gmp.cpp exact/planar_fc_memo.cpp exact/findints_exact.cpp)
 target_link_libraries(fcv_exact PUBLIC fcv_model CGAL::CGAL)
 
 # oracle/: independent ground truth (model/ and CGAL only).

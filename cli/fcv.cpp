@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "harness/compare.hpp"
+#include "harness/progress.hpp"
 #include "harness/registry.hpp"
 #include "harness/report.hpp"
 #include "model/contacts_io.hpp"
@@ -123,20 +124,45 @@ int cmd_enumerate(int argc, char** argv) {
   ContactSet cs = one_file(a);
   const Method& m = method_or_usage(a.need("--method"));
   const std::string out = a.need("--out");
-  BitVec v = run_method(m, cs, !a.flag("--quiet"));
   std::ofstream f(out, std::ios::binary);
+  if (!f) throw InputError(out, 0, "cannot write file");
   const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
   std::uint64_t count = 0;
   char line[64];
-  for (std::uint32_t i = 0; i < n; ++i)
-    for (std::uint32_t j = i + 1; j < n; ++j)
-      for (std::uint32_t k = j + 1; k < n; ++k)
-        for (std::uint32_t l = k + 1; l < n; ++l)
-          if (v.get(quad_rank(Quad{i, j, k, l}))) {
-            const int len = std::snprintf(line, sizeof line, "%u %u %u %u\n", i, j, k, l);
-            f.write(line, len);
-            ++count;
-          }
+  auto write = [&](const Quad& q) {
+    const int len = std::snprintf(line, sizeof line, "%u %u %u %u\n", q[0], q[1], q[2], q[3]);
+    f.write(line, len);
+    ++count;
+  };
+  if (m.enumerate) {
+    // Streamed: quadruples arrive grouped by anchor (i, j) in lexicographic order; each group is sorted and written.
+    (void)run_method_check(m, cs);
+    struct Ctx {
+      std::vector<Quad> group;
+      decltype(write)* w;
+      void flush() {
+        std::sort(group.begin(), group.end());
+        for (const auto& q : group) (*w)(q);
+        group.clear();
+      }
+    } ctx{{}, &write};
+    QuadSink sink{[](void* c, const Quad& q) {
+                    auto* x = static_cast<Ctx*>(c);
+                    if (!x->group.empty() && (x->group.back()[0] != q[0] || x->group.back()[1] != q[1])) x->flush();
+                    x->group.push_back(q);
+                  },
+                  &ctx};
+    ProgressPrinter pp(m.name, !a.flag("--quiet"));
+    m.enumerate(cs, sink, pp.hook());
+    ctx.flush();
+  } else {
+    BitVec v = run_method(m, cs, !a.flag("--quiet"));
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = i + 1; j < n; ++j)
+        for (std::uint32_t k = j + 1; k < n; ++k)
+          for (std::uint32_t l = k + 1; l < n; ++l)
+            if (v.get(quad_rank(Quad{i, j, k, l}))) write(Quad{i, j, k, l});
+  }
   if (!f) throw InputError(out, 0, "cannot write file");
   std::fprintf(stderr, "fcv: %s: %llu FC quadruples of %llu written to %s\n", m.name.c_str(),
                static_cast<unsigned long long>(count), static_cast<unsigned long long>(quad_count(n)), out.c_str());

@@ -45,7 +45,7 @@ Quad quad_unrank(std::uint64_t r) {
   return q;
 }
 
-BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* seconds) {
+std::uint64_t run_method_check(const Method& m, const ContactSet& cs) {
   if (!m.is_available()) throw std::invalid_argument("method '" + m.name + "' is not available: " + m.why_unavailable);
   if (m.input == "planar-frictionless-4" && (cs.dim != 2 || cs.mu != 0.0))
     throw std::invalid_argument("method '" + m.name + "' takes planar frictionless contacts (dim 2, mu 0)");
@@ -53,6 +53,11 @@ BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* 
   if (q > kMaxQueries)
     throw std::invalid_argument(std::to_string(cs.size()) + " contacts give " + std::to_string(q) +
                                 " quadruples; an all-quadruple run takes at most " + std::to_string(kMaxQueries));
+  return q;
+}
+
+BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* seconds) {
+  const std::uint64_t q = run_method_check(m, cs);
   BitVec out(q);
   ProgressPrinter pp(m.name, progress);
   const double t0 = now_s();
@@ -109,6 +114,13 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
       mr.fw_false_positive = v.count_and_not(*fw);
       mr.fw_false_negative = fw->count_and_not(v);
     }
+    // The same algorithm evaluated exactly, for enumerators: one whole-set run.
+    BitVec exactly;
+    if (m->exactly_all) {
+      exactly = BitVec(r.queries);
+      ProgressPrinter pp(m->name + " (evaluated exactly)", opt.progress);
+      m->exactly_all(cs, exactly, pp.hook());
+    }
     // Walk the faults: attribution and examples.
     const auto& a = v.words();
     const auto& o = oracle.words();
@@ -124,7 +136,8 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
         if (ex.size() < 1000) ex.push_back(q);
         if (!mr.attributed) continue;
         Attribution& at = said ? mr.fp_attr : mr.fn_attr;
-        if (m->float_ops->decide_exactly(cs, q) != truth) ++at.algorithmic;
+        const bool exact_eval = m->exactly_all ? exactly.get(rank) : m->float_ops->decide_exactly(cs, q);
+        if (exact_eval != truth) ++at.algorithmic;
         else if (fw->get(rank) != truth) ++at.input;
         else ++at.rounding;
       }

@@ -55,6 +55,9 @@ struct CompareResult {
 // Throws std::invalid_argument for unknown/unavailable methods or unsupported input (message for the CLI).
 CompareResult compare(const ContactSet& cs, const std::vector<std::string>& methods, const CompareOptions& opt);
 
+// Throws std::invalid_argument when the method cannot run on this input (unavailable, wrong kind, too large).
+std::uint64_t run_method_check(const Method& m, const ContactSet& cs);
+
 // All verdicts of one method, colex order; checks the method fits the input.
 BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* seconds = nullptr);
 

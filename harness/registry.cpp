@@ -2,6 +2,7 @@
 #include "harness/registry.hpp"
 
 #include "exact/planar_fc_gmp.hpp"
+#include "exact/findints_exact.hpp"
 #include "exact/planar_fc_memo.hpp"
 #include "oracle/positive_span_lp.hpp"
 #include "oracle/quickhull.hpp"
@@ -28,9 +29,10 @@ const char* contract_name(Contract c) {
 
 namespace {
 
-Method float_method(std::string name, std::string source, const flt::PlanarFloatMethod& m) {
+Method float_method(std::string name, std::string source, const flt::PlanarFloatMethod& m,
+                    void (*exactly_all)(const ContactSet&, BitVec&, const Progress&) = nullptr) {
   return Method{std::move(name), Tier::Float, std::move(source), Contract::DecidesFC, "planar-frictionless-4",
-                m.run_all, m.decide, &m, m.available, m.why_unavailable};
+                m.run_all, m.decide, &m, m.available, m.why_unavailable, m.enumerate, exactly_all};
 }
 
 void exact_all(const ContactSet& cs, BitVec& out, const Progress& p) { ex::planar_fc_exact_all(cs, out, p); }
@@ -43,6 +45,14 @@ std::vector<Method> build() {
   r.push_back(float_method("naive-corrected", "thesis ch. IV §4.4.1, flat cones rejected (fcv's correction)",
                            flt::naive_corrected));
   r.push_back(float_method("naive-ld", "thesis ch. IV §4.4.1, long double", flt::naive_ld));
+  r.push_back(float_method("findints", "thesis ch. IV Algorithm 1 + FINDINTS §4.3 (NSC-AL), double", flt::findints,
+                           ex::findints_faithful_exact_all));
+  r.push_back(float_method("findints-corrected",
+                           "thesis ch. IV FINDINTS, zero dual points along -(v_x, v_y) (fcv's correction), double",
+                           flt::findints_corrected, ex::findints_exact_all));
+  r.push_back(Method{"findints-exact", Tier::Exact, "thesis ch. IV FINDINTS, every comparison an exact predicate",
+                     Contract::DecidesFC, in, ex::findints_exact_all, ex::findints_exact_decide, nullptr, nullptr, "",
+                     ex::findints_exact_stream});
   r.push_back(Method{"exact", Tier::Exact, "DESIGN.md §6, seed 004 Lemma 1: memoised filtered exact signs",
                      Contract::DecidesFC, in, exact_all, ex::planar_fc_exact, nullptr, nullptr, ""});
   r.push_back(Method{"exact-gmp", Tier::Exact, "DESIGN.md §6, seed 004 Lemma 1: plain GMP cofactors",

@@ -27,6 +27,11 @@ struct Method {
   const flt::PlanarFloatMethod* float_ops = nullptr;  // float methods: wrenches + exact evaluation, for attribution
   bool (*available)() = nullptr;                      // null: always available
   std::string why_unavailable;
+  // Enumerators: stream FC quadruples grouped by anchor (fcv enumerate uses it; nothing O(n⁴) is stored).
+  void (*enumerate)(const ContactSet&, const QuadSink&, const Progress&) = nullptr;
+  // Float methods whose exact evaluation is a whole-set run (enumerators): the same algorithm with every decision
+  // made exactly, all quadruples; used for attribution instead of float_ops->decide_exactly.
+  void (*exactly_all)(const ContactSet&, BitVec&, const Progress&) = nullptr;
   bool is_available() const { return available == nullptr || available(); }
 };
 

@@ -91,6 +91,32 @@ struct Progress {
   }
 };
 
+// Colex rank from precomputed binomial tables (for enumerators that report quadruples out of colex order).
+class ColexRanker {
+ public:
+  explicit ColexRanker(std::uint32_t n) : c2_(n + 1), c3_(n + 1), c4_(n + 1) {
+    for (std::uint32_t i = 0; i <= n; ++i) {
+      c2_[i] = binom(i, 2);
+      c3_[i] = binom(i, 3);
+      c4_[i] = binom(i, 4);
+    }
+  }
+  std::uint64_t operator()(std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) const {
+    return c4_[l] + c3_[k] + c2_[j] + i;
+  }
+
+ private:
+  std::vector<std::uint64_t> c2_, c3_, c4_;
+};
+
+// A stream of quadruples (i < j < k < l). Enumerators call it grouped by anchor (i, j), anchors in lexicographic
+// order, so a consumer that sorts each anchor's group writes a lexicographically sorted list.
+struct QuadSink {
+  void (*fn)(void* ctx, const Quad& q) = nullptr;
+  void* ctx = nullptr;
+  void operator()(const Quad& q) const { fn(ctx, q); }
+};
+
 // Visits every quadruple i<j<k<l of n indices in colex order (so the k-th call has colex rank k) and reports
 // progress once per value of l. f(i, j, k, l) returns the verdict, which is appended to out.
 template <class F>

@@ -1,0 +1,31 @@
+// exact/findints_exact.hpp — method `findints-exact`: thesis ch. IV Algorithm 1 with FINDINTS (§4.2–§4.3), every
+// comparison decided by an exact predicate on the contact doubles. Contract: decides FC (enumerates all FC
+// quadruples); its output is identical to the set `exact` accepts (tests assert set equality).
+//
+// The chapter's rotation T (eq. 4.1) is kept, but never evaluated: every decision FINDINTS makes is the sign of
+// an expression in the wrenches, decided exactly —
+//  * side of the f'_y axis: T_x ∝ w_a × w_b, so sign(f'_x) of a dual point is (its flag) · sign det(w_a, w_b, w);
+//  * flag (sign of v_z): T_z ∝ ŵ_a + ŵ_b, so sign v_z = sign((w_a·w)‖w_b‖ + (w_b·w)‖w_a‖); a sum x√B + y√A with
+//    rational x, y, A, B is signed without square roots (compare x²B with y²A when x and y differ in sign);
+//  * α and β order, and every query bound (eqs. 4.2–4.5): an angle at A (or B) compares as the orientation of
+//    three dual points, which is sign det(T·W) = sign det(W) times the flags of the representatives (det T = +1;
+//    a negative dual point is represented by −Tw, whose v_z is positive; a zero dual point is a point at infinity).
+// Orientation signs come from exact/planar_fc_memo's SignTable (interval filter, Mpzf fallback); the flags use
+// the same two-stage scheme. No trigonometry, no normalisation, no division.
+//
+// Two readings share this engine: corrected (a zero dual point's ray runs along −(v_x, v_y), as SPAN⁻ does) is
+// `findints-exact`; faithful (the chapter's "in the direction of the zero dual point", +(v_x, v_y)) is the exact
+// evaluation of the float `findints`, used to tell its algorithmic faults from its rounding faults.
+#pragma once
+#include "model/contacts.hpp"
+#include "model/quad.hpp"
+
+namespace fcv::ex {
+
+void findints_exact_enumerate(const ContactSet& cs, bool faithful, const QuadSink& sink, const Progress& progress);
+void findints_exact_all(const ContactSet& cs, BitVec& out, const Progress& progress);            // corrected
+void findints_faithful_exact_all(const ContactSet& cs, BitVec& out, const Progress& progress);   // faithful
+void findints_exact_stream(const ContactSet& cs, const QuadSink& sink, const Progress& progress);  // corrected
+bool findints_exact_decide(const ContactSet& cs, const Quad& q);
+
+}  // namespace fcv::ex

@@ -1,0 +1,80 @@
+// model/range_tree_2d.hpp — a static two-dimensional range tree (Willard 1985; de Berg et al. ch. 5) over items
+// with two keys, with open-box queries given as monotone predicates. Shared infrastructure with no arithmetic of
+// its own: the float FINDINTS compares double angles, the exact one compares by exact orientation predicates.
+//
+// Items are sorted by the first key (order `less_a`); the tree is implicit over that array (a segment tree), and
+// every node keeps its items sorted by the second key (`less_b`), built by merging, so construction is
+// O(m lg m) comparisons and O(m lg m) space. A query reports every item with
+//     a_above(x) && a_below(x) && b_above(x) && b_below(x)
+// where a_above is false-then-true and a_below true-then-false along the first-key order (and likewise for the
+// second key), i.e. an open box lo < a < hi, lo < b < hi: O(lg² m + K).
+#pragma once
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace fcv {
+
+template <class Item>
+class RangeTree2D {
+ public:
+  template <class LessA, class LessB>
+  void build(std::vector<Item> items, LessA less_a, LessB less_b) {
+    std::sort(items.begin(), items.end(), less_a);
+    by_a_ = std::move(items);
+    m_ = by_a_.size();
+    levels_.clear();
+    if (m_ == 0) return;
+    // level 0: runs of length 1; level L: runs of length 2^L, each sorted by b (bottom-up merge sort)
+    levels_.push_back(by_a_);
+    for (std::size_t width = 1; width < m_; width *= 2) {
+      const std::vector<Item>& prev = levels_.back();
+      std::vector<Item> next(m_);
+      for (std::size_t s = 0; s < m_; s += 2 * width) {
+        const std::size_t mid = std::min(s + width, m_), end = std::min(s + 2 * width, m_);
+        std::merge(prev.begin() + s, prev.begin() + mid, prev.begin() + mid, prev.begin() + end, next.begin() + s,
+                   less_b);
+      }
+      levels_.push_back(std::move(next));
+    }
+  }
+
+  std::size_t size() const { return m_; }
+
+  template <class AAbove, class ABelow, class BAbove, class BBelow, class Report>
+  void query(AAbove a_above, ABelow a_below, BAbove b_above, BBelow b_below, Report report) const {
+    if (m_ == 0) return;
+    const std::size_t lo = static_cast<std::size_t>(std::partition_point(by_a_.begin(), by_a_.end(),
+                                                    [&](const Item& x) { return !a_above(x); }) - by_a_.begin());
+    const std::size_t hi = static_cast<std::size_t>(std::partition_point(by_a_.begin() + lo, by_a_.end(),
+                                                    [&](const Item& x) { return a_below(x); }) - by_a_.begin());
+    // decompose [lo, hi) into aligned runs of the levels (canonical nodes), widest first
+    std::size_t s = lo;
+    while (s < hi) {
+      std::size_t level = 0;
+      while (level + 1 < levels_.size()) {
+        const std::size_t w = std::size_t{1} << (level + 1);
+        if (s % w != 0 || s + w > hi) break;
+        ++level;
+      }
+      const std::size_t w = std::size_t{1} << level;
+      const std::size_t e = std::min(s + w, hi);
+      report_run(levels_[level], s, e, b_above, b_below, report);
+      s = e;
+    }
+  }
+
+ private:
+  template <class BAbove, class BBelow, class Report>
+  static void report_run(const std::vector<Item>& lvl, std::size_t s, std::size_t e, BAbove& b_above,
+                         BBelow& b_below, Report& report) {
+    auto first = std::partition_point(lvl.begin() + s, lvl.begin() + e, [&](const Item& x) { return !b_above(x); });
+    for (auto it = first; it != lvl.begin() + e && b_below(*it); ++it) report(*it);
+  }
+
+  std::size_t m_ = 0;
+  std::vector<Item> by_a_;
+  std::vector<std::vector<Item>> levels_;
+};
+
+}  // namespace fcv
