@@ -67,6 +67,8 @@ target_link_libraries(fcv PRIVATE fcv_harness)
 # bench/: printed ratios, never asserted.
 add_executable(fcv_bench_exact bench/bench_exact_vs_naive.cpp)
 target_link_libraries(fcv_bench_exact PRIVATE fcv_harness)
+add_executable(fcv_bench_findints bench/bench_findints.cpp)
+target_link_libraries(fcv_bench_findints PRIVATE fcv_harness)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -68,8 +68,8 @@ class Engine {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   }
   // sign((w_a·w)‖w_b‖ + (w_b·w)‖w_a‖): interval filter (caller holds the rounding guard); 2 = undecided
-  int flag_filtered(std::uint32_t a, std::uint32_t b, std::uint32_t q) const {
-    const I v = gram_i(a, q) * CGAL::sqrt(gram_i(b, b)) + gram_i(b, q) * CGAL::sqrt(gram_i(a, a));
+  int flag_filtered(std::uint32_t a, std::uint32_t b, std::uint32_t q, const I& norm_a, const I& norm_b) const {
+    const I v = gram_i(a, q) * norm_b + gram_i(b, q) * norm_a;
     if (v.inf() > 0) return 1;
     if (v.sup() < 0) return -1;
     return 2;
@@ -94,9 +94,10 @@ class Engine {
     undecided_.clear();
     {
       CGAL::Protect_FPU_rounding<true> guard;
+      const I norm_a = CGAL::sqrt(gram_i(a, a)), norm_b = CGAL::sqrt(gram_i(b, b));
       for (std::uint32_t q = b + 1; q < n_; ++q) {
         if (table_.sign(a, b, q) == 0) { flags_[q] = 3; continue; }  // on the f'_y axis (or degenerate anchor)
-        const int f = flag_filtered(a, b, q);
+        const int f = flag_filtered(a, b, q, norm_a, norm_b);
         flags_[q] = static_cast<std::int8_t>(f);
         if (f == 2) undecided_.push_back(q);
       }

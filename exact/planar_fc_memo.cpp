@@ -21,10 +21,12 @@ N det3(const N& ax, const N& ay, const N& at, const N& bx, const N& by, const N&
 
 inline I torque_i(const PlanarWrenchExpr& w) { return I(w.a) * I(w.b) - I(w.c) * I(w.d); }
 
+using M = CGAL::Mpzf;
+M torque_mpzf(const PlanarWrenchExpr& w) { return M(w.a) * M(w.b) - M(w.c) * M(w.d); }
+
 int orientation_mpzf(const PlanarWrenchExpr& a, const PlanarWrenchExpr& b, const PlanarWrenchExpr& c) {
-  using M = CGAL::Mpzf;
-  auto torque = [](const PlanarWrenchExpr& w) { return M(w.a) * M(w.b) - M(w.c) * M(w.d); };
-  const M d = det3<M>(M(a.fx), M(a.fy), torque(a), M(b.fx), M(b.fy), torque(b), M(c.fx), M(c.fy), torque(c));
+  const M d = det3<M>(M(a.fx), M(a.fy), torque_mpzf(a), M(b.fx), M(b.fy), torque_mpzf(b), M(c.fx), M(c.fy),
+                      torque_mpzf(c));
   return static_cast<int>(CGAL::sign(d));
 }
 
@@ -73,7 +75,11 @@ SignTable::SignTable(const std::vector<PlanarWrenchExpr>& w) : n_(static_cast<st
   }
   stats_.signs = s_.size();
   stats_.fallbacks = undecided.size();
-  // Exact fallback with the default rounding mode restored; recover (i, j, k) from the colex rank.
+  // Exact fallback with the default rounding mode restored; recover (i, j, k) from the colex rank. Each wrench's
+  // exact torque is computed once.
+  std::vector<M> torque;
+  if (!undecided.empty())
+    for (const auto& e : w) torque.push_back(torque_mpzf(e));
   for (std::uint64_t r : undecided) {
     std::uint32_t k = 2;
     while (c3_[k + 1] <= r) ++k;
@@ -81,7 +87,9 @@ SignTable::SignTable(const std::vector<PlanarWrenchExpr>& w) : n_(static_cast<st
     std::uint32_t j = 1;
     while (c2_[j + 1] <= rest) ++j;
     const std::uint32_t i = static_cast<std::uint32_t>(rest - c2_[j]);
-    s_[r] = static_cast<std::int8_t>(orientation_mpzf(w[i], w[j], w[k]));
+    const M d = det3<M>(M(w[i].fx), M(w[i].fy), torque[i], M(w[j].fx), M(w[j].fy), torque[j], M(w[k].fx),
+                        M(w[k].fy), torque[k]);
+    s_[r] = static_cast<std::int8_t>(CGAL::sign(d));
   }
 }
 

@@ -39,7 +39,8 @@ const std::map<std::string, Thesis>& thesis() {
   return t;
 }
 
-const std::vector<std::string> kMethods = {"exact", "naive", "naive-fma", "naive-corrected"};
+const std::vector<std::string> kMethods = {"exact",           "findints",  "findints-corrected", "findints-exact",
+                                           "naive",           "naive-fma", "naive-corrected"};
 
 std::string fmt(const char* f, double x) {
   char b[64];
@@ -107,46 +108,50 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
         "computed exactly). Fault ratio = faults / queries (%). Our contact samples are not the thesis' samples "
         "(its samples are not published; ours are regenerable byte for byte): compare the columns for their "
         "character (which objects and methods fail, and how), not digit by digit.\n\n";
-  md += "The thesis' NSC-AL (FINDINTS) columns arrive with the FINDINTS issue; until then the running-time "
-        "reference in Table 4.1 is `exact`.\n\n";
+  md += "NSC-AL is the thesis' name for its Algorithm 1 with FINDINTS: `findints` here (faithful, double), beside "
+        "`findints-corrected` (fcv's correction of the zero-dual-point reading) and `findints-exact` (the same "
+        "enumeration on exact predicates, whose output equals `exact`'s).\n\n";
 
   md += "## Table 4.1 — running time, frictionless cases\n\n";
-  md += "| Test object | thesis | `exact` (s) | `naive` (s) | ratio `naive`/`exact` (%) | ratio `naive-fma`/`exact` (%) "
-        "| thesis NSC-AL (s) | thesis Naive/NSC-AL (%) | thesis QD/NSC-AL (%) |\n";
-  md += "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  md += "| Test object | thesis | NSC-AL `findints` (s) | ratio `naive`/`findints` (%) | `naive-fma`/`findints` (%) "
+        "| `findints-exact`/`findints` (%) | `exact` (s) | thesis NSC-AL (s) | thesis Naive (%) | thesis QD (%) |\n";
+  md += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : runs) {
     auto it = thesis().find(r.cmp.object);
     const Thesis* t = it == thesis().end() ? nullptr : &it->second;
-    const double te = r.m("exact")->seconds, tn = r.m("naive")->seconds, tf = r.m("naive-fma")->seconds;
-    md += "| " + r.cmp.object + " | " + (t ? t->letter : "ours") + " | " +
-          (opt.timing ? fmt("%.3f", te) : "—") + " | " + (opt.timing ? fmt("%.3f", tn) : "—") + " | " +
-          (opt.timing ? fmt("%.0f", 100 * tn / te) : "—") + " | " + (opt.timing ? fmt("%.0f", 100 * tf / te) : "—") +
-          " | " + (t ? cell(t->nscal_seconds) : " ") + " | " + (t ? cell(t->naive_ratio) : " ") + " | " +
-          (t ? cell(t->qd_ratio) : " ") + " |\n";
+    const double tfi = r.m("findints")->seconds, tn = r.m("naive")->seconds, tf = r.m("naive-fma")->seconds,
+                 tx = r.m("findints-exact")->seconds, te = r.m("exact")->seconds;
+    auto T = [&](const char* f, double x) { return opt.timing ? fmt(f, x) : std::string("—"); };
+    md += "| " + r.cmp.object + " | " + (t ? t->letter : "ours") + " | " + T("%.3f", tfi) + " | " +
+          T("%.0f", 100 * tn / tfi) + " | " + T("%.0f", 100 * tf / tfi) + " | " + T("%.0f", 100 * tx / tfi) + " | " +
+          T("%.3f", te) + " | " + (t ? cell(t->nscal_seconds) : " ") + " | " + (t ? cell(t->naive_ratio) : " ") +
+          " | " + (t ? cell(t->qd_ratio) : " ") + " |\n";
   }
-  md += "\nThesis: Pentium 4, 3.0 GHz (2008); ours: this machine, same run for every column. `exact` time includes "
-        "building its O(n³) table of exact orientation signs.\n\n";
+  md += "\nThesis: Pentium 4, 3.0 GHz (2008), its naive ~3.4 µs per query; ours: this machine, one run of each method "
+        "in the same process (the benchmark `fcv_bench_findints` takes the best of several and adds n = 100, 400). "
+        "Every time includes writing one verdict bit per FC quadruple into the harness' bit vector. `exact` and "
+        "`findints-exact` include building the O(n³) table of exact orientation signs.\n\n";
 
   auto fault_table = [&](bool tilted_only) {
     std::string s;
-    s += "| Test object | thesis | Number of grasps (`exact`) | Fault ratio (%) `naive` | `naive-fma` | "
-         "`naive-corrected` | grasps on float wrenches | vs float wrenches: `naive` | `naive-fma` | `naive-corrected` "
-         "| thesis grasps | thesis NSC-AL (%) | thesis Naive (%) | thesis QD (%) |\n";
-    s += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    s += "| Test object | thesis | Number of grasps (`exact`) | Fault ratio (%) NSC-AL `findints` | `naive` | "
+         "`naive-fma` | `findints-corrected` | `naive-corrected` | grasps on float wrenches | vs float wrenches: "
+         "`findints` | `naive` | `naive-fma` | thesis grasps | thesis NSC-AL (%) | thesis Naive (%) | thesis QD (%) |\n";
+    s += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& r : runs) {
       if ((r.cmp.object == "rectangle-tilted") != tilted_only) continue;
       auto it = thesis().find(r.cmp.object);
       const Thesis* t = it == thesis().end() ? nullptr : &it->second;
+      auto f = [&](const char* name) { return pct(r.m(name)->faults(), r.cmp.queries); };
       auto fw = [&](const char* name) {
         const MethodResult* m = r.m(name);
         return pct(m->fw_false_positive + m->fw_false_negative, r.cmp.queries);
       };
       s += "| " + r.cmp.object + " | " + (t ? t->letter : "ours") + " | " + num(r.cmp.oracle_fc) + " | " +
-           pct(r.m("naive")->faults(), r.cmp.queries) + " | " + pct(r.m("naive-fma")->faults(), r.cmp.queries) +
-           " | " + pct(r.m("naive-corrected")->faults(), r.cmp.queries) + " | " + num(r.m("naive")->fw_fc) + " | " +
-           fw("naive") + " | " + fw("naive-fma") + " | " + fw("naive-corrected") + " | " + (t ? num(t->grasps) : " ") +
-           " | " + (t ? cell(t->nscal) : " ") + " | " + (t ? cell(t->naive) : " ") + " | " + (t ? cell(t->qd) : " ") +
-           " |\n";
+           f("findints") + " | " + f("naive") + " | " + f("naive-fma") + " | " + f("findints-corrected") + " | " +
+           f("naive-corrected") + " | " + num(r.m("naive")->fw_fc) + " | " + fw("findints") + " | " + fw("naive") +
+           " | " + fw("naive-fma") + " | " + (t ? num(t->grasps) : " ") + " | " + (t ? cell(t->nscal) : " ") + " | " +
+           (t ? cell(t->naive) : " ") + " | " + (t ? cell(t->qd) : " ") + " |\n";
     }
     return s;
   };
@@ -192,7 +197,10 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
     md += "| " + r.cmp.object + " | " + num(r.sample) + " | " + num(r.qh_agree) + " | " + num(r.gmp_agree) + " |\n";
   md += "\n## How to read this report\n\n"
         "* A fault is a quadruple on which a float method's answer differs from the exact answer on the same input "
-        "doubles. `naive` is the thesis' §4.4.1 test in IEEE double without FMA; `naive-fma` is the same code with "
+        "doubles. `findints` is the thesis' Algorithm 1 with FINDINTS (NSC-AL) in IEEE double, as the chapter reads; "
+        "`findints-corrected` takes a zero dual point's ray along −(v_x, v_y) (§4.3.2 says \"in the direction of the "
+        "zero dual point\", but the negative fan runs the other way); its exact evaluation is `findints-exact`. "
+        "`naive` is the thesis' §4.4.1 test in IEEE double without FMA; `naive-fma` is the same code with "
         "FMA contraction; `naive-corrected` is fcv's corrected variant (a flat cone — three coplanar wrenches — has "
         "no interior and is rejected), placed beside the faithful one, which stays as written.\n"
         "* Algorithmic faults are the paper's (or our reading's) own: they survive exact arithmetic. Input and "

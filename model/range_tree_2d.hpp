@@ -18,24 +18,25 @@ namespace fcv {
 template <class Item>
 class RangeTree2D {
  public:
+  // Rebuilding reuses the previous build's storage (FINDINTS builds three trees per anchor pair).
   template <class LessA, class LessB>
-  void build(std::vector<Item> items, LessA less_a, LessB less_b) {
-    std::sort(items.begin(), items.end(), less_a);
-    by_a_ = std::move(items);
+  void build(const std::vector<Item>& items, LessA less_a, LessB less_b) {
+    by_a_.assign(items.begin(), items.end());
+    std::sort(by_a_.begin(), by_a_.end(), less_a);
     m_ = by_a_.size();
-    levels_.clear();
+    nlevels_ = 0;
     if (m_ == 0) return;
     // level 0: runs of length 1; level L: runs of length 2^L, each sorted by b (bottom-up merge sort)
-    levels_.push_back(by_a_);
+    level(0).assign(by_a_.begin(), by_a_.end());
     for (std::size_t width = 1; width < m_; width *= 2) {
-      const std::vector<Item>& prev = levels_.back();
-      std::vector<Item> next(m_);
+      std::vector<Item>& next = level(nlevels_);
+      const std::vector<Item>& prev = levels_[nlevels_ - 2];
+      next.resize(m_);
       for (std::size_t s = 0; s < m_; s += 2 * width) {
         const std::size_t mid = std::min(s + width, m_), end = std::min(s + 2 * width, m_);
         std::merge(prev.begin() + s, prev.begin() + mid, prev.begin() + mid, prev.begin() + end, next.begin() + s,
                    less_b);
       }
-      levels_.push_back(std::move(next));
     }
   }
 
@@ -52,7 +53,7 @@ class RangeTree2D {
     std::size_t s = lo;
     while (s < hi) {
       std::size_t level = 0;
-      while (level + 1 < levels_.size()) {
+      while (level + 1 < nlevels_) {
         const std::size_t w = std::size_t{1} << (level + 1);
         if (s % w != 0 || s + w > hi) break;
         ++level;
@@ -65,6 +66,12 @@ class RangeTree2D {
   }
 
  private:
+  std::vector<Item>& level(std::size_t L) {  // the storage of level L; levels past nlevels_ are kept for reuse
+    if (levels_.size() <= L) levels_.resize(L + 1);
+    nlevels_ = L + 1;
+    return levels_[L];
+  }
+
   template <class BAbove, class BBelow, class Report>
   static void report_run(const std::vector<Item>& lvl, std::size_t s, std::size_t e, BAbove& b_above,
                          BBelow& b_below, Report& report) {
@@ -75,6 +82,7 @@ class RangeTree2D {
   std::size_t m_ = 0;
   std::vector<Item> by_a_;
   std::vector<std::vector<Item>> levels_;
+  std::size_t nlevels_ = 0;
 };
 
 }  // namespace fcv

@@ -12,3 +12,4 @@ add_test(NAME pytest COMMAND ${FCV_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_D
 set_tests_properties(pytest PROPERTIES ENVIRONMENT "FCV_BIN=$<TARGET_FILE:fcv>" TIMEOUT 1200)
 # The benchmark must keep running (its numbers are printed, never asserted).
 add_test(NAME bench_smoke COMMAND fcv_bench_exact ${CMAKE_SOURCE_DIR}/corpus/2d/star.contacts --reps 1 --gmp-quads 2000)
+add_test(NAME bench_findints_smoke COMMAND fcv_bench_findints --reps 1 --objects star)

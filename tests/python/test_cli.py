@@ -151,7 +151,8 @@ def test_report_is_deterministic_without_timing(fcv, tmp_path):
     for o in d['objects']:
         assert o['oracle_check']['quickhull_agrees'] == o['oracle_check']['sample'] == 300
         names = [m['name'] for m in o['compare']['methods']]
-        assert names == ['exact', 'naive', 'naive-fma', 'naive-corrected']
+        assert names == ['exact', 'findints', 'findints-corrected', 'findints-exact', 'naive', 'naive-fma',
+                         'naive-corrected']
 
 
 def test_report_rejects_a_bad_corpus_file(fcv, tmp_path):
@@ -160,3 +161,37 @@ def test_report_rejects_a_bad_corpus_file(fcv, tmp_path):
     (corpus / 'bad.contacts').write_text(HEAD + ROWS.replace('0.5', 'zz'))
     r = run(fcv, 'report', '--corpus', corpus, '--out', tmp_path / 'o')
     assert r.returncode == 2 and ERR.match(r.stderr.strip()), r.stderr
+
+
+@pytest.mark.parametrize('name', ['circle', 'donut', 'ellipse', 'hexagon', 'l-shape', 'random-polygon', 'rectangle',
+                                  'rectangle-tilted', 'star', 'superellipse'])
+def test_enumerate_findints_exact_equals_exact_byte_for_byte(fcv, tmp_path, name):
+    f = subset(tmp_path, name, 3, 64)
+    a, b = tmp_path / 'fx.quads', tmp_path / 'ex.quads'
+    assert run(fcv, 'enumerate', f, '--method', 'findints-exact', '--out', a, '--quiet').returncode == 0
+    assert run(fcv, 'enumerate', f, '--method', 'exact', '--out', b, '--quiet').returncode == 0
+    assert a.stat().st_size > 0
+    assert a.read_bytes() == b.read_bytes()
+
+
+def test_enumerate_findints_exact_equals_exact_on_a_full_corpus_object(fcv, tmp_path):
+    f = ROOT / 'corpus' / '2d' / 'rectangle-tilted.contacts'
+    a, b = tmp_path / 'fx.quads', tmp_path / 'ex.quads'
+    assert run(fcv, 'enumerate', f, '--method', 'findints-exact', '--out', a, '--quiet').returncode == 0
+    assert run(fcv, 'enumerate', f, '--method', 'exact', '--out', b, '--quiet').returncode == 0
+    assert a.read_bytes() == b.read_bytes()
+    assert sum(1 for _ in a.open()) == 2671288
+
+
+def test_compare_findints_rows_have_attribution(fcv, tmp_path):
+    f = subset(tmp_path, 'rectangle', 4, 50)
+    js = tmp_path / 'c.json'
+    assert run(fcv, 'compare', f, '--methods', 'findints,findints-corrected,findints-exact', '--json', js,
+               '--quiet').returncode == 0
+    rows = {m['name']: m for m in json.loads(js.read_text())['methods']}
+    assert rows['findints-exact']['false_positive'] == rows['findints-exact']['false_negative'] == 0
+    for name in ('findints', 'findints-corrected'):
+        a = rows[name]['attribution']
+        assert sum(a['false_positive'].values()) == rows[name]['false_positive']
+        assert sum(a['false_negative'].values()) == rows[name]['false_negative']
+    assert rows['findints']['false_positive'] > 0  # three contacts on a side: rounding faults, as the thesis reports
