@@ -12,6 +12,8 @@ endif()
 # (float/naive_fma.cpp) turns contraction on for itself alone.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
 
+# Before CGAL: CGAL's package configuration would otherwise default BUILD_TESTING to OFF.
+include(CTest)
 find_package(CGAL REQUIRED)
 find_library(GMP_LIB gmp REQUIRED)
 find_library(GMPXX_LIB gmpxx REQUIRED)
@@ -70,7 +72,6 @@ target_link_libraries(fcv_bench_exact PRIVATE fcv_harness)
 add_executable(fcv_bench_findints bench/bench_findints.cpp)
 target_link_libraries(fcv_bench_findints PRIVATE fcv_harness)
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

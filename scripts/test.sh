@@ -3,4 +3,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-ctest --preset default "$@"
+ctest --preset default --no-tests=error "$@"
