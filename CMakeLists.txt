@@ -28,8 +28,10 @@ target_link_libraries(fcv_model PUBLIC ${GMPXX_LIB} ${GMP_LIB})
 
 # float/: faithful float implementations, one file per method.
 add_library(fcv_float STATIC float/naive.cpp float/naive_corrected.cpp float/naive_ld.cpp float/naive_fma.cpp
-            float/findints.cpp float/findints_corrected.cpp)
-target_link_libraries(fcv_float PUBLIC fcv_model)
+            float/findints.cpp float/findints_corrected.cpp float/qd.cpp float/qhull_peer.cpp float/qhull_graspit.cpp
+            float/qhull_openrave.cpp float/qhull_simox.cpp)
+find_library(QHULL_R_LIB qhull_r REQUIRED)
+target_link_libraries(fcv_float PUBLIC fcv_model ${QHULL_R_LIB})
 set_source_files_properties(float/naive_fma.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
 
 # exact/: exact counterparts (never calls float/).
@@ -60,8 +62,11 @@ file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp CONTENT 
 
 # harness/: registry, side-by-side runner, fault classification, report.
 add_library(fcv_harness STATIC harness/registry.cpp harness/compare.cpp harness/progress.cpp harness/report.cpp
+            harness/scipy_peer.cpp
             ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)
 target_link_libraries(fcv_harness PUBLIC fcv_float fcv_exact fcv_oracle)
+target_compile_definitions(fcv_harness PRIVATE FCV_DEFAULT_PYTHON="${FCV_PYTHON}"
+                           FCV_DEFAULT_SCRIPTS="${CMAKE_SOURCE_DIR}/scripts")
 
 add_executable(fcv cli/fcv.cpp)
 target_link_libraries(fcv PRIVATE fcv_harness)

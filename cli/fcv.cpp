@@ -1,8 +1,8 @@
 // cli/fcv.cpp — the `fcv` executable (DESIGN.md §5).
-//   fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--quiet]
+//   fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--quiet]
 //   fcv enumerate FILE --method NAME --out OUT [--quiet]
 //   fcv classify FILE --method NAME --quads QFILE [--out OUT]
-//   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--quiet]
+//   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--quiet]
 //   fcv methods
 // Bad input: one line `fcv: FILE:LINE: what is wrong`, exit status 2. Usage errors: `fcv: ...`, exit status 2.
 #include <algorithm>
@@ -32,10 +32,10 @@ struct UsageError : std::runtime_error {
 
 const char* kUsage =
     "usage:\n"
-    "  fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--quiet]\n"
+    "  fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--quiet]\n"
     "  fcv enumerate FILE --method NAME --out OUT [--quiet]\n"
     "  fcv classify FILE --method NAME --quads QFILE [--out OUT]\n"
-    "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--quiet]\n"
+    "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--quiet]\n"
     "  fcv methods\n";
 
 struct Args {
@@ -102,9 +102,18 @@ ContactSet one_file(const Args& a) {
 }
 
 int cmd_compare(int argc, char** argv) {
-  Args a = parse_args(argc, argv, 2, {"--methods", "--oracle", "--json"}, {"--quiet"});
+  Args a = parse_args(argc, argv, 2, {"--methods", "--oracle", "--json", "--sample", "--seed"}, {"--quiet"});
   ContactSet cs = one_file(a);
   CompareOptions co;
+  auto count = [&](const char* opt, std::uint64_t& out) {
+    if (!a.opts.count(opt)) return;
+    const std::string v = a.opt(opt);
+    if (v.empty() || v.size() > 12 || v.find_first_not_of("0123456789") != std::string::npos)
+      throw UsageError(std::string(opt) + " takes a whole number");
+    out = std::stoull(v);
+  };
+  count("--sample", co.sample);
+  count("--seed", co.seed);
   co.oracle = a.opt("--oracle", cs.dim == 3 ? "complete" : "exact");
   co.progress = !a.flag("--quiet");
   const auto methods = split_commas(a.need("--methods"));
@@ -217,7 +226,7 @@ int cmd_classify(int argc, char** argv) {
 }
 
 int cmd_report(int argc, char** argv) {
-  Args a = parse_args(argc, argv, 2, {"--corpus", "--out", "--sample"}, {"--no-timing", "--quiet"});
+  Args a = parse_args(argc, argv, 2, {"--corpus", "--out", "--sample", "--peer-sample"}, {"--no-timing", "--quiet"});
   if (!a.positional.empty()) throw UsageError("report takes no positional arguments");
   ReportOptions ro;
   ro.out_dir = a.opt("--out", ".");
@@ -228,6 +237,12 @@ int cmd_report(int argc, char** argv) {
     if (s.empty() || s.size() > 8 || s.find_first_not_of("0123456789") != std::string::npos)
       throw UsageError("--sample takes a count");
     ro.oracle_sample = static_cast<unsigned>(std::stoul(s));
+  }
+  if (a.opts.count("--peer-sample")) {
+    const std::string s = a.opt("--peer-sample");
+    if (s.empty() || s.size() > 8 || s.find_first_not_of("0123456789") != std::string::npos)
+      throw UsageError("--peer-sample takes a count");
+    ro.peer_sample = static_cast<unsigned>(std::stoul(s));
   }
   std::vector<ContactSet> objects;
   if (a.opts.count("--corpus")) {

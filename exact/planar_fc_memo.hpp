@@ -57,6 +57,12 @@ class SignTable {
 };
 
 bool planar_fc_exact(const ContactSet& cs, const Quad& q);
+// The exact decision on four given wrenches.
+inline bool planar_fc_exact_given(const PlanarWrenchExpr& w0, const PlanarWrenchExpr& w1, const PlanarWrenchExpr& w2,
+                                  const PlanarWrenchExpr& w3) {
+  return fc_from_signs(orientation(w1, w2, w3), orientation(w0, w2, w3), orientation(w0, w1, w3),
+                       orientation(w0, w1, w2));
+}
 void planar_fc_exact_all(const ContactSet& cs, BitVec& out, const Progress& progress, SignStats* stats = nullptr);
 // The same exact decision on given wrenches (for example a float method's rounded wrenches).
 void planar_fc_exact_all(const std::vector<PlanarWrenchExpr>& w, BitVec& out, const Progress& progress,

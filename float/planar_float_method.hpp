@@ -29,6 +29,7 @@ extern const PlanarFloatMethod naive;            // double, -ffp-contract=off
 extern const PlanarFloatMethod naive_corrected;  // double, -ffp-contract=off, flat cones rejected
 extern const PlanarFloatMethod naive_ld;         // long double, -ffp-contract=off
 extern const PlanarFloatMethod naive_fma;        // double, FMA contraction on
+extern const PlanarFloatMethod qd;               // Q-distance test (Zhu, Ding & Wang 2003), double
 extern const PlanarFloatMethod findints;         // thesis Algorithm 1 + FINDINTS, double, as the chapter reads
 extern const PlanarFloatMethod findints_corrected;  // the same, zero dual points taken along −(v_x, v_y)
 

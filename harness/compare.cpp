@@ -5,10 +5,12 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "exact/planar_fc_memo.hpp"
 #include "harness/progress.hpp"
+#include "model/sample.hpp"
 #include "model/wrench.hpp"
 
 namespace fcv {
@@ -66,6 +68,79 @@ BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* 
   return out;
 }
 
+std::vector<Quad> sample_quads(std::uint32_t n, std::uint64_t k, std::uint64_t seed) {
+  const std::uint64_t total = quad_count(n);
+  std::vector<Quad> out;
+  if (k >= total) {
+    for (std::uint64_t r = 0; r < total; ++r) out.push_back(quad_unrank(r));
+  } else {
+    SplitMix64 rng(seed);
+    std::set<Quad> seen;
+    while (seen.size() < k) seen.insert(random_quad(rng, n));
+    out.assign(seen.begin(), seen.end());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+namespace {
+
+// Queries: every quadruple (index = colex rank) or a sample (index = position in the sample).
+struct Queries {
+  const std::vector<Quad>* sample = nullptr;
+  std::uint64_t count = 0;
+  Quad at(std::uint64_t i) const { return sample ? (*sample)[i] : quad_unrank(i); }
+};
+
+// Verdicts of a method on the queries; hull-based methods also count their failures against the oracle.
+BitVec verdicts(const Method& m, const ContactSet& cs, const Queries& qs, const BitVec* truth, bool progress,
+                MethodResult* mr, double* seconds) {
+  ProgressPrinter pp(m.name, progress);
+  const double t0 = now_s();
+  BitVec v;
+  if (!qs.sample && !m.hull_based()) {
+    v = run_method(m, cs, progress, seconds);
+    return v;
+  }
+  if (!qs.sample) run_method_check(m, cs);
+  else if (!m.is_available())
+    throw std::invalid_argument("method '" + m.name + "' is not available: " + m.why_unavailable);
+  v = BitVec(qs.count);
+  auto note = [&](std::uint64_t i, std::uint8_t st) {
+    v.set(i, st == 1);
+    if (mr && st == 2) {
+      ++mr->hull_failed;
+      if (truth && truth->get(i)) ++mr->hull_failed_fc;
+    }
+  };
+  if (m.status_batch) {
+    std::vector<Quad> batch;
+    std::vector<std::uint8_t> st;
+    std::uint64_t i0 = 0;
+    const std::uint64_t chunk = 200000;
+    while (i0 < qs.count) {
+      const std::uint64_t i1 = std::min(qs.count, i0 + chunk);
+      batch.clear();
+      for (std::uint64_t i = i0; i < i1; ++i) batch.push_back(qs.at(i));
+      m.status_batch(cs, batch, st);
+      for (std::uint64_t i = i0; i < i1; ++i) note(i, st[i - i0]);
+      pp.hook()(i1, qs.count);
+      i0 = i1;
+    }
+  } else if (m.status) {
+    for (std::uint64_t i = 0; i < qs.count; ++i) {
+      note(i, m.status(cs, qs.at(i)));
+      if ((i & 0xffff) == 0) pp.hook()(i, qs.count);
+    }
+  } else {
+    for (std::uint64_t i = 0; i < qs.count; ++i) v.set(i, m.decide(cs, qs.at(i)));
+  }
+  if (seconds) *seconds = now_s() - t0;
+  return v;
+}
+
+}  // namespace
+
 CompareResult compare(const ContactSet& cs, const std::vector<std::string>& names, const CompareOptions& opt) {
   CompareResult r;
   r.file = cs.file;
@@ -73,7 +148,6 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
   r.dim = cs.dim;
   r.mu = cs.mu;
   r.n = cs.size();
-  r.queries = quad_count(cs.size());
   r.oracle = find_method(opt.oracle);
   if (!r.oracle) throw std::invalid_argument("unknown oracle '" + opt.oracle + "'");
   std::vector<const Method*> ms;
@@ -83,14 +157,28 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
     if (!m->is_available()) throw std::invalid_argument("method '" + n + "' is not available: " + m->why_unavailable);
     ms.push_back(m);
   }
-  const BitVec oracle = run_method(*r.oracle, cs, opt.progress, &r.oracle_seconds);
+  std::vector<Quad> sample;
+  Queries qs;
+  if (opt.sample) {
+    run_method_check(*r.oracle, cs);  // input kind
+    sample = sample_quads(static_cast<std::uint32_t>(cs.size()), opt.sample, opt.seed);
+    qs.sample = &sample;
+    qs.count = sample.size();
+    r.sampled = true;
+    r.seed = opt.seed;
+  } else {
+    qs.count = quad_count(cs.size());
+  }
+  r.queries = qs.count;
+  const BitVec oracle = verdicts(*r.oracle, cs, qs, nullptr, opt.progress, nullptr, &r.oracle_seconds);
   r.oracle_fc = oracle.count();
 
   std::map<std::vector<double>, BitVec> fw_cache;  // exact verdicts on a given set of float wrenches
   for (const Method* m : ms) {
     MethodResult mr;
     mr.method = m;
-    const BitVec v = m == r.oracle ? oracle : run_method(*m, cs, opt.progress, &mr.seconds);
+    mr.hull_based = m->hull_based();
+    const BitVec v = m == r.oracle ? oracle : verdicts(*m, cs, qs, &oracle, opt.progress, &mr, &mr.seconds);
     if (m == r.oracle) mr.seconds = r.oracle_seconds;
     mr.fc = v.count();
     mr.false_positive = v.count_and_not(oracle);
@@ -105,8 +193,16 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
       auto it = fw_cache.find(key);
       if (it == fw_cache.end()) {
         BitVec b(r.queries);
-        ProgressPrinter pp(m->name + " (exact verdict on its float wrenches)", opt.progress);
-        ex::planar_fc_exact_all(given_wrench_exprs(wr), b, pp.hook());
+        const auto exprs = given_wrench_exprs(wr);
+        if (qs.sample) {
+          for (std::uint64_t i = 0; i < qs.count; ++i) {
+            const Quad q = qs.at(i);
+            b.set(i, ex::planar_fc_exact_given(exprs[q[0]], exprs[q[1]], exprs[q[2]], exprs[q[3]]));
+          }
+        } else {
+          ProgressPrinter pp(m->name + " (exact verdict on its float wrenches)", opt.progress);
+          ex::planar_fc_exact_all(exprs, b, pp.hook());
+        }
         it = fw_cache.emplace(std::move(key), std::move(b)).first;
       }
       fw = &it->second;
@@ -114,10 +210,10 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
       mr.fw_false_positive = v.count_and_not(*fw);
       mr.fw_false_negative = fw->count_and_not(v);
     }
-    // The same algorithm evaluated exactly, for enumerators: one whole-set run.
+    // The same algorithm evaluated exactly, for enumerators: one whole-set run (indexed by colex rank).
     BitVec exactly;
-    if (m->exactly_all) {
-      exactly = BitVec(r.queries);
+    if (m->exactly_all && mr.attributed) {
+      exactly = BitVec(quad_count(cs.size()));
       ProgressPrinter pp(m->name + " (evaluated exactly)", opt.progress);
       m->exactly_all(cs, exactly, pp.hook());
     }
@@ -130,15 +226,15 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
       while (x) {
         const unsigned b = static_cast<unsigned>(__builtin_ctzll(x));
         x &= x - 1;
-        const std::uint64_t rank = wi * 64 + b;
-        const Quad q = quad_unrank(rank);
-        const bool said = v.get(rank), truth = oracle.get(rank);
+        const std::uint64_t idx = wi * 64 + b;
+        const Quad q = qs.at(idx);
+        const bool said = v.get(idx), truth = oracle.get(idx);
         if (ex.size() < 1000) ex.push_back(q);
         if (!mr.attributed) continue;
         Attribution& at = said ? mr.fp_attr : mr.fn_attr;
-        const bool exact_eval = m->exactly_all ? exactly.get(rank) : m->float_ops->decide_exactly(cs, q);
+        const bool exact_eval = m->exactly_all ? exactly.get(quad_rank(q)) : m->float_ops->decide_exactly(cs, q);
         if (exact_eval != truth) ++at.algorithmic;
-        else if (fw->get(rank) != truth) ++at.input;
+        else if (fw->get(idx) != truth) ++at.input;
         else ++at.rounding;
       }
     }
@@ -161,6 +257,13 @@ void compare_json(Json& j, const CompareResult& r, bool with_timing) {
   j.field("mu", r.mu);
   j.end_object();
   j.field("queries", r.queries);
+  if (r.sampled) {
+    j.key("sample");
+    j.begin_object();
+    j.field("count", r.queries);
+    j.field("seed", r.seed);
+    j.end_object();
+  }
   j.field("oracle", r.oracle->name);
   j.field("oracle_fc", r.oracle_fc);
   if (with_timing) j.field("oracle_seconds", r.oracle_seconds);
@@ -181,6 +284,8 @@ void compare_json(Json& j, const CompareResult& r, bool with_timing) {
     else j.null();
     if (with_timing) j.field("seconds", m.seconds);
     else j.key("seconds"), j.null();
+    j.field("hull_failed", m.hull_failed);
+    if (m.hull_based) j.field("hull_failed_fc", m.hull_failed_fc);
     if (m.attributed) {
       j.key("attribution");
       j.begin_object();
@@ -221,13 +326,14 @@ void compare_json(Json& j, const CompareResult& r, bool with_timing) {
 std::string compare_table(const CompareResult& r) {
   std::string s;
   char b[512];
-  std::snprintf(b, sizeof b, "%s: object %s, n = %llu, queries = %llu (all C(n,4) quadruples), oracle %s: %llu FC\n",
-                r.file.c_str(), r.object.c_str(), static_cast<unsigned long long>(r.n),
-                static_cast<unsigned long long>(r.queries), r.oracle->name.c_str(),
-                static_cast<unsigned long long>(r.oracle_fc));
+  std::snprintf(b, sizeof b, "%s: object %s, n = %llu, queries = %llu (%s), oracle %s: %llu FC\n", r.file.c_str(),
+                r.object.c_str(), static_cast<unsigned long long>(r.n), static_cast<unsigned long long>(r.queries),
+                r.sampled ? "a fixed-seed sample of distinct quadruples" : "all C(n,4) quadruples",
+                r.oracle->name.c_str(), static_cast<unsigned long long>(r.oracle_fc));
   s += b;
-  std::snprintf(b, sizeof b, "%-16s %-6s %-10s %12s %10s %10s %12s %9s  %s\n", "method", "tier", "contract", "fc",
-                "FP", "FN", "fault %", "seconds", "attribution FP / FN (input, rounding, algorithmic)");
+  std::snprintf(b, sizeof b, "%-18s %-6s %-10s %12s %10s %10s %12s %9s %11s  %s\n", "method", "tier", "contract",
+                "fc", "FP", "FN", "fault %", "seconds", "hull failed",
+                "attribution FP / FN (input, rounding, algorithmic)");
   s += b;
   for (const auto& m : r.methods) {
     std::string attr = "-";
@@ -239,10 +345,12 @@ std::string compare_table(const CompareResult& r) {
                     (unsigned long long)m.fn_attr.algorithmic);
       attr = a;
     }
-    std::snprintf(b, sizeof b, "%-16s %-6s %-10s %12llu %10llu %10llu %12s %9.3f  %s\n", m.method->name.c_str(),
+    const std::string failed = m.hull_based ? std::to_string(m.hull_failed) : "-";
+    std::snprintf(b, sizeof b, "%-18s %-6s %-10s %12llu %10llu %10llu %12s %9.3f %11s  %s\n", m.method->name.c_str(),
                   tier_name(m.method->tier), contract_name(m.method->contract), (unsigned long long)m.fc,
                   (unsigned long long)m.false_positive, (unsigned long long)m.false_negative,
-                  pct(r.queries ? double(m.faults()) / double(r.queries) : 0.0).c_str(), m.seconds, attr.c_str());
+                  pct(r.queries ? double(m.faults()) / double(r.queries) : 0.0).c_str(), m.seconds, failed.c_str(),
+                  attr.c_str());
     s += b;
   }
   return s;

@@ -32,6 +32,9 @@ struct MethodResult {
   std::uint64_t fw_fc = 0;            // exact verdict on this method's float wrenches: FC count
   std::uint64_t fw_false_positive = 0, fw_false_negative = 0;  // method vs that reference
   std::vector<Quad> examples;         // a few faulting quadruples (lexicographically first), for reproduction
+  bool hull_based = false;            // peers built on a convex hull: qhull errors are counted here, not hidden
+  std::uint64_t hull_failed = 0;      // quadruples whose hull computation failed (answered as the peer's rule says)
+  std::uint64_t hull_failed_fc = 0;   // of which the oracle says FC (these are false negatives)
   std::uint64_t faults() const { return false_positive + false_negative; }
 };
 
@@ -39,6 +42,8 @@ struct CompareOptions {
   std::string oracle = "exact";
   bool progress = true;
   std::size_t max_examples = 5;
+  std::uint64_t sample = 0;  // 0: every C(n,4) quadruple; K: K distinct quadruples drawn with SplitMix64(seed)
+  std::uint64_t seed = 1;
 };
 
 struct CompareResult {
@@ -46,6 +51,8 @@ struct CompareResult {
   int dim = 2;
   double mu = 0;
   std::uint64_t n = 0, queries = 0;
+  bool sampled = false;
+  std::uint64_t seed = 0;
   const Method* oracle = nullptr;
   std::uint64_t oracle_fc = 0;
   double oracle_seconds = 0;
@@ -66,5 +73,8 @@ std::string compare_table(const CompareResult& r);
 
 // Colex rank → quadruple.
 Quad quad_unrank(std::uint64_t r);
+
+// K distinct quadruples of n contacts (fewer if C(n,4) < K: then all), sorted lexicographically; deterministic.
+std::vector<Quad> sample_quads(std::uint32_t n, std::uint64_t k, std::uint64_t seed);
 
 }  // namespace fcv

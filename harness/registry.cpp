@@ -3,6 +3,8 @@
 
 #include "exact/planar_fc_gmp.hpp"
 #include "exact/findints_exact.hpp"
+#include "float/qhull_peer.hpp"
+#include "harness/scipy_peer.hpp"
 #include "exact/planar_fc_memo.hpp"
 #include "oracle/positive_span_lp.hpp"
 #include "oracle/quickhull.hpp"
@@ -37,6 +39,40 @@ Method float_method(std::string name, std::string source, const flt::PlanarFloat
 
 void exact_all(const ContactSet& cs, BitVec& out, const Progress& p) { ex::planar_fc_exact_all(cs, out, p); }
 
+Method peer(std::string name, std::string source, const flt::PlanarFloatMethod& m,
+            std::uint8_t (*status)(const ContactSet&, const Quad&)) {
+  Method r = float_method(std::move(name), std::move(source), m);
+  r.status = status;
+  return r;
+}
+
+// scipy-hull: the Python peer, driven in batches.
+bool scipy_decide(const ContactSet& cs, const Quad& q) {
+  std::vector<std::uint8_t> st;
+  scipy_hull_status(cs, {q}, st);
+  return st[0] == flt::kFC;
+}
+void scipy_run_all(const ContactSet& cs, BitVec& out, const Progress& p) {
+  const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
+  BitWriter bits(out);
+  std::vector<Quad> chunk;
+  std::vector<std::uint8_t> st;
+  for (std::uint32_t l = 3; l < n; ++l) {  // one batch per top index, in colex order
+    chunk.clear();
+    for (std::uint32_t k = 2; k < l; ++k)
+      for (std::uint32_t j = 1; j < k; ++j)
+        for (std::uint32_t i = 0; i < j; ++i) chunk.push_back(Quad{i, j, k, l});
+    scipy_hull_status(cs, chunk, st);
+    for (auto x : st) bits.push(x == flt::kFC);
+    p(quad_count(l + 1), quad_count(n));
+  }
+}
+bool scipy_exactly(const ContactSet& cs, const Quad& q) {  // the rule exactly: origin strictly inside
+  return flt::exact_rule(cs, q, flt::ExactRule::kStrictAtLeast, 0.0);
+}
+bool scipy_avail() { return scipy_available(); }
+const flt::PlanarFloatMethod kScipyOps{scipy_run_all, scipy_decide, flt::peer_wrenches, scipy_exactly, scipy_avail, ""};
+
 std::vector<Method> build() {
   const std::string in = "planar-frictionless-4";
   std::vector<Method> r;
@@ -53,6 +89,19 @@ std::vector<Method> build() {
   r.push_back(Method{"findints-exact", Tier::Exact, "thesis ch. IV FINDINTS, every comparison an exact predicate",
                      Contract::DecidesFC, in, ex::findints_exact_all, ex::findints_exact_decide, nullptr, nullptr, "",
                      ex::findints_exact_stream});
+  r.push_back(float_method("qd", "Q-distance test, Zhu, Ding & Wang 2003 (thesis' QD), double", flt::qd));
+  r.push_back(peer("qhull-graspit", "GraspIt! src/gws.cpp: qhull 'Pp n Qx C-0.0001', offset <= 0 inside",
+                   flt::qhull_graspit, flt::qhull_graspit_status));
+  r.push_back(peer("qhull-openrave", "OpenRAVE grasper: qhull 'Tv FA', offsets < 0 and |offset| >= 1e-15",
+                   flt::qhull_openrave, flt::qhull_openrave_status));
+  r.push_back(peer("qhull-simox", "Simox GraspStudio: qhull 'QJ FA' on float wrenches, offsets <= 1e-4",
+                   flt::qhull_simox, flt::qhull_simox_status));
+  {
+    Method m = float_method("scipy-hull", "scipy.spatial.ConvexHull defaults (Python), offsets < 0", kScipyOps);
+    m.status_batch = scipy_hull_status;
+    m.why_unavailable = scipy_why_unavailable();
+    r.push_back(m);
+  }
   r.push_back(Method{"exact", Tier::Exact, "DESIGN.md §6, seed 004 Lemma 1: memoised filtered exact signs",
                      Contract::DecidesFC, in, exact_all, ex::planar_fc_exact, nullptr, nullptr, ""});
   r.push_back(Method{"exact-gmp", Tier::Exact, "DESIGN.md §6, seed 004 Lemma 1: plain GMP cofactors",

@@ -32,6 +32,11 @@ struct Method {
   // Float methods whose exact evaluation is a whole-set run (enumerators): the same algorithm with every decision
   // made exactly, all quadruples; used for attribution instead of float_ops->decide_exactly.
   void (*exactly_all)(const ContactSet&, BitVec&, const Progress&) = nullptr;
+  // Hull-based peers: a status per quadruple (0 not FC, 1 FC, 2 hull failed — answered "not FC", counted apart),
+  // one at a time or for a batch (the Python peer).
+  std::uint8_t (*status)(const ContactSet&, const Quad&) = nullptr;
+  void (*status_batch)(const ContactSet&, const std::vector<Quad>&, std::vector<std::uint8_t>&) = nullptr;
+  bool hull_based() const { return status != nullptr || status_batch != nullptr; }
   bool is_available() const { return available == nullptr || available(); }
 };
 

@@ -39,8 +39,11 @@ const std::map<std::string, Thesis>& thesis() {
   return t;
 }
 
-const std::vector<std::string> kMethods = {"exact",           "findints",  "findints-corrected", "findints-exact",
-                                           "naive",           "naive-fma", "naive-corrected"};
+const std::vector<std::string> kMethods = {"exact",     "findints",        "findints-corrected", "findints-exact",
+                                           "naive",     "naive-fma",       "naive-corrected",    "qd"};
+// The hull-based peers cost 15–50 µs per quadruple (qhull set-up; Python for scipy): they run on a fixed sample.
+const std::vector<std::string> kPeers = {"naive",          "qd",          "qhull-graspit",
+                                         "qhull-openrave", "qhull-simox", "scipy-hull"};
 
 std::string fmt(const char* f, double x) {
   char b[64];
@@ -60,6 +63,7 @@ std::string cell(const char* s) { return *s ? s : " "; }
 
 struct ObjectRun {
   CompareResult cmp;
+  CompareResult peers;
   std::uint64_t sample = 0, qh_agree = 0, gmp_agree = 0;
   const MethodResult* m(const std::string& name) const {
     for (const auto& r : cmp.methods)
@@ -86,7 +90,18 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
     if (opt.progress) std::fprintf(stderr, "fcv report: %s (%zu contacts)\n", cs.object.c_str(), cs.size());
     CompareOptions co;
     co.progress = opt.progress;
-    ObjectRun run{compare(cs, kMethods, co)};
+    ObjectRun run{compare(cs, kMethods, co), {}};
+    if (opt.peer_sample) {
+      CompareOptions po = co;
+      po.sample = opt.peer_sample;
+      po.seed = 0xfcULL + oi;
+      std::vector<std::string> peers;
+      for (const auto& name : kPeers)
+        if (find_method(name)->is_available()) peers.push_back(name);
+        else std::fprintf(stderr, "fcv report: %s is unavailable here (%s): left out of the peer table\n",
+                          name.c_str(), find_method(name)->why_unavailable.c_str());
+      run.peers = compare(cs, peers, po);
+    }
     // Independent oracles re-check the exact verdict on a fixed sample of quadruples.
     SplitMix64 rng(0x5eedULL + oi);
     for (unsigned s = 0; s < opt.oracle_sample; ++s) {
@@ -114,16 +129,18 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
 
   md += "## Table 4.1 — running time, frictionless cases\n\n";
   md += "| Test object | thesis | NSC-AL `findints` (s) | ratio `naive`/`findints` (%) | `naive-fma`/`findints` (%) "
-        "| `findints-exact`/`findints` (%) | `exact` (s) | thesis NSC-AL (s) | thesis Naive (%) | thesis QD (%) |\n";
-  md += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| `qd`/`findints` (%) | `findints-exact`/`findints` (%) | `exact` (s) | thesis NSC-AL (s) | thesis Naive (%) "
+        "| thesis QD (%) |\n";
+  md += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : runs) {
     auto it = thesis().find(r.cmp.object);
     const Thesis* t = it == thesis().end() ? nullptr : &it->second;
     const double tfi = r.m("findints")->seconds, tn = r.m("naive")->seconds, tf = r.m("naive-fma")->seconds,
-                 tx = r.m("findints-exact")->seconds, te = r.m("exact")->seconds;
+                 tx = r.m("findints-exact")->seconds, te = r.m("exact")->seconds, tq = r.m("qd")->seconds;
     auto T = [&](const char* f, double x) { return opt.timing ? fmt(f, x) : std::string("—"); };
     md += "| " + r.cmp.object + " | " + (t ? t->letter : "ours") + " | " + T("%.3f", tfi) + " | " +
-          T("%.0f", 100 * tn / tfi) + " | " + T("%.0f", 100 * tf / tfi) + " | " + T("%.0f", 100 * tx / tfi) + " | " +
+          T("%.0f", 100 * tn / tfi) + " | " + T("%.0f", 100 * tf / tfi) + " | " + T("%.0f", 100 * tq / tfi) + " | " +
+          T("%.0f", 100 * tx / tfi) + " | " +
           T("%.3f", te) + " | " + (t ? cell(t->nscal_seconds) : " ") + " | " + (t ? cell(t->naive_ratio) : " ") +
           " | " + (t ? cell(t->qd_ratio) : " ") + " |\n";
   }
@@ -135,9 +152,9 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
   auto fault_table = [&](bool tilted_only) {
     std::string s;
     s += "| Test object | thesis | Number of grasps (`exact`) | Fault ratio (%) NSC-AL `findints` | `naive` | "
-         "`naive-fma` | `findints-corrected` | `naive-corrected` | grasps on float wrenches | vs float wrenches: "
-         "`findints` | `naive` | `naive-fma` | thesis grasps | thesis NSC-AL (%) | thesis Naive (%) | thesis QD (%) |\n";
-    s += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+         "`qd` | `naive-fma` | `findints-corrected` | `naive-corrected` | grasps on float wrenches | vs float wrenches: "
+         "`findints` | `naive` | `qd` | `naive-fma` | thesis grasps | thesis NSC-AL (%) | thesis Naive (%) | thesis QD (%) |\n";
+    s += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& r : runs) {
       if ((r.cmp.object == "rectangle-tilted") != tilted_only) continue;
       auto it = thesis().find(r.cmp.object);
@@ -148,9 +165,9 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
         return pct(m->fw_false_positive + m->fw_false_negative, r.cmp.queries);
       };
       s += "| " + r.cmp.object + " | " + (t ? t->letter : "ours") + " | " + num(r.cmp.oracle_fc) + " | " +
-           f("findints") + " | " + f("naive") + " | " + f("naive-fma") + " | " + f("findints-corrected") + " | " +
-           f("naive-corrected") + " | " + num(r.m("naive")->fw_fc) + " | " + fw("findints") + " | " + fw("naive") +
-           " | " + fw("naive-fma") + " | " + (t ? num(t->grasps) : " ") + " | " + (t ? cell(t->nscal) : " ") + " | " +
+           f("findints") + " | " + f("naive") + " | " + f("qd") + " | " + f("naive-fma") + " | " +
+           f("findints-corrected") + " | " + f("naive-corrected") + " | " + num(r.m("naive")->fw_fc) + " | " +
+           fw("findints") + " | " + fw("naive") + " | " + fw("qd") + " | " + fw("naive-fma") + " | " + (t ? num(t->grasps) : " ") + " | " + (t ? cell(t->nscal) : " ") + " | " +
            (t ? cell(t->naive) : " ") + " | " + (t ? cell(t->qd) : " ") + " |\n";
     }
     return s;
@@ -188,6 +205,28 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
             num(m.fn_attr.algorithmic) + " | " + pct(m.faults(), r.cmp.oracle_fc) + " | " + num(m.fw_fc) + " | " +
             num(m.fw_false_positive) + ", " + num(m.fw_false_negative) + " |\n";
     }
+  if (opt.peer_sample) {
+    md += "\n## The field's own float tests: qhull as GraspIt!, OpenRAVE, Simox and scipy use it\n\n";
+    md += "Each peer builds the convex hull of the four wrench points with the real qhull library and applies its own "
+          "options and rule (method headers name the peer's source): `qhull-graspit` (Pp n Qx C-0.0001, offset ≤ 0 "
+          "inside), `qhull-openrave` (Tv FA, offsets < 0 and ≥ 1e-15 away), `qhull-simox` (QJ FA on float "
+          "wrenches, offsets ≤ 1e-4 accepted), `scipy-hull` (scipy.spatial.ConvexHull defaults, offsets < 0). A "
+          "qhull error is answered as the peer answers it (not FC) and counted in \"hull failed\" (with, in "
+          "brackets, how many of those the oracle says are FC). Their cost (15–50 µs per hull) puts them on a fixed "
+          "random sample of " + num(opt.peer_sample) + " distinct quadruples per object; `naive` and `qd` are "
+          "re-run on the same sample for scale. Attribution as above; for a peer, *algorithmic* means its decision "
+          "rule (tolerance, closed or open hull) evaluated exactly on the exact wrench tetrahedron already "
+          "disagrees, and *rounding* covers qhull's float arithmetic, facet merging and joggling.\n\n";
+    md += "| Test object | method | FC said | FP | FN | fault % | hull failed (FC) | FP input / rounding / algorithmic | "
+          "FN input / rounding / algorithmic |\n|---|---|---:|---:|---:|---:|---:|---|---|\n";
+    for (const auto& r : runs)
+      for (const auto& m : r.peers.methods)
+        md += "| " + r.cmp.object + " | `" + m.method->name + "` | " + num(m.fc) + " | " + num(m.false_positive) +
+              " | " + num(m.false_negative) + " | " + pct(m.faults(), r.peers.queries) + " | " +
+              (m.hull_based ? num(m.hull_failed) + " (" + num(m.hull_failed_fc) + ")" : std::string("-")) + " | " +
+              num(m.fp_attr.input) + " / " + num(m.fp_attr.rounding) + " / " + num(m.fp_attr.algorithmic) + " | " +
+              num(m.fn_attr.input) + " / " + num(m.fn_attr.rounding) + " / " + num(m.fn_attr.algorithmic) + " |\n";
+  }
   md += "\n## Oracle cross-check\n\n";
   md += "On a fixed random sample of quadruples per object, the independent oracle `quickhull` (CGAL quickhull, "
         "exact kernel) and the plain GMP path `exact-gmp` re-decide every quadruple; the full C(40,4) and 10^5 "
@@ -219,6 +258,10 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
     j.begin_object();
     j.key("compare");
     compare_json(j, r.cmp, opt.timing);
+    if (opt.peer_sample) {
+      j.key("peers");
+      compare_json(j, r.peers, opt.timing);
+    }
     j.key("oracle_check");
     j.begin_object();
     j.field("sample", r.sample);

@@ -14,6 +14,7 @@ struct ReportOptions {
   bool timing = true;      // false: no times in the outputs, so two runs give the same bytes
   bool progress = true;
   unsigned oracle_sample = 20000;  // quadruples per object on which quickhull and exact-gmp re-check exact
+  unsigned peer_sample = 20000;    // quadruples per object for the hull-based peers (0: no peer table)
 };
 
 // Writes OUT/report.md and OUT/report.json; returns the report.md text.

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Idempotent: installs every dependency of fcv from Debian packages and PyPI.
-#   C++: CGAL, GMP (+gmpxx), MPFR, Eigen, GoogleTest, Boost, CMake, Ninja
-#   Python: a virtual environment in .venv with sympy, mpmath, numpy, matplotlib, pytest
+#   C++: CGAL, GMP (+gmpxx), MPFR, Eigen, GoogleTest, Boost, qhull (libqhull_r), CMake, Ninja
+#   Python: a virtual environment in .venv with sympy, mpmath, numpy, scipy, matplotlib, pytest
 # Safe to run again: apt-get and pip skip what is already there.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 
 debs=(build-essential cmake ninja-build pkg-config
-      libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libgtest-dev libboost-dev
+      libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libgtest-dev libboost-dev libqhull-dev
       python3-venv)
 
 missing=()
@@ -27,7 +27,7 @@ if [ ! -x "$venv/bin/python" ]; then
   echo "install-deps: creating Python virtual environment $venv" >&2
   python3 -m venv "$venv"
 fi
-if ! "$venv/bin/python" -c "import sympy, mpmath, numpy, matplotlib, pytest" 2>/dev/null; then
+if ! "$venv/bin/python" -c "import sympy, mpmath, numpy, matplotlib, pytest, scipy" 2>/dev/null; then
   echo "install-deps: installing Python packages into $venv" >&2
   "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$here/scripts/requirements.txt"
 fi

@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-set(FCV_TESTS test_contacts_io test_degenerate test_agreement test_lp test_naive test_harness test_findints)
+set(FCV_TESTS test_contacts_io test_degenerate test_agreement test_lp test_naive test_harness test_findints test_peers)
 foreach(t ${FCV_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE fcv_harness GTest::gtest_main)

@@ -138,13 +138,14 @@ def test_report_is_deterministic_without_timing(fcv, tmp_path):
     outs = []
     for k in range(2):
         o = tmp_path / ('out%d' % k)
-        r = run(fcv, 'report', '--corpus', corpus, '--out', o, '--no-timing', '--sample', '300')
+        r = run(fcv, 'report', '--corpus', corpus, '--out', o, '--no-timing', '--sample', '300', '--peer-sample', '3000')
         assert r.returncode == 0, r.stderr
         outs.append(o)
     for name in ('report.md', 'report.json'):
         assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes()
     md = (outs[0] / 'report.md').read_text()
-    for heading in ('Table 4.1', 'Table 4.2', 'Table 4.3', 'Faults in detail', 'Oracle cross-check'):
+    for heading in ('Table 4.1', 'Table 4.2', 'Table 4.3', 'Faults in detail', 'Oracle cross-check',
+                    "The field's own float tests"):
         assert heading in md
     d = json.loads((outs[0] / 'report.json').read_text())
     assert len(d['objects']) == 3
@@ -152,7 +153,9 @@ def test_report_is_deterministic_without_timing(fcv, tmp_path):
         assert o['oracle_check']['quickhull_agrees'] == o['oracle_check']['sample'] == 300
         names = [m['name'] for m in o['compare']['methods']]
         assert names == ['exact', 'findints', 'findints-corrected', 'findints-exact', 'naive', 'naive-fma',
-                         'naive-corrected']
+                         'naive-corrected', 'qd']
+        peers = [m['name'] for m in o['peers']['methods']]
+        assert peers == ['naive', 'qd', 'qhull-graspit', 'qhull-openrave', 'qhull-simox', 'scipy-hull']
 
 
 def test_report_rejects_a_bad_corpus_file(fcv, tmp_path):
@@ -195,3 +198,37 @@ def test_compare_findints_rows_have_attribution(fcv, tmp_path):
         assert sum(a['false_positive'].values()) == rows[name]['false_positive']
         assert sum(a['false_negative'].values()) == rows[name]['false_negative']
     assert rows['findints']['false_positive'] > 0  # three contacts on a side: rounding faults, as the thesis reports
+
+
+def test_compare_peers_json_rows(fcv, tmp_path):
+    f = subset(tmp_path, 'rectangle', 8, 24)
+    js = tmp_path / 'p.json'
+    methods = ['naive', 'qd', 'qhull-graspit', 'qhull-openrave', 'qhull-simox', 'scipy-hull']
+    out = run(fcv, 'compare', f, '--methods', ','.join(methods), '--json', js, '--quiet')
+    assert out.returncode == 0, out.stderr
+    d = json.loads(js.read_text())
+    rows = {m['name']: m for m in d['methods']}
+    assert list(rows) == methods
+    for m in d['methods']:
+        assert set(m) >= {'fc', 'false_positive', 'false_negative', 'fault_ratio', 'hull_failed'}
+    # flat wrench sets (contacts on two parallel sides only) make qhull fail: counted, not hidden
+    assert rows['qhull-graspit']['hull_failed'] > 0 and rows['scipy-hull']['hull_failed'] > 0
+    assert rows['naive']['hull_failed'] == 0 and rows['qd']['hull_failed'] == 0
+    assert rows['qhull-simox']['hull_failed'] == 0  # joggled
+    # scipy and OpenRAVE judge the origin strictly inside: on this input they agree with each other
+    assert rows['scipy-hull']['fc'] == rows['qhull-openrave']['fc']
+
+
+def test_compare_sampled_on_a_full_object(fcv, tmp_path):
+    js = tmp_path / 's.json'
+    f = ROOT / 'corpus' / '2d' / 'hexagon.contacts'
+    out = run(fcv, 'compare', f, '--methods', 'naive,qd,qhull-graspit,scipy-hull', '--sample', '2000', '--seed', '9',
+              '--json', js, '--quiet')
+    assert out.returncode == 0, out.stderr
+    d = json.loads(js.read_text())
+    assert d['queries'] == 2000 and d['sample'] == {'count': 2000, 'seed': 9}
+    again = tmp_path / 's2.json'
+    run(fcv, 'compare', f, '--methods', 'naive,qd,qhull-graspit,scipy-hull', '--sample', '2000', '--seed', '9',
+        '--json', again, '--quiet')
+    strip = lambda x: [{k: v for k, v in m.items() if k != 'seconds'} for m in x['methods']]
+    assert strip(d) == strip(json.loads(again.read_text()))

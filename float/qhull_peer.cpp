@@ -1,0 +1,107 @@
+// float/qhull_peer.cpp — see qhull_peer.hpp.
+#include "float/qhull_peer.hpp"
+
+#include <gmpxx.h>
+
+#include <cstdio>
+#include <cstring>
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+namespace fcv::flt {
+
+bool qhull_facets(const double (&pts)[4][3], const char* options, std::vector<HullFacet>& facets) {
+  static thread_local FILE* sink = std::fopen("/dev/null", "w");  // qhull's messages: not ours to print
+  facets.clear();
+  qhT qh_qh;
+  qhT* qh = &qh_qh;
+  qh_zero(qh, sink);
+  coordT points[12];
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 3; ++k) points[3 * i + k] = pts[i][k];
+  char cmd[128];
+  std::snprintf(cmd, sizeof cmd, "qhull %s", options);
+  const int exitcode = qh_new_qhull(qh, 3, 4, points, False, cmd, nullptr, sink);
+  if (exitcode == 0) {
+    facetT* facet;
+    FORALLfacets {
+      HullFacet f;
+      for (int k = 0; k < 3; ++k) f.normal[k] = facet->normal[k];
+      f.offset = facet->offset;
+      facets.push_back(f);
+    }
+  }
+  qh_freeqhull(qh, !qh_ALL);
+  int curlong, totlong;
+  qh_memfreeshort(qh, &curlong, &totlong);
+  return exitcode == 0;
+}
+
+bool exact_rule(const ContactSet& cs, const Quad& q, ExactRule rule, double tol) {
+  mpq_class w[4][3];
+  for (int i = 0; i < 4; ++i) {
+    const Contact& c = cs.contacts[q[static_cast<std::size_t>(i)]];
+    const mpq_class px(c.p[0]), py(c.p[1]), nx(c.n[0]), ny(c.n[1]);
+    w[i][0] = nx;
+    w[i][1] = ny;
+    w[i][2] = px * ny - py * nx;
+  }
+  static const int facet[4][4] = {{1, 2, 3, 0}, {0, 2, 3, 1}, {0, 1, 3, 2}, {0, 1, 2, 3}};
+  const mpq_class t(tol), t2 = t * t;
+  for (const auto& f : facet) {
+    mpq_class e1[3], e2[3], a[3];
+    for (int k = 0; k < 3; ++k) e1[k] = w[f[1]][k] - w[f[0]][k], e2[k] = w[f[2]][k] - w[f[0]][k];
+    a[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    a[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    a[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    mpq_class b = a[0] * w[f[0]][0] + a[1] * w[f[0]][1] + a[2] * w[f[0]][2];
+    const mpq_class side = a[0] * w[f[3]][0] + a[1] * w[f[3]][1] + a[2] * w[f[3]][2] - b;
+    if (sgn(side) == 0) return false;  // flat: qhull fails, the peers answer "not FC"
+    if (sgn(side) > 0) {
+      for (auto& x : a) x = -x;
+      b = -b;
+    }
+    // the origin's signed distance is d = −b/‖a‖ (< 0 inside); compare without square roots
+    const mpq_class na2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+    switch (rule) {
+      case ExactRule::kClosed:
+        if (sgn(b) < 0) return false;  // d > 0
+        break;
+      case ExactRule::kStrictAtLeast:
+        if (sgn(b) <= 0 || b * b < t2 * na2) return false;  // d ≥ 0, or |d| < tol
+        break;
+      case ExactRule::kWithinTolerance:
+        if (sgn(b) < 0 && b * b > t2 * na2) return false;  // d > tol
+        break;
+    }
+  }
+  return true;
+}
+
+void peer_wrench(const Contact& c, double (&w)[3]) {
+  w[0] = c.n[0];
+  w[1] = c.n[1];
+  w[2] = c.p[0] * c.n[1] - c.p[1] * c.n[0];
+}
+
+std::vector<FloatWrench> peer_wrenches(const ContactSet& cs) {
+  std::vector<FloatWrench> out;
+  for (const auto& c : cs.contacts) {
+    double w[3];
+    peer_wrench(c, w);
+    out.push_back({w[0], w[1], w[2]});
+  }
+  return out;
+}
+
+void peer_run_all(const ContactSet& cs, BitVec& out, const Progress& p,
+                  std::uint8_t (*status)(const ContactSet&, const Quad&)) {
+  for_each_quad_colex(static_cast<std::uint32_t>(cs.size()), out, p,
+                      [&](std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) {
+                        return status(cs, Quad{i, j, k, l}) == kFC;
+                      });
+}
+
+}  // namespace fcv::flt

@@ -1,0 +1,45 @@
+// float/qhull_peer.hpp — what the qhull-based peer methods share: one call of the real qhull library (Debian's
+// libqhull_r, reentrant) on the four wrench points, and the exact evaluation of a peer's facet rule.
+// The peers (qhull_graspit.cpp, qhull_openrave.cpp, qhull_simox.cpp) each take their options and decision rule from
+// the peer's public source, named in their headers. A qhull error is reported as "hull failed" (status 2), never
+// folded silently into FP/FN; the peer's own rule for errors (every peer here: "not FC") decides the verdict.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "float/planar_float_method.hpp"
+
+namespace fcv::flt {
+
+enum : std::uint8_t { kNotFC = 0, kFC = 1, kHullFailed = 2 };
+
+struct HullFacet {
+  double normal[3];
+  double offset;  // qhull: normal·x + offset is the signed distance of x to the facet, < 0 inside
+};
+
+// qhull on four 3D points with the given options (without the leading "qhull"); false on a qhull error.
+bool qhull_facets(const double (&pts)[4][3], const char* options, std::vector<HullFacet>& facets);
+
+// The facet rule of a peer, evaluated exactly on the exact wrenches of the quadruple (no qhull: its merging and
+// joggling are what "rounding" means for a peer). For each facet of the tetrahedron with outward normal a and
+// plane a·x = b, the origin's signed distance is −b/‖a‖. A flat tetrahedron is a qhull error: not FC.
+enum class ExactRule {
+  kClosed,           // every distance ≤ 0                      (GraspIt!: offset 0 counts as inside)
+  kStrictAtLeast,    // every distance < 0 and |distance| ≥ tol (OpenRAVE)
+  kWithinTolerance,  // every distance ≤ tol                     (Simox)
+};
+bool exact_rule(const ContactSet& cs, const Quad& q, ExactRule rule, double tol);
+
+// The wrench of a contact as the peers compute it: (n_x, n_y, p_x n_y − p_y n_x) in double.
+void peer_wrench(const Contact& c, double (&w)[3]);
+std::vector<FloatWrench> peer_wrenches(const ContactSet& cs);
+// Every quadruple in colex order through a peer's status function (status 1 = FC).
+void peer_run_all(const ContactSet& cs, BitVec& out, const Progress& p, std::uint8_t (*status)(const ContactSet&, const Quad&));
+
+std::uint8_t qhull_graspit_status(const ContactSet& cs, const Quad& q);
+std::uint8_t qhull_openrave_status(const ContactSet& cs, const Quad& q);
+std::uint8_t qhull_simox_status(const ContactSet& cs, const Quad& q);
+extern const PlanarFloatMethod qhull_graspit, qhull_openrave, qhull_simox;
+
+}  // namespace fcv::flt

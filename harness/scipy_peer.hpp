@@ -1,0 +1,19 @@
+// harness/scipy_peer.hpp — the driver of the Python peer `scipy-hull` (scripts/peer_scipy_hull.py): writes the
+// contacts and a batch of quadruples to temporary files, runs the script with the project's Python
+// (FCV_PYTHON, default .venv/bin/python of the source tree) and reads one status per quadruple.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/contacts.hpp"
+#include "model/quad.hpp"
+
+namespace fcv {
+
+bool scipy_available();
+const char* scipy_why_unavailable();
+// status 0 not FC, 1 FC, 2 hull failed (QhullError). Throws std::runtime_error when the script cannot run.
+void scipy_hull_status(const ContactSet& cs, const std::vector<Quad>& quads, std::vector<std::uint8_t>& status);
+
+}  // namespace fcv
