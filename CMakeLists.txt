@@ -68,8 +68,12 @@ target_link_libraries(fcv_harness PUBLIC fcv_float fcv_exact fcv_oracle)
 target_compile_definitions(fcv_harness PRIVATE FCV_DEFAULT_PYTHON="${FCV_PYTHON}"
                            FCV_DEFAULT_SCRIPTS="${CMAKE_SOURCE_DIR}/scripts")
 
+# fuzz/: degeneracy generators, the fcv fuzz campaign, the shrinker (libFuzzer targets: fuzz/build.sh).
+add_library(fcv_fuzzlib STATIC fuzz/generators.cpp fuzz/campaign.cpp fuzz/shrink.cpp)
+target_link_libraries(fcv_fuzzlib PUBLIC fcv_harness)
+
 add_executable(fcv cli/fcv.cpp)
-target_link_libraries(fcv PRIVATE fcv_harness)
+target_link_libraries(fcv PRIVATE fcv_fuzzlib)
 
 # bench/: printed ratios, never asserted.
 add_executable(fcv_bench_exact bench/bench_exact_vs_naive.cpp)

@@ -3,6 +3,8 @@
 //   fcv enumerate FILE --method NAME --out OUT [--quiet]
 //   fcv classify FILE --method NAME --quads QFILE [--out OUT]
 //   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--quiet]
+//   fcv fuzz [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]
+//   fcv shrink FILE --method NAME [--out DIR]
 //   fcv methods
 // Bad input: one line `fcv: FILE:LINE: what is wrong`, exit status 2. Usage errors: `fcv: ...`, exit status 2.
 #include <algorithm>
@@ -16,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "fuzz/campaign.hpp"
+#include "fuzz/shrink.hpp"
 #include "harness/compare.hpp"
 #include "harness/progress.hpp"
 #include "harness/registry.hpp"
@@ -36,6 +40,8 @@ const char* kUsage =
     "  fcv enumerate FILE --method NAME --out OUT [--quiet]\n"
     "  fcv classify FILE --method NAME --quads QFILE [--out OUT]\n"
     "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--quiet]\n"
+    "  fcv fuzz [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]\n"
+    "  fcv shrink FILE --method NAME [--out DIR]\n"
     "  fcv methods\n";
 
 struct Args {
@@ -273,6 +279,71 @@ int cmd_report(int argc, char** argv) {
   return 0;
 }
 
+int cmd_fuzz(int argc, char** argv) {
+  Args a = parse_args(argc, argv, 2, {"--seconds", "--count", "--seed", "--json", "--methods", "--reproducers"},
+                      {"--quiet"});
+  if (!a.positional.empty()) throw UsageError("fuzz takes no positional arguments");
+  fuzz::FuzzOptions fo;
+  auto whole = [&](const char* opt, std::uint64_t& out) {
+    if (!a.opts.count(opt)) return;
+    const std::string v = a.opt(opt);
+    if (v.empty() || v.size() > 12 || v.find_first_not_of("0123456789") != std::string::npos)
+      throw UsageError(std::string(opt) + " takes a whole number");
+    out = std::stoull(v);
+  };
+  std::uint64_t secs = 0;
+  whole("--seconds", secs);
+  whole("--count", fo.count);
+  whole("--seed", fo.seed);
+  fo.seconds = static_cast<double>(secs);
+  fo.progress = !a.flag("--quiet");
+  if (a.opts.count("--methods")) fo.methods = split_commas(a.opt("--methods"));
+  for (const auto& m : fo.methods) {
+    const Method& mm = method_or_usage(m);
+    if (mm.tier != Tier::Float) throw UsageError("fuzz compares float methods with the oracle; '" + m + "' is not one");
+  }
+  fuzz::FuzzResult r;
+  try {
+    r = fuzz::run_fuzz(fo);
+  } catch (const fuzz::FuzzBug& e) {
+    std::fprintf(stderr, "fcv: BUG: %s\n", e.what());
+    return 1;
+  }
+  std::fputs(fuzz::fuzz_table(r).c_str(), stdout);
+  if (a.opts.count("--json")) {
+    Json j;
+    fuzz::fuzz_json(j, r);
+    write_text(a.opt("--json"), j.str() + "\n");
+  }
+  if (a.opts.count("--reproducers")) {  // the first reproducer of each method and class, as contacts files
+    const std::string dir = a.opt("--reproducers");
+    std::filesystem::create_directories(dir);
+    for (const auto& c : r.classes)
+      for (const auto& m : c.methods) {
+        if (m.reproducers.empty()) continue;
+        ContactSet s;
+        s.object = c.name;
+        s.contacts = m.reproducers[0].contacts;
+        write_contacts_file(dir + "/" + m.name + "--" + c.name + ".contacts", s,
+                            "fcv fuzz reproducer: " + m.name + " disagrees with exact on 0 1 2 3 (class " + c.name + ")");
+      }
+  }
+  return 0;
+}
+
+int cmd_shrink(int argc, char** argv) {
+  Args a = parse_args(argc, argv, 2, {"--method", "--out"}, {});
+  ContactSet cs = one_file(a);
+  const Method& m = method_or_usage(a.need("--method"));
+  if (m.tier != Tier::Float) throw UsageError("shrink reduces a float method's disagreement; '" + m.name + "' is not one");
+  run_method_check(m, cs);
+  const fuzz::ShrinkResult r = fuzz::shrink(cs, m);
+  const std::string path = fuzz::write_regression(r, m, a.opt("--out", "corpus/regressions"));
+  std::printf("%s: %s says %s, exact says %s (%d simplifications)\n", path.c_str(), m.name.c_str(),
+              r.said ? "fc" : "not-fc", r.exact ? "fc" : "not-fc", r.accepted_steps);
+  return 0;
+}
+
 int cmd_methods() {
   for (const auto& m : registry())
     std::printf("%-16s %-6s %-10s %-22s %s%s\n", m.name.c_str(), tier_name(m.tier), contract_name(m.contract),
@@ -295,8 +366,8 @@ int main(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    if (cmd == "fuzz" || cmd == "shrink")
-      throw UsageError("'" + cmd + "' is not implemented yet (open issue: differential fuzzing and shrinking)");
+    if (cmd == "fuzz") return cmd_fuzz(argc, argv);
+    if (cmd == "shrink") return cmd_shrink(argc, argv);
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const InputError& e) {
     std::fprintf(stderr, "fcv: %s:%ld: %s\n", e.file().c_str(), e.line(), e.message().c_str());

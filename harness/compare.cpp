@@ -47,11 +47,12 @@ Quad quad_unrank(std::uint64_t r) {
   return q;
 }
 
-std::uint64_t run_method_check(const Method& m, const ContactSet& cs) {
+std::uint64_t run_method_check(const Method& m, const ContactSet& cs, bool all_quadruples) {
   if (!m.is_available()) throw std::invalid_argument("method '" + m.name + "' is not available: " + m.why_unavailable);
   if (m.input == "planar-frictionless-4" && (cs.dim != 2 || cs.mu != 0.0))
     throw std::invalid_argument("method '" + m.name + "' takes planar frictionless contacts (dim 2, mu 0)");
   const std::uint64_t q = quad_count(cs.size());
+  if (!all_quadruples) return q;
   if (q > kMaxQueries)
     throw std::invalid_argument(std::to_string(cs.size()) + " contacts give " + std::to_string(q) +
                                 " quadruples; an all-quadruple run takes at most " + std::to_string(kMaxQueries));
@@ -102,9 +103,7 @@ BitVec verdicts(const Method& m, const ContactSet& cs, const Queries& qs, const 
     v = run_method(m, cs, progress, seconds);
     return v;
   }
-  if (!qs.sample) run_method_check(m, cs);
-  else if (!m.is_available())
-    throw std::invalid_argument("method '" + m.name + "' is not available: " + m.why_unavailable);
+  run_method_check(m, cs, !qs.sample);
   v = BitVec(qs.count);
   auto note = [&](std::uint64_t i, std::uint8_t st) {
     v.set(i, st == 1);
@@ -159,8 +158,15 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
   }
   std::vector<Quad> sample;
   Queries qs;
-  if (opt.sample) {
-    run_method_check(*r.oracle, cs);  // input kind
+  if (opt.quads) {
+    run_method_check(*r.oracle, cs, false);  // input kind
+    sample = *opt.quads;
+    qs.sample = &sample;
+    qs.count = sample.size();
+    r.sampled = true;
+    r.seed = 0;
+  } else if (opt.sample) {
+    run_method_check(*r.oracle, cs, false);  // input kind
     sample = sample_quads(static_cast<std::uint32_t>(cs.size()), opt.sample, opt.seed);
     qs.sample = &sample;
     qs.count = sample.size();
@@ -212,7 +218,8 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
     }
     // The same algorithm evaluated exactly, for enumerators: one whole-set run (indexed by colex rank).
     BitVec exactly;
-    if (m->exactly_all && mr.attributed) {
+    const bool per_quad_exact = qs.sample && m->exact_eval;  // explicit quadruples of a large set: no O(n⁴) run
+    if (m->exactly_all && mr.attributed && !per_quad_exact) {
       exactly = BitVec(quad_count(cs.size()));
       ProgressPrinter pp(m->name + " (evaluated exactly)", opt.progress);
       m->exactly_all(cs, exactly, pp.hook());
@@ -232,7 +239,9 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
         if (ex.size() < 1000) ex.push_back(q);
         if (!mr.attributed) continue;
         Attribution& at = said ? mr.fp_attr : mr.fn_attr;
-        const bool exact_eval = m->exactly_all ? exactly.get(quad_rank(q)) : m->float_ops->decide_exactly(cs, q);
+        const bool exact_eval = per_quad_exact    ? m->exact_eval(cs, q)
+                                : m->exactly_all ? exactly.get(quad_rank(q))
+                                                 : m->float_ops->decide_exactly(cs, q);
         if (exact_eval != truth) ++at.algorithmic;
         else if (fw->get(idx) != truth) ++at.input;
         else ++at.rounding;

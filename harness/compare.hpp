@@ -44,6 +44,7 @@ struct CompareOptions {
   std::size_t max_examples = 5;
   std::uint64_t sample = 0;  // 0: every C(n,4) quadruple; K: K distinct quadruples drawn with SplitMix64(seed)
   std::uint64_t seed = 1;
+  const std::vector<Quad>* quads = nullptr;  // explicit quadruples (fuzzing: many small sets concatenated)
 };
 
 struct CompareResult {
@@ -63,7 +64,7 @@ struct CompareResult {
 CompareResult compare(const ContactSet& cs, const std::vector<std::string>& methods, const CompareOptions& opt);
 
 // Throws std::invalid_argument when the method cannot run on this input (unavailable, wrong kind, too large).
-std::uint64_t run_method_check(const Method& m, const ContactSet& cs);
+std::uint64_t run_method_check(const Method& m, const ContactSet& cs, bool all_quadruples = true);
 
 // All verdicts of one method, colex order; checks the method fits the input.
 BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* seconds = nullptr);

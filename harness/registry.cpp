@@ -71,6 +71,15 @@ bool scipy_exactly(const ContactSet& cs, const Quad& q) {  // the rule exactly: 
   return flt::exact_rule(cs, q, flt::ExactRule::kStrictAtLeast, 0.0);
 }
 bool scipy_avail() { return scipy_available(); }
+
+bool findints_faithful_exact_quad(const ContactSet& cs, const Quad& q) {
+  ContactSet four;
+  four.dim = cs.dim;
+  for (auto i : q) four.contacts.push_back(cs.contacts[i]);
+  BitVec b(1);
+  ex::findints_faithful_exact_all(four, b, Progress{});
+  return b.get(0);
+}
 const flt::PlanarFloatMethod kScipyOps{scipy_run_all, scipy_decide, flt::peer_wrenches, scipy_exactly, scipy_avail, ""};
 
 std::vector<Method> build() {
@@ -83,9 +92,11 @@ std::vector<Method> build() {
   r.push_back(float_method("naive-ld", "thesis ch. IV §4.4.1, long double", flt::naive_ld));
   r.push_back(float_method("findints", "thesis ch. IV Algorithm 1 + FINDINTS §4.3 (NSC-AL), double", flt::findints,
                            ex::findints_faithful_exact_all));
+  r.back().exact_eval = findints_faithful_exact_quad;
   r.push_back(float_method("findints-corrected",
                            "thesis ch. IV FINDINTS, zero dual points along -(v_x, v_y) (fcv's correction), double",
                            flt::findints_corrected, ex::findints_exact_all));
+  r.back().exact_eval = ex::findints_exact_decide;
   r.push_back(Method{"findints-exact", Tier::Exact, "thesis ch. IV FINDINTS, every comparison an exact predicate",
                      Contract::DecidesFC, in, ex::findints_exact_all, ex::findints_exact_decide, nullptr, nullptr, "",
                      ex::findints_exact_stream});

@@ -37,6 +37,8 @@ struct Method {
   std::uint8_t (*status)(const ContactSet&, const Quad&) = nullptr;
   void (*status_batch)(const ContactSet&, const std::vector<Quad>&, std::vector<std::uint8_t>&) = nullptr;
   bool hull_based() const { return status != nullptr || status_batch != nullptr; }
+  // Enumerators: the same exact evaluation for one quadruple (Algorithm 1 on its four contacts decides it alone).
+  bool (*exact_eval)(const ContactSet&, const Quad&) = nullptr;
   bool is_available() const { return available == nullptr || available(); }
 };
 

@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-set(FCV_TESTS test_contacts_io test_degenerate test_agreement test_lp test_naive test_harness test_findints test_peers)
+set(FCV_TESTS test_contacts_io test_degenerate test_agreement test_lp test_naive test_harness test_findints test_peers test_regressions)
 foreach(t ${FCV_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE fcv_harness GTest::gtest_main)
@@ -13,3 +13,7 @@ set_tests_properties(pytest PROPERTIES ENVIRONMENT "FCV_BIN=$<TARGET_FILE:fcv>" 
 # The benchmark must keep running (its numbers are printed, never asserted).
 add_test(NAME bench_smoke COMMAND fcv_bench_exact ${CMAKE_SOURCE_DIR}/corpus/2d/star.contacts --reps 1 --gmp-quads 2000)
 add_test(NAME bench_findints_smoke COMMAND fcv_bench_findints --reps 1 --objects star)
+# A bounded differential campaign: fcv fuzz exits 1 if two exact paths ever disagree.
+add_test(NAME fuzz_smoke COMMAND fcv fuzz --count 128 --seed 7 --quiet)
+add_test(NAME fuzz_seconds_smoke COMMAND fcv fuzz --seconds 10 --seed 11 --quiet)
+set_tests_properties(fuzz_smoke fuzz_seconds_smoke PROPERTIES TIMEOUT 120)

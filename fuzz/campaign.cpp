@@ -1,0 +1,202 @@
+// fuzz/campaign.cpp — see campaign.hpp.
+#include "fuzz/campaign.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "fuzz/generators.hpp"
+#include "harness/compare.hpp"
+#include "harness/registry.hpp"
+#include "model/contacts_io.hpp"
+#include "model/sample.hpp"
+
+namespace fcv::fuzz {
+
+namespace {
+const std::vector<std::string> kExactTiers = {"exact-gmp", "quickhull", "findints-exact"};
+
+class SplitWords : public WordSource {
+ public:
+  explicit SplitWords(std::uint64_t seed) : r_(seed) {}
+  std::uint64_t next() override { return r_.next(); }
+
+ private:
+  SplitMix64 r_;
+};
+
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+}  // namespace
+
+std::vector<std::string> default_fuzz_methods() {
+  std::vector<std::string> out;
+  for (const auto& m : registry())
+    if (m.tier == Tier::Float && m.input == "planar-frictionless-4" && m.is_available()) out.push_back(m.name);
+  return out;
+}
+
+FuzzResult run_fuzz(const FuzzOptions& opt) {
+  FuzzResult res;
+  res.seed = opt.seed;
+  const auto methods = opt.methods.empty() ? default_fuzz_methods() : opt.methods;
+  std::vector<std::string> all = methods;
+  all.insert(all.end(), kExactTiers.begin(), kExactTiers.end());
+  const auto& classes = generator_classes();
+  for (const auto& c : classes) {
+    ClassTally t;
+    t.name = c.name;
+    t.what = c.what;
+    for (const auto& m : methods) t.methods.push_back(MethodTally{m, 0, 0, 0, {}});
+    res.classes.push_back(t);
+  }
+  const std::uint64_t per_round = 64;
+  const std::uint64_t target_sets = opt.count ? opt.count : (opt.seconds > 0 ? ~std::uint64_t{0} : 200);
+  const double t0 = now_s();
+  for (std::uint64_t round = 0;; ++round) {
+    bool done = true;
+    for (std::size_t ci = 0; ci < classes.size(); ++ci) {
+      ClassTally& tally = res.classes[ci];
+      if (tally.sets >= target_sets) continue;
+      done = false;
+      // a batch of sets, concatenated into one contact set; the quadruples stay within each set
+      SplitWords words(opt.seed * 0x9e3779b97f4a7c15ULL + round * 131 + ci);
+      ContactSet all_sets;
+      all_sets.object = classes[ci].name;
+      std::vector<Quad> quads;
+      const std::uint64_t batch = std::min(per_round, target_sets - tally.sets);
+      for (std::uint64_t b = 0; b < batch; ++b) {
+        const ContactSet s = classes[ci].make(words);
+        const auto off = static_cast<std::uint32_t>(all_sets.contacts.size());
+        const auto n = static_cast<std::uint32_t>(s.size());
+        for (std::uint32_t i = 0; i < n; ++i)
+          for (std::uint32_t j = i + 1; j < n; ++j)
+            for (std::uint32_t k = j + 1; k < n; ++k)
+              for (std::uint32_t l = k + 1; l < n; ++l) quads.push_back(Quad{off + i, off + j, off + k, off + l});
+        all_sets.contacts.insert(all_sets.contacts.end(), s.contacts.begin(), s.contacts.end());
+      }
+      CompareOptions co;
+      co.progress = false;
+      co.quads = &quads;
+      co.max_examples = opt.reproducers;
+      const CompareResult r = compare(all_sets, all, co);
+      tally.sets += batch;
+      tally.queries += r.queries;
+      tally.fc += r.oracle_fc;
+      for (const auto& m : r.methods) {
+        const bool exact_tier = m.method->tier != Tier::Float;
+        if (exact_tier) {
+          if (m.faults() != 0) {
+            const Quad q = m.examples.empty() ? Quad{} : m.examples[0];
+            ContactSet four;
+            four.object = "fuzz-bug";
+            for (auto i : q) four.contacts.push_back(all_sets.contacts[i]);
+            throw FuzzBug("exact paths disagree: " + m.method->name + " vs exact on class " + tally.name +
+                          ":\n" + format_contacts(four));
+          }
+          continue;
+        }
+        for (auto& mt : tally.methods) {
+          if (mt.name != m.method->name) continue;
+          mt.false_positive += m.false_positive;
+          mt.false_negative += m.false_negative;
+          mt.hull_failed += m.hull_failed;
+          for (const auto& q : m.examples) {
+            if (mt.reproducers.size() >= opt.reproducers) break;
+            Reproducer rep;
+            for (auto i : q) rep.contacts.push_back(all_sets.contacts[i]);
+            rep.exact = find_method("exact")->decide(all_sets, q);
+            rep.said = !rep.exact;
+            mt.reproducers.push_back(rep);
+          }
+        }
+      }
+      if (opt.seconds > 0 && now_s() - t0 >= opt.seconds) break;
+    }
+    if (opt.progress && !done) {
+      std::uint64_t q = 0;
+      for (const auto& c : res.classes) q += c.queries;
+      std::fprintf(stderr, "fcv fuzz: round %llu, %.1f s, %llu quadruples\n", static_cast<unsigned long long>(round + 1),
+                   now_s() - t0, static_cast<unsigned long long>(q));
+    }
+    if (done || (opt.seconds > 0 && now_s() - t0 >= opt.seconds)) break;
+  }
+  res.seconds = now_s() - t0;
+  return res;
+}
+
+void fuzz_json(Json& j, const FuzzResult& r, bool with_timing) {
+  j.begin_object();
+  j.field("seed", r.seed);
+  if (with_timing) j.field("seconds", r.seconds);
+  j.key("classes");
+  j.begin_array();
+  for (const auto& c : r.classes) {
+    j.begin_object();
+    j.field("name", c.name);
+    j.field("what", c.what);
+    j.field("sets", c.sets);
+    j.field("queries", c.queries);
+    j.field("fc", c.fc);
+    j.key("methods");
+    j.begin_array();
+    for (const auto& m : c.methods) {
+      j.begin_object();
+      j.field("name", m.name);
+      j.field("faults", m.faults());
+      j.field("fault_ratio", c.queries ? double(m.faults()) / double(c.queries) : 0.0);
+      j.field("false_positive", m.false_positive);
+      j.field("false_negative", m.false_negative);
+      j.field("hull_failed", m.hull_failed);
+      j.key("reproducers");
+      j.begin_array();
+      for (const auto& rep : m.reproducers) {
+        j.begin_object();
+        j.key("contacts");
+        j.begin_array();
+        for (const auto& k : rep.contacts) {
+          j.begin_array();
+          for (double x : {k.p[0], k.p[1], k.n[0], k.n[1]}) j.value(hexfloat(x));
+          j.end_array();
+        }
+        j.end_array();
+        j.field("exact", rep.exact ? "fc" : "not-fc");
+        j.field("said", rep.said ? "fc" : "not-fc");
+        j.end_object();
+      }
+      j.end_array();
+      j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+}
+
+std::string fuzz_table(const FuzzResult& r) {
+  std::string s;
+  char b[256];
+  std::snprintf(b, sizeof b, "fcv fuzz: seed %llu, fault ratio (%%) per degeneracy class and method\n",
+                static_cast<unsigned long long>(r.seed));
+  s += b;
+  if (r.classes.empty()) return s;
+  std::snprintf(b, sizeof b, "%-20s %9s %9s", "class", "queries", "FC");
+  s += b;
+  for (const auto& m : r.classes[0].methods) {
+    std::snprintf(b, sizeof b, " %15s", m.name.c_str());
+    s += b;
+  }
+  s += "\n";
+  for (const auto& c : r.classes) {
+    std::snprintf(b, sizeof b, "%-20s %9llu %9llu", c.name.c_str(), static_cast<unsigned long long>(c.queries),
+                  static_cast<unsigned long long>(c.fc));
+    s += b;
+    for (const auto& m : c.methods) {
+      std::snprintf(b, sizeof b, " %15.4f", c.queries ? 100.0 * double(m.faults()) / double(c.queries) : 0.0);
+      s += b;
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+}  // namespace fcv::fuzz

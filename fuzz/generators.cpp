@@ -1,0 +1,182 @@
+// fuzz/generators.cpp — see generators.hpp. Every class builds an *exact* degenerate configuration from small
+// integers and dyadic rationals (so the degeneracy is exact in the doubles), then some classes perturb it by a few
+// ulps or by rounding a rational rotation, which is where float methods break.
+#include "fuzz/generators.hpp"
+
+#include <cmath>
+#include <cstring>
+
+namespace fcv::fuzz {
+
+std::uint64_t ByteWords::next() {
+  std::uint64_t w = 0;
+  for (int i = 0; i < 8; ++i) {
+    w <<= 8;
+    if (pos_ < n_) w |= d_[pos_++];
+  }
+  return w;
+}
+
+namespace {
+
+Contact contact(double px, double py, double nx, double ny) {
+  Contact c;
+  c.p = {px, py, 0};
+  c.n = {nx, ny, 0};
+  if (c.n[0] == 0 && c.n[1] == 0) c.n[0] = 1;  // a zero normal is not a contact
+  return c;
+}
+
+double dyadic(WordSource& s, int den_log2 = 3, int span = 8) {  // k / 2^den_log2, |k| <= span
+  return std::ldexp(static_cast<double>(s.range(-span, span)), -den_log2);
+}
+
+double nudge(double x, int ulps) {
+  for (int i = 0; i < std::abs(ulps); ++i) x = std::nextafter(x, ulps > 0 ? INFINITY : -INFINITY);
+  return x;
+}
+
+// integer directions, some of them Pythagorean (rational unit vectors after scaling)
+const int kDirs[][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}, {3, 4}, {-4, 3}, {-3, -4}, {4, -3},
+                        {5, 12}, {-12, 5}, {8, -15}, {1, 1}, {-1, 1}, {2, -1}, {7, 24}, {-24, -7}};
+
+ContactSet finish(std::vector<Contact> v, const char* name) {
+  ContactSet cs;
+  cs.object = name;
+  cs.contacts = std::move(v);
+  return cs;
+}
+
+ContactSet nudged_exact(WordSource& s) {
+  static const double bases[][4][4] = {
+      {{0.5, -1, 0, 1}, {0.6, 1, 0, -1}, {-1, -0.5, 1, 0}, {1, 0.1, -1, 0}},             // a pinwheel FC grasp
+      {{0, -1, 1, 0}, {1, 0, 0, 1}, {-1, 0, -1, -1}, {2, 0, -1, -1}},                    // −w4 on a facet
+      {{-0.5, -1, 0, 1}, {0.25, -1, 0, 1}, {0.75, -1, 0, 1}, {1, 0.5, -1, 0}},           // three on a side
+      {{1.5, 0.25, -1, 0}, {0.5, 1.25, 0, -1}, {-0.5, 0.25, 1, 0}, {0.5, -0.75, 0, 1}},  // concurrent lines
+      {{0, -1, 0, 1}, {0, 1, 0, -1}, {-1, 0, 1, 0}, {1, 0, -1, 0}},                      // antipodal pairs
+  };
+  const auto& b = bases[s.below(5)];
+  std::vector<Contact> v;
+  for (const auto& r : b) v.push_back(contact(r[0], r[1], r[2], r[3]));
+  const int nudges = 1 + s.range(0, 2);
+  for (int k = 0; k < nudges; ++k) {
+    Contact& c = v[s.below(4)];
+    double* coord = s.below(2) ? &c.p[s.below(2)] : &c.n[s.below(2)];
+    *coord = nudge(*coord, s.range(-4, 4));
+  }
+  if (s.below(2)) v.push_back(contact(dyadic(s), dyadic(s), dyadic(s, 1, 2), dyadic(s, 1, 2)));
+  return finish(v, "nudged-exact");
+}
+
+ContactSet concurrent(WordSource& s) {  // every line of action through c, exactly
+  const double cx = dyadic(s), cy = dyadic(s);
+  std::vector<Contact> v;
+  const int n = 4 + s.range(0, 2);
+  for (int i = 0; i < n; ++i) {
+    const auto& d = kDirs[s.below(16)];
+    const double r = std::ldexp(static_cast<double>(s.range(1, 8)), -2);
+    v.push_back(contact(cx + r * d[0], cy + r * d[1], -d[0], -d[1]));  // p = c + r d, n = −d: exact
+  }
+  if (s.below(3) == 0) v.push_back(contact(dyadic(s), dyadic(s), dyadic(s, 0, 2), dyadic(s, 0, 2)));
+  return finish(v, "concurrent");
+}
+
+ContactSet parallel_sides(WordSource& s) {  // a rectangle with integer side directions u, v = u⊥
+  const auto& d = kDirs[s.below(16)];
+  const double ux = d[0], uy = d[1], vx = -uy, vy = ux;
+  const double h = std::ldexp(static_cast<double>(s.range(1, 4)), -1);
+  std::vector<Contact> v;
+  const int n = 4 + s.range(0, 3);
+  for (int i = 0; i < n; ++i) {
+    const double t = dyadic(s, 2, 4), side = s.below(4);
+    if (side < 2) {
+      const double sg = side == 0 ? 1 : -1;  // on the sides ±h v, normal ∓v
+      v.push_back(contact(sg * h * vx + t * ux, sg * h * vy + t * uy, -sg * vx, -sg * vy));
+    } else {
+      const double sg = side == 2 ? 1 : -1;  // on the sides ±h u
+      v.push_back(contact(sg * h * ux + t * vx, sg * h * uy + t * vy, -sg * ux, -sg * uy));
+    }
+  }
+  return finish(v, "parallel-sides");
+}
+
+ContactSet mirrored_repeated(WordSource& s) {
+  std::vector<Contact> v;
+  const int n = 2 + s.range(0, 1);
+  for (int i = 0; i < n; ++i) {
+    const Contact c = contact(dyadic(s), dyadic(s), dyadic(s, 1, 3), dyadic(s, 1, 3));
+    v.push_back(c);
+    v.push_back(contact(-c.p[0], c.p[1], -c.n[0], c.n[1]));  // mirrored in the y axis
+  }
+  v.push_back(v[s.below(static_cast<std::uint32_t>(v.size()))]);  // repeated
+  return finish(v, "mirrored-repeated");
+}
+
+ContactSet opposite_normals(WordSource& s) {
+  std::vector<Contact> v;
+  const int pairs = 2 + s.range(0, 1);
+  for (int i = 0; i < pairs; ++i) {
+    const auto& d = kDirs[s.below(16)];
+    const double px = dyadic(s), py = dyadic(s), len = std::ldexp(static_cast<double>(s.range(1, 8)), -2);
+    v.push_back(contact(px, py, d[0], d[1]));
+    v.push_back(contact(px + len * d[0], py + len * d[1], -d[0], -d[1]));  // antipodal on one line, n exactly −n
+  }
+  return finish(v, "opposite-normals");
+}
+
+ContactSet exponents(WordSource& s) {  // tiny and huge exponents, per contact and per coordinate
+  std::vector<Contact> v;
+  const int n = 4 + s.range(0, 2);
+  const int e0 = s.range(-80, 80);
+  for (int i = 0; i < n; ++i) {
+    const int e = e0 + s.range(-30, 30);
+    Contact c = contact(std::ldexp(dyadic(s, 0, 9) + 0.5, e), std::ldexp(dyadic(s, 0, 9) - 0.25, e + s.range(-3, 3)),
+                        std::ldexp(dyadic(s, 0, 4), s.range(-40, 40)), std::ldexp(dyadic(s, 0, 4), s.range(-40, 40)));
+    v.push_back(c);
+  }
+  return finish(v, "exponents");
+}
+
+ContactSet rational_rotation(WordSource& s) {  // a square rotated by an angle with rational cos, sin (rounded)
+  static const int triples[][3] = {{3, 4, 5}, {5, 12, 13}, {8, 15, 17}, {7, 24, 25}, {20, 21, 29}, {9, 40, 41}};
+  const auto& t = triples[s.below(6)];
+  const double c = static_cast<double>(t[0]) / t[2], sn = static_cast<double>(t[1]) / t[2];
+  std::vector<Contact> v;
+  const int n = 4 + s.range(0, 3);
+  for (int i = 0; i < n; ++i) {
+    const double u = dyadic(s, 3, 8);
+    double px, py, nx, ny;
+    switch (s.below(4)) {
+      case 0: px = u, py = -1, nx = 0, ny = 1; break;
+      case 1: px = u, py = 1, nx = 0, ny = -1; break;
+      case 2: px = -1, py = u, nx = 1, ny = 0; break;
+      default: px = 1, py = u, nx = -1, ny = 0; break;
+    }
+    v.push_back(contact(c * px - sn * py, sn * px + c * py, c * nx - sn * ny, sn * nx + c * ny));
+  }
+  return finish(v, "rational-rotation");
+}
+
+}  // namespace
+
+const std::vector<GeneratorClass>& generator_classes() {
+  static const std::vector<GeneratorClass> g = {
+      {"nudged-exact", "exact configurations nudged by a few ulps (nextafter)", nudged_exact},
+      {"concurrent", "lines of action exactly concurrent", concurrent},
+      {"parallel-sides", "contacts on parallel sides of a rectangle with integer side directions", parallel_sides},
+      {"mirrored-repeated", "contacts mirrored in an axis, one repeated", mirrored_repeated},
+      {"opposite-normals", "antipodal pairs with exactly opposite normals", opposite_normals},
+      {"exponents", "coordinates with tiny and huge exponents", exponents},
+      {"rational-rotation", "a square rotated by a rational angle, rounded", rational_rotation},
+  };
+  return g;
+}
+
+ContactSet decode_any(WordSource& src, std::string* class_name) {
+  const auto& g = generator_classes();
+  const auto& cls = g[src.below(static_cast<std::uint32_t>(g.size()))];
+  if (class_name) *class_name = cls.name;
+  return cls.make(src);
+}
+
+}  // namespace fcv::fuzz

@@ -1,0 +1,46 @@
+// fuzz/generators.hpp — degeneracy-making decoders: a stream of random words becomes a small planar contact set
+// (4 to 7 contacts) of one degeneracy class. The same decoders serve `fcv fuzz` (words from SplitMix64) and the
+// libFuzzer targets (words from the fuzzer's bytes), so a class means the same thing in both.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/contacts.hpp"
+
+namespace fcv::fuzz {
+
+// Where the decoders take their randomness from.
+class WordSource {
+ public:
+  virtual ~WordSource() = default;
+  virtual std::uint64_t next() = 0;
+  std::uint32_t below(std::uint32_t n) { return n ? static_cast<std::uint32_t>(next() % n) : 0; }
+  int range(int lo, int hi) { return lo + static_cast<int>(below(static_cast<std::uint32_t>(hi - lo + 1))); }
+};
+
+// Bytes as words (libFuzzer): 8 bytes a word, zeros once they run out.
+class ByteWords : public WordSource {
+ public:
+  ByteWords(const std::uint8_t* data, std::size_t size) : d_(data), n_(size) {}
+  std::uint64_t next() override;
+
+ private:
+  const std::uint8_t* d_;
+  std::size_t n_, pos_ = 0;
+};
+
+struct GeneratorClass {
+  const char* name;
+  const char* what;
+  ContactSet (*make)(WordSource&);
+};
+
+// The classes, in a fixed order: nudged-exact, concurrent, parallel-sides, mirrored-repeated, opposite-normals,
+// exponents, rational-rotation.
+const std::vector<GeneratorClass>& generator_classes();
+
+// First word picks the class (libFuzzer), the rest decode the set.
+ContactSet decode_any(WordSource& src, std::string* class_name = nullptr);
+
+}  // namespace fcv::fuzz

@@ -1,0 +1,43 @@
+// tests/test_regressions.cpp — every file of corpus/regressions/ (written by fcv shrink): the exact tiers must give
+// the expected exact verdict recorded in its header; the float methods' verdicts are recorded (printed), not
+// asserted — a float method may get better or worse, the exact answer may not change.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "harness/registry.hpp"
+#include "model/contacts_io.hpp"
+
+using namespace fcv;
+
+TEST(Regressions, ExactVerdictsHold) {
+  const std::string dir = std::string(FCV_SOURCE_DIR) + "/corpus/regressions";
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".contacts") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_GT(files.size(), 0u) << "no regression files in " << dir;
+  const Quad q{0, 1, 2, 3};
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    const auto at = text.find("expected-exact: ");
+    ASSERT_NE(at, std::string::npos) << f << ": no expected-exact line";
+    const bool expected = text.compare(at + 16, 2, "fc") == 0;
+    const ContactSet cs = parse_contacts(text, f);
+    ASSERT_EQ(cs.size(), 4u) << f;
+    for (const char* name : {"exact", "exact-gmp", "quickhull", "lp", "findints-exact"})
+      EXPECT_EQ(find_method(name)->decide(cs, q), expected) << f << " / " << name;
+    std::string floats;
+    for (const auto& m : registry())
+      if (m.tier == Tier::Float && m.is_available())
+        floats += " " + m.name + "=" + (m.decide(cs, q) ? "fc" : "not-fc");
+    std::printf("  %s: exact %s;%s\n", std::filesystem::path(f).filename().c_str(), expected ? "fc" : "not-fc",
+                floats.c_str());
+  }
+}
