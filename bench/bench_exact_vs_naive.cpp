@@ -13,7 +13,7 @@
 #include "exact/planar_fc_gmp.hpp"
 #include "exact/planar_fc_memo.hpp"
 #include "float/planar_float_method.hpp"
-#include "harness/report.hpp"
+#include "harness/embedded_corpus.hpp"
 #include "model/contacts_io.hpp"
 #include "model/wrench.hpp"
 

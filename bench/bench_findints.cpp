@@ -16,7 +16,7 @@
 
 #include "exact/findints_exact.hpp"
 #include "float/planar_float_method.hpp"
-#include "harness/report.hpp"
+#include "harness/embedded_corpus.hpp"
 #include "model/contacts_io.hpp"
 #include "model/sample.hpp"
 

@@ -2,7 +2,7 @@
 //   fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--quiet]
 //   fcv enumerate FILE --method NAME --out OUT [--quiet]
 //   fcv classify FILE --method NAME --quads QFILE [--out OUT]
-//   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--quiet]
+//   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--quiet]
 //   fcv fuzz [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]
 //   fcv shrink FILE --method NAME [--out DIR]
 //   fcv methods
@@ -39,7 +39,7 @@ const char* kUsage =
     "  fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--quiet]\n"
     "  fcv enumerate FILE --method NAME --out OUT [--quiet]\n"
     "  fcv classify FILE --method NAME --quads QFILE [--out OUT]\n"
-    "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--quiet]\n"
+    "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--quiet]\n"
     "  fcv fuzz [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]\n"
     "  fcv shrink FILE --method NAME [--out DIR]\n"
     "  fcv methods\n";
@@ -232,7 +232,8 @@ int cmd_classify(int argc, char** argv) {
 }
 
 int cmd_report(int argc, char** argv) {
-  Args a = parse_args(argc, argv, 2, {"--corpus", "--out", "--sample", "--peer-sample"}, {"--no-timing", "--quiet"});
+  Args a = parse_args(argc, argv, 2, {"--corpus", "--out", "--sample", "--peer-sample", "--fuzz-count"},
+                      {"--no-timing", "--quiet"});
   if (!a.positional.empty()) throw UsageError("report takes no positional arguments");
   ReportOptions ro;
   ro.out_dir = a.opt("--out", ".");
@@ -249,6 +250,12 @@ int cmd_report(int argc, char** argv) {
     if (s.empty() || s.size() > 8 || s.find_first_not_of("0123456789") != std::string::npos)
       throw UsageError("--peer-sample takes a count");
     ro.peer_sample = static_cast<unsigned>(std::stoul(s));
+  }
+  if (a.opts.count("--fuzz-count")) {
+    const std::string s = a.opt("--fuzz-count");
+    if (s.empty() || s.size() > 8 || s.find_first_not_of("0123456789") != std::string::npos)
+      throw UsageError("--fuzz-count takes a count");
+    ro.fuzz_count = static_cast<unsigned>(std::stoul(s));
   }
   std::vector<ContactSet> objects;
   if (a.opts.count("--corpus")) {

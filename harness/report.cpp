@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "fuzz/campaign.hpp"
 #include "harness/compare.hpp"
 #include "harness/embedded_corpus.hpp"
 #include "harness/json.hpp"
@@ -73,12 +74,6 @@ struct ObjectRun {
 };
 
 }  // namespace
-
-std::vector<ContactSet> embedded_objects() {
-  std::vector<ContactSet> v;
-  for (const auto& f : embedded_corpus()) v.push_back(parse_contacts(std::string_view(f.data, f.size), f.name));
-  return v;
-}
 
 std::string run_report(const std::vector<ContactSet>& objects, const ReportOptions& opt) {
   std::vector<ObjectRun> runs;
@@ -227,6 +222,54 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
               num(m.fp_attr.input) + " / " + num(m.fp_attr.rounding) + " / " + num(m.fp_attr.algorithmic) + " | " +
               num(m.fn_attr.input) + " / " + num(m.fn_attr.rounding) + " / " + num(m.fn_attr.algorithmic) + " |\n";
   }
+  fuzz::FuzzResult fz;
+  if (opt.fuzz_count) {
+    fuzz::FuzzOptions fo;
+    fo.count = opt.fuzz_count;
+    fo.seed = 2026;
+    fo.progress = false;
+    if (opt.progress) std::fprintf(stderr, "fcv report: fuzzing, %u sets per degeneracy class\n", opt.fuzz_count);
+    fz = fuzz::run_fuzz(fo);
+    md += "\n## Fuzzing: fault ratio per degeneracy class\n\n";
+    md += "A seeded `fcv fuzz` campaign (seed 2026, " + num(opt.fuzz_count) + " contact sets of 4–7 contacts per "
+          "class, every quadruple of every set). Fault ratio (%) = faults / quadruples of the class, against "
+          "`exact`; the exact paths (`exact-gmp`, `quickhull`, `findints-exact`) agreed with it on every one.\n\n";
+    md += "| class | what | quadruples | FC |";
+    std::string rule = "|---|---|---:|---:|";
+    for (const auto& m : fz.classes[0].methods) md += " `" + m.name + "` |", rule += "---:|";
+    md += "\n" + rule + "\n";
+    for (const auto& c : fz.classes) {
+      md += "| ";
+      md += c.name;
+      md += " | ";
+      md += c.what;
+      md += " | " + num(c.queries) + " | " + num(c.fc) + " |";
+      for (const auto& m : c.methods) {
+        md += ' ';
+        md += pct(m.faults(), c.queries);
+        md += " |";
+      }
+      md += "\n";
+    }
+    md += "\n### Shrunk reproducers (corpus/regressions/, checked by ctest)\n\n"
+          "Each was reduced by `fcv shrink` to four contacts with the simplest numbers that still show the "
+          "disagreement. The exact verdict is asserted by the tests; the float verdicts below are recorded, not "
+          "asserted.\n\n| file | exact | float methods that disagree |\n|---|---|---|\n";
+    for (const auto& [name, text] : embedded_regressions()) {
+      const ContactSet cs = parse_contacts(text, name);
+      const Quad q{0, 1, 2, 3};
+      const bool e = find_method("exact")->decide(cs, q);
+      std::string wrong;
+      for (const auto& m : registry())
+        if (m.tier == Tier::Float && m.is_available() && m.decide(cs, q) != e) {
+          if (!wrong.empty()) wrong += ", ";
+          wrong += "`";
+          wrong += m.name;
+          wrong += "`";
+        }
+      md += "| " + name + " | " + (e ? "FC" : "not FC") + " | " + (wrong.empty() ? "none" : wrong) + " |\n";
+    }
+  }
   md += "\n## Oracle cross-check\n\n";
   md += "On a fixed random sample of quadruples per object, the independent oracle `quickhull` (CGAL quickhull, "
         "exact kernel) and the plain GMP path `exact-gmp` re-decide every quadruple; the full C(40,4) and 10^5 "
@@ -284,6 +327,10 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
     j.end_object();
   }
   j.end_array();
+  if (opt.fuzz_count) {
+    j.key("fuzz");
+    fuzz::fuzz_json(j, fz, opt.timing);
+  }
   j.end_object();
 
   auto write = [&](const std::string& name, const std::string& text) {

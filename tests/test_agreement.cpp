@@ -9,7 +9,7 @@
 #include "exact/planar_fc_gmp.hpp"
 #include "exact/planar_fc_memo.hpp"
 #include "harness/registry.hpp"
-#include "harness/report.hpp"
+#include "harness/embedded_corpus.hpp"
 #include "model/sample.hpp"
 #include "oracle/quickhull.hpp"
 

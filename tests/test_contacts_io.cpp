@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "harness/report.hpp"
+#include "harness/embedded_corpus.hpp"
 #include "model/contacts_io.hpp"
 #include "model/sample.hpp"
 

@@ -9,7 +9,7 @@
 #include "exact/findints_exact.hpp"
 #include "exact/planar_fc_memo.hpp"
 #include "float/planar_float_method.hpp"
-#include "harness/report.hpp"
+#include "harness/embedded_corpus.hpp"
 #include "model/contacts_io.hpp"
 #include "model/range_tree_2d.hpp"
 #include "model/sample.hpp"

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "harness/compare.hpp"
-#include "harness/report.hpp"
+#include "harness/embedded_corpus.hpp"
 #include "model/sample.hpp"
 
 using namespace fcv;

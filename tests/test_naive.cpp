@@ -3,7 +3,7 @@
 
 #include "exact/planar_fc_memo.hpp"
 #include "float/planar_float_method.hpp"
-#include "harness/report.hpp"
+#include "harness/embedded_corpus.hpp"
 #include "model/sample.hpp"
 
 using namespace fcv;

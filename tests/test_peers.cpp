@@ -5,7 +5,7 @@
 #include "exact/planar_fc_memo.hpp"
 #include "float/qhull_peer.hpp"
 #include "harness/compare.hpp"
-#include "harness/report.hpp"
+#include "harness/embedded_corpus.hpp"
 #include "model/contacts_io.hpp"
 #include "model/sample.hpp"
 

@@ -138,14 +138,15 @@ def test_report_is_deterministic_without_timing(fcv, tmp_path):
     outs = []
     for k in range(2):
         o = tmp_path / ('out%d' % k)
-        r = run(fcv, 'report', '--corpus', corpus, '--out', o, '--no-timing', '--sample', '300', '--peer-sample', '3000')
+        r = run(fcv, 'report', '--corpus', corpus, '--out', o, '--no-timing', '--sample', '300', '--peer-sample', '3000',
+                '--fuzz-count', '16')
         assert r.returncode == 0, r.stderr
         outs.append(o)
     for name in ('report.md', 'report.json'):
         assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes()
     md = (outs[0] / 'report.md').read_text()
     for heading in ('Table 4.1', 'Table 4.2', 'Table 4.3', 'Faults in detail', 'Oracle cross-check',
-                    "The field's own float tests"):
+                    "The field's own float tests", 'Fuzzing: fault ratio per degeneracy class', 'Shrunk reproducers'):
         assert heading in md
     d = json.loads((outs[0] / 'report.json').read_text())
     assert len(d['objects']) == 3
@@ -232,3 +233,49 @@ def test_compare_sampled_on_a_full_object(fcv, tmp_path):
         '--json', again, '--quiet')
     strip = lambda x: [{k: v for k, v in m.items() if k != 'seconds'} for m in x['methods']]
     assert strip(d) == strip(json.loads(again.read_text()))
+
+
+def test_fuzz_json_contract_and_determinism(fcv, tmp_path):
+    a, b = tmp_path / 'a.json', tmp_path / 'b.json'
+    for out in (a, b):
+        r = run(fcv, 'fuzz', '--count', '32', '--seed', '5', '--json', out, '--quiet')
+        assert r.returncode == 0, r.stderr
+    da, db = json.loads(a.read_text()), json.loads(b.read_text())
+    da.pop('seconds'), db.pop('seconds')
+    assert da == db
+    assert da['seed'] == 5
+    names = [c['name'] for c in da['classes']]
+    assert names == ['nudged-exact', 'concurrent', 'parallel-sides', 'mirrored-repeated', 'opposite-normals',
+                     'exponents', 'rational-rotation']
+    for c in da['classes']:
+        assert c['queries'] > 0
+        for m in c['methods']:
+            assert set(m) >= {'name', 'faults', 'fault_ratio', 'reproducers'}
+            assert m['fault_ratio'] == pytest.approx(m['faults'] / c['queries'])
+            for rep in m['reproducers']:
+                assert len(rep['contacts']) == 4 and rep['exact'] != rep['said']
+    methods = {m['name'] for m in da['classes'][0]['methods']}
+    assert {'naive', 'naive-fma', 'findints', 'qd', 'qhull-graspit', 'scipy-hull'} <= methods
+    total = {m: sum(x['faults'] for c in da['classes'] for x in c['methods'] if x['name'] == m) for m in methods}
+    assert total['naive'] > 0 and total['qhull-simox'] > 0
+
+
+def test_shrink_writes_a_minimal_regression(fcv, tmp_path):
+    # three contacts on one side of a rectangle and one on a side: the faithful naive's flat-cone gap
+    f = tmp_path / 'gap.contacts'
+    f.write_text(HEAD + '-0.5 -1 0 1\n0.25 -1 0 1\n0.75 -1 0 1\n1 0.5 -1 0\n')
+    out = run(fcv, 'shrink', f, '--method', 'naive', '--out', tmp_path / 'reg')
+    assert out.returncode == 0, out.stderr
+    files = list((tmp_path / 'reg').glob('naive-*.contacts'))
+    assert len(files) == 1
+    text = files[0].read_text()
+    assert '# expected-exact: not-fc' in text and '# method-verdict-when-shrunk: fc' in text
+    # the shrunk set still disagrees
+    q = tmp_path / 'q.quads'
+    q.write_text('0 1 2 3\n')
+    said = run(fcv, 'classify', files[0], '--method', 'naive', '--quads', q).stdout.split()[-1]
+    truth = run(fcv, 'classify', files[0], '--method', 'exact', '--quads', q).stdout.split()[-1]
+    assert said == '1' and truth == '0'
+    # a method that agrees everywhere cannot be shrunk
+    ok = run(fcv, 'shrink', f, '--method', 'naive-corrected', '--out', tmp_path / 'reg2')
+    assert ok.returncode == 2 and 'agrees with exact' in ok.stderr

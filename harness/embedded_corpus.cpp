@@ -1,0 +1,25 @@
+// harness/embedded_corpus.cpp — the compiled-in corpus files, parsed (see embedded_corpus.hpp).
+#include "harness/embedded_corpus.hpp"
+
+#include <string_view>
+
+#include "model/contacts_io.hpp"
+
+namespace fcv {
+
+std::vector<ContactSet> embedded_objects() {
+  std::vector<ContactSet> v;
+  for (const auto& f : embedded_corpus())
+    if (std::string_view(f.name).rfind("corpus/2d/", 0) == 0)
+      v.push_back(parse_contacts(std::string_view(f.data, f.size), f.name));
+  return v;
+}
+
+std::vector<std::pair<std::string, std::string>> embedded_regressions() {
+  std::vector<std::pair<std::string, std::string>> v;
+  for (const auto& f : embedded_corpus())
+    if (std::string_view(f.name).rfind("corpus/regressions/", 0) == 0) v.emplace_back(f.name, std::string(f.data, f.size));
+  return v;
+}
+
+}  // namespace fcv
