@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
-# Builds fcv's libFuzzer targets the way OSS-Fuzz and ClusterFuzzLite expect: $CC, $CXX, $CXXFLAGS,
+# Builds fcv's libFuzzer targets the way OSS-Fuzz and ClusterFuzzLite expect: $CXX, $CXXFLAGS,
 # $LIB_FUZZING_ENGINE and $OUT are honoured when set; locally they default to clang, address + undefined
 # sanitizers, libFuzzer, and OUT=build-fuzz/out. Writes $OUT/<target> and $OUT/<target>_seed_corpus.zip.
 # The same sources build for AFL++ (CC=afl-clang-fast CXX=afl-clang-fast++ LIB_FUZZING_ENGINE=<its driver>).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-: "${CC:=clang}"
+
 : "${CXX:=clang++}"
 : "${CXXFLAGS:=-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link}"
 : "${LIB_FUZZING_ENGINE:=-fsanitize=fuzzer}"
 : "${OUT:=$PWD/build-fuzz/out}"
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER="$CC" \
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER="$CXX" -DCMAKE_CXX_FLAGS="$CXXFLAGS" -DCMAKE_EXE_LINKER_FLAGS="$CXXFLAGS" \
   -DBUILD_TESTING=OFF -DFCV_FUZZ_TARGETS=ON -DFCV_FUZZ_ENGINE="$LIB_FUZZING_ENGINE" >/dev/null
 cmake --build build-fuzz --target fuzz_contacts_parser fuzz_planar_differential
