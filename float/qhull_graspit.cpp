@@ -15,7 +15,7 @@ using namespace fcv;
 
 std::uint8_t status(const ContactSet& cs, const Quad& q) {
   double pts[4][3];
-  for (int i = 0; i < 4; ++i) flt::peer_wrench(cs.contacts[q[static_cast<std::size_t>(i)]], pts[i]);
+  flt::peer_points(cs, q, pts);
   static thread_local std::vector<flt::HullFacet> facets;
   if (!flt::qhull_facets(pts, "Pp n Qx C-0.0001", facets)) return flt::kHullFailed;
   for (const auto& f : facets)

@@ -86,6 +86,10 @@ void peer_wrench(const Contact& c, double (&w)[3]) {
   w[2] = c.p[0] * c.n[1] - c.p[1] * c.n[0];
 }
 
+void peer_points(const ContactSet& cs, const Quad& q, double (&pts)[4][3]) {
+  for (int i = 0; i < 4; ++i) peer_wrench(cs.contacts[q[static_cast<std::size_t>(i)]], pts[i]);
+}
+
 std::vector<FloatWrench> peer_wrenches(const ContactSet& cs) {
   std::vector<FloatWrench> out;
   for (const auto& c : cs.contacts) {

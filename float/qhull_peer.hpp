@@ -33,6 +33,8 @@ bool exact_rule(const ContactSet& cs, const Quad& q, ExactRule rule, double tol)
 
 // The wrench of a contact as the peers compute it: (n_x, n_y, p_x n_y − p_y n_x) in double.
 void peer_wrench(const Contact& c, double (&w)[3]);
+// The four wrench points of a quadruple.
+void peer_points(const ContactSet& cs, const Quad& q, double (&pts)[4][3]);
 std::vector<FloatWrench> peer_wrenches(const ContactSet& cs);
 // Every quadruple in colex order through a peer's status function (status 1 = FC).
 void peer_run_all(const ContactSet& cs, BitVec& out, const Progress& p, std::uint8_t (*status)(const ContactSet&, const Quad&));

@@ -16,10 +16,9 @@ using namespace fcv;
 
 std::uint8_t status(const ContactSet& cs, const Quad& q) {
   double pts[4][3];
-  for (int i = 0; i < 4; ++i) {
-    flt::peer_wrench(cs.contacts[q[static_cast<std::size_t>(i)]], pts[i]);
-    for (double& x : pts[i]) x = static_cast<double>(static_cast<float>(x));
-  }
+  flt::peer_points(cs, q, pts);
+  for (auto& p : pts)
+    for (double& x : p) x = static_cast<double>(static_cast<float>(x));  // Simox's Eigen::Vector3f
   static thread_local std::vector<flt::HullFacet> facets;
   if (!flt::qhull_facets(pts, "QJ FA", facets)) return flt::kHullFailed;
   if (facets.empty()) return flt::kNotFC;
