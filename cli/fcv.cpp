@@ -53,6 +53,16 @@ struct Args {
     auto it = opts.find(k);
     return it == opts.end() ? def : it->second;
   }
+  // A whole-number option, if given (at most 12 digits); usage error otherwise.
+  template <class T>
+  void whole(const std::string& k, T& out) const {
+    auto it = opts.find(k);
+    if (it == opts.end()) return;
+    const std::string& v = it->second;
+    if (v.empty() || v.size() > 12 || v.find_first_not_of("0123456789") != std::string::npos)
+      throw UsageError(k + " takes a whole number");
+    out = static_cast<T>(std::stoull(v));
+  }
   std::string need(const std::string& k) const {
     auto it = opts.find(k);
     if (it == opts.end()) throw UsageError("missing option " + k);
@@ -111,15 +121,8 @@ int cmd_compare(int argc, char** argv) {
   Args a = parse_args(argc, argv, 2, {"--methods", "--oracle", "--json", "--sample", "--seed"}, {"--quiet"});
   ContactSet cs = one_file(a);
   CompareOptions co;
-  auto count = [&](const char* opt, std::uint64_t& out) {
-    if (!a.opts.count(opt)) return;
-    const std::string v = a.opt(opt);
-    if (v.empty() || v.size() > 12 || v.find_first_not_of("0123456789") != std::string::npos)
-      throw UsageError(std::string(opt) + " takes a whole number");
-    out = std::stoull(v);
-  };
-  count("--sample", co.sample);
-  count("--seed", co.seed);
+  a.whole("--sample", co.sample);
+  a.whole("--seed", co.seed);
   co.oracle = a.opt("--oracle", cs.dim == 3 ? "complete" : "exact");
   co.progress = !a.flag("--quiet");
   const auto methods = split_commas(a.need("--methods"));
@@ -239,24 +242,9 @@ int cmd_report(int argc, char** argv) {
   ro.out_dir = a.opt("--out", ".");
   ro.timing = !a.flag("--no-timing");
   ro.progress = !a.flag("--quiet");
-  if (a.opts.count("--sample")) {
-    const std::string s = a.opt("--sample");
-    if (s.empty() || s.size() > 8 || s.find_first_not_of("0123456789") != std::string::npos)
-      throw UsageError("--sample takes a count");
-    ro.oracle_sample = static_cast<unsigned>(std::stoul(s));
-  }
-  if (a.opts.count("--peer-sample")) {
-    const std::string s = a.opt("--peer-sample");
-    if (s.empty() || s.size() > 8 || s.find_first_not_of("0123456789") != std::string::npos)
-      throw UsageError("--peer-sample takes a count");
-    ro.peer_sample = static_cast<unsigned>(std::stoul(s));
-  }
-  if (a.opts.count("--fuzz-count")) {
-    const std::string s = a.opt("--fuzz-count");
-    if (s.empty() || s.size() > 8 || s.find_first_not_of("0123456789") != std::string::npos)
-      throw UsageError("--fuzz-count takes a count");
-    ro.fuzz_count = static_cast<unsigned>(std::stoul(s));
-  }
+  a.whole("--sample", ro.oracle_sample);
+  a.whole("--peer-sample", ro.peer_sample);
+  a.whole("--fuzz-count", ro.fuzz_count);
   std::vector<ContactSet> objects;
   if (a.opts.count("--corpus")) {
     const std::string dir = a.opt("--corpus");
@@ -291,17 +279,10 @@ int cmd_fuzz(int argc, char** argv) {
                       {"--quiet"});
   if (!a.positional.empty()) throw UsageError("fuzz takes no positional arguments");
   fuzz::FuzzOptions fo;
-  auto whole = [&](const char* opt, std::uint64_t& out) {
-    if (!a.opts.count(opt)) return;
-    const std::string v = a.opt(opt);
-    if (v.empty() || v.size() > 12 || v.find_first_not_of("0123456789") != std::string::npos)
-      throw UsageError(std::string(opt) + " takes a whole number");
-    out = std::stoull(v);
-  };
   std::uint64_t secs = 0;
-  whole("--seconds", secs);
-  whole("--count", fo.count);
-  whole("--seed", fo.seed);
+  a.whole("--seconds", secs);
+  a.whole("--count", fo.count);
+  a.whole("--seed", fo.seed);
   fo.seconds = static_cast<double>(secs);
   fo.progress = !a.flag("--quiet");
   if (a.opts.count("--methods")) fo.methods = split_commas(a.opt("--methods"));

@@ -14,11 +14,9 @@ namespace {
 using namespace fcv;
 
 std::uint8_t status(const ContactSet& cs, const Quad& q) {
-  double pts[4][3];
-  flt::peer_points(cs, q, pts);
-  static thread_local std::vector<flt::HullFacet> facets;
-  if (!flt::qhull_facets(pts, "Pp n Qx C-0.0001", facets)) return flt::kHullFailed;
-  for (const auto& f : facets)
+  const std::vector<flt::HullFacet>* facets;
+  if (!flt::peer_hull(cs, q, "Pp n Qx C-0.0001", false, facets)) return flt::kHullFailed;
+  for (const auto& f : *facets)
     if (f.offset > 0) return flt::kNotFC;
   return flt::kFC;
 }

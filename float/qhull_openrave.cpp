@@ -14,9 +14,9 @@ using namespace fcv;
 
 std::uint8_t status(const ContactSet& cs, const Quad& q) {
   double pts[4][3];
-  flt::peer_points(cs, q, pts);
-  static thread_local std::vector<flt::HullFacet> facets;
-  if (!flt::qhull_facets(pts, "Tv FA", facets)) return flt::kHullFailed;
+  const std::vector<flt::HullFacet>* hull;
+  if (!flt::peer_hull(cs, q, "Tv FA", false, hull, &pts)) return flt::kHullFailed;
+  std::vector<flt::HullFacet> facets = *hull;
   double mean[3] = {0, 0, 0};
   for (const auto& p : pts)
     for (int k = 0; k < 3; ++k) mean[k] += p[k];

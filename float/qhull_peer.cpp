@@ -86,8 +86,20 @@ void peer_wrench(const Contact& c, double (&w)[3]) {
   w[2] = c.p[0] * c.n[1] - c.p[1] * c.n[0];
 }
 
-void peer_points(const ContactSet& cs, const Quad& q, double (&pts)[4][3]) {
-  for (int i = 0; i < 4; ++i) peer_wrench(cs.contacts[q[static_cast<std::size_t>(i)]], pts[i]);
+bool peer_hull(const ContactSet& cs, const Quad& q, const char* options, bool float_wrenches,
+               const std::vector<HullFacet>*& facets, double (*points)[4][3]) {
+  static thread_local std::vector<HullFacet> out;
+  double pts[4][3];
+  for (int i = 0; i < 4; ++i) {
+    peer_wrench(cs.contacts[q[static_cast<std::size_t>(i)]], pts[i]);
+    if (float_wrenches)
+      for (double& x : pts[i]) x = static_cast<double>(static_cast<float>(x));
+  }
+  if (points)
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k < 3; ++k) (*points)[i][k] = pts[i][k];
+  facets = &out;
+  return qhull_facets(pts, options, out);
 }
 
 std::vector<FloatWrench> peer_wrenches(const ContactSet& cs) {

@@ -33,8 +33,11 @@ bool exact_rule(const ContactSet& cs, const Quad& q, ExactRule rule, double tol)
 
 // The wrench of a contact as the peers compute it: (n_x, n_y, p_x n_y − p_y n_x) in double.
 void peer_wrench(const Contact& c, double (&w)[3]);
-// The four wrench points of a quadruple.
-void peer_points(const ContactSet& cs, const Quad& q, double (&pts)[4][3]);
+// The hull facets of a quadruple's wrench points, as a peer computes them: the peer's wrenches (rounded to float
+// when the peer stores floats), qhull with its options. False on a qhull error. `facets` points into a per-thread
+// buffer, valid until the thread's next call; `points`, when given, receives the wrench points.
+bool peer_hull(const ContactSet& cs, const Quad& q, const char* options, bool float_wrenches,
+               const std::vector<HullFacet>*& facets, double (*points)[4][3] = nullptr);
 std::vector<FloatWrench> peer_wrenches(const ContactSet& cs);
 // Every quadruple in colex order through a peer's status function (status 1 = FC).
 void peer_run_all(const ContactSet& cs, BitVec& out, const Progress& p, std::uint8_t (*status)(const ContactSet&, const Quad&));

@@ -15,14 +15,10 @@ namespace {
 using namespace fcv;
 
 std::uint8_t status(const ContactSet& cs, const Quad& q) {
-  double pts[4][3];
-  flt::peer_points(cs, q, pts);
-  for (auto& p : pts)
-    for (double& x : p) x = static_cast<double>(static_cast<float>(x));  // Simox's Eigen::Vector3f
-  static thread_local std::vector<flt::HullFacet> facets;
-  if (!flt::qhull_facets(pts, "QJ FA", facets)) return flt::kHullFailed;
-  if (facets.empty()) return flt::kNotFC;
-  for (const auto& f : facets)
+  const std::vector<flt::HullFacet>* facets;  // wrenches rounded to float: Simox's Eigen::Vector3f
+  if (!flt::peer_hull(cs, q, "QJ FA", true, facets)) return flt::kHullFailed;
+  if (facets->empty()) return flt::kNotFC;
+  for (const auto& f : *facets)
     if (f.offset > 1e-4) return flt::kNotFC;
   return flt::kFC;
 }

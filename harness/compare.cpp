@@ -96,14 +96,11 @@ struct Queries {
 // Verdicts of a method on the queries; hull-based methods also count their failures against the oracle.
 BitVec verdicts(const Method& m, const ContactSet& cs, const Queries& qs, const BitVec* truth, bool progress,
                 MethodResult* mr, double* seconds) {
+  if (!qs.sample && !m.hull_based()) return run_method(m, cs, progress, seconds);
+  run_method_check(m, cs, !qs.sample);
   ProgressPrinter pp(m.name, progress);
   const double t0 = now_s();
   BitVec v;
-  if (!qs.sample && !m.hull_based()) {
-    v = run_method(m, cs, progress, seconds);
-    return v;
-  }
-  run_method_check(m, cs, !qs.sample);
   v = BitVec(qs.count);
   auto note = [&](std::uint64_t i, std::uint8_t st) {
     v.set(i, st == 1);
