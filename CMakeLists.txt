@@ -39,9 +39,11 @@ add_library(fcv_exact STATIC exact/planar_fc_gmp.cpp exact/planar_fc_memo.cpp ex
 target_link_libraries(fcv_exact PUBLIC fcv_model CGAL::CGAL)
 
 # oracle/: independent ground truth (model/ and CGAL only).
-add_library(fcv_oracle STATIC oracle/quickhull.cpp oracle/positive_span_lp.cpp)
+add_library(fcv_oracle STATIC oracle/quickhull.cpp oracle/positive_span_lp.cpp oracle/complete.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(fcv_oracle PUBLIC fcv_model CGAL::CGAL Threads::Threads)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_library(MPFR_LIB mpfr REQUIRED)
+target_link_libraries(fcv_oracle PUBLIC fcv_model CGAL::CGAL Threads::Threads Eigen3::Eigen ${MPFR_LIB})
 
 # The embedded corpus: corpus/2d/*.contacts compiled into the binary, so `fcv report` runs anywhere.
 file(GLOB FCV_CORPUS_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/corpus/2d/*.contacts)
@@ -64,6 +66,7 @@ file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp CONTENT 
 
 # harness/: registry, side-by-side runner, fault classification, report.
 add_library(fcv_harness STATIC harness/registry.cpp harness/compare.cpp harness/progress.cpp harness/scipy_peer.cpp
+            harness/socp_peer.cpp harness/python_peer.cpp
             harness/embedded_corpus.cpp
             ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)
 target_link_libraries(fcv_harness PUBLIC fcv_float fcv_exact fcv_oracle)

@@ -2,7 +2,7 @@
 # Idempotent: installs every dependency of fcv from Debian packages and PyPI.
 #   C++: CGAL, GMP (+gmpxx), MPFR, Eigen, GoogleTest, Boost, qhull (libqhull_r), CMake, Ninja;
 #        clang with libFuzzer and the sanitizers (fuzz/build.sh)
-#   Python: a virtual environment in .venv with sympy, mpmath, numpy, scipy, matplotlib, pytest
+#   Python: a virtual environment in .venv with sympy, mpmath, numpy, scipy, matplotlib, pytest, cvxpy, clarabel
 # Safe to run again: apt-get and pip skip what is already there.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -29,7 +29,7 @@ if [ ! -x "$venv/bin/python" ]; then
   echo "install-deps: creating Python virtual environment $venv" >&2
   python3 -m venv "$venv"
 fi
-if ! "$venv/bin/python" -c "import sympy, mpmath, numpy, matplotlib, pytest, scipy" 2>/dev/null; then
+if ! "$venv/bin/python" -c "import sympy, mpmath, numpy, matplotlib, pytest, scipy, cvxpy, clarabel" 2>/dev/null; then
   echo "install-deps: installing Python packages into $venv" >&2
   "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$here/scripts/requirements.txt"
 fi
