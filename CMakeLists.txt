@@ -29,7 +29,7 @@ target_link_libraries(fcv_model PUBLIC ${GMPXX_LIB} ${GMP_LIB})
 # float/: faithful float implementations, one file per method.
 add_library(fcv_float STATIC float/naive.cpp float/naive_corrected.cpp float/naive_ld.cpp float/naive_fma.cpp
             float/findints.cpp float/findints_corrected.cpp float/qd.cpp float/qhull_peer.cpp float/qhull_graspit.cpp
-            float/qhull_openrave.cpp float/qhull_simox.cpp)
+            float/qhull_openrave.cpp float/qhull_simox.cpp float/qhull6_8.cpp)
 find_library(QHULL_R_LIB qhull_r REQUIRED)
 target_link_libraries(fcv_float PUBLIC fcv_model ${QHULL_R_LIB})
 set_source_files_properties(float/naive_fma.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
@@ -65,7 +65,7 @@ string(APPEND _emb "}  // namespace\nconst std::vector<EmbeddedFile>& embedded_c
 file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp CONTENT "${_emb}")
 
 # harness/: registry, side-by-side runner, fault classification, report.
-add_library(fcv_harness STATIC harness/registry.cpp harness/compare.cpp harness/progress.cpp harness/scipy_peer.cpp
+add_library(fcv_harness STATIC harness/registry.cpp harness/spatial.cpp harness/compare3d.cpp harness/compare.cpp harness/progress.cpp harness/scipy_peer.cpp
             harness/socp_peer.cpp harness/python_peer.cpp
             harness/embedded_corpus.cpp
             ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)

@@ -1,5 +1,5 @@
 // cli/fcv.cpp — the `fcv` executable (DESIGN.md §5).
-//   fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--quiet]
+//   fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--quiet]
 //   fcv enumerate FILE --method NAME --out OUT [--quiet]
 //   fcv classify FILE --method NAME --quads QFILE [--out OUT]
 //   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--quiet]
@@ -21,6 +21,7 @@
 #include "fuzz/campaign.hpp"
 #include "fuzz/shrink.hpp"
 #include "harness/compare.hpp"
+#include "harness/compare3d.hpp"
 #include "harness/progress.hpp"
 #include "harness/registry.hpp"
 #include "harness/report.hpp"
@@ -36,7 +37,7 @@ struct UsageError : std::runtime_error {
 
 const char* kUsage =
     "usage:\n"
-    "  fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--quiet]\n"
+    "  fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--quiet]\n"
     "  fcv enumerate FILE --method NAME --out OUT [--quiet]\n"
     "  fcv classify FILE --method NAME --quads QFILE [--out OUT]\n"
     "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--quiet]\n"
@@ -118,15 +119,34 @@ ContactSet one_file(const Args& a) {
 }
 
 int cmd_compare(int argc, char** argv) {
-  Args a = parse_args(argc, argv, 2, {"--methods", "--oracle", "--json", "--sample", "--seed"}, {"--quiet"});
+  Args a = parse_args(argc, argv, 2, {"--methods", "--oracle", "--json", "--sample", "--seed", "--certificates"},
+                      {"--quiet"});
   ContactSet cs = one_file(a);
+  const auto methods = split_commas(a.need("--methods"));
+  if (methods.empty()) throw UsageError("--methods needs at least one method");
+  if (cs.dim == 3) {
+    SpatialOptions so;
+    a.whole("--sample", so.sample);
+    a.whole("--seed", so.seed);
+    so.oracle = a.opt("--oracle", "complete");
+    so.progress = !a.flag("--quiet");
+    so.certificates = a.opt("--certificates");
+    SpatialCompareResult r = compare_spatial(cs, methods, so);
+    std::fputs(compare_spatial_table(r).c_str(), stdout);
+    if (a.opts.count("--json")) {
+      Json j;
+      compare_spatial_json(j, r);
+      write_text(a.opt("--json"), j.str() + "\n");
+    }
+    return 0;
+  }
+  if (a.opts.count("--certificates"))
+    throw UsageError("--certificates is for dim-3 contacts (the certificates of the oracle 'complete')");
   CompareOptions co;
   a.whole("--sample", co.sample);
   a.whole("--seed", co.seed);
-  co.oracle = a.opt("--oracle", cs.dim == 3 ? "complete" : "exact");
+  co.oracle = a.opt("--oracle", "exact");
   co.progress = !a.flag("--quiet");
-  const auto methods = split_commas(a.need("--methods"));
-  if (methods.empty()) throw UsageError("--methods needs at least one method");
   CompareResult r = compare(cs, methods, co);
   std::fputs(compare_table(r).c_str(), stdout);
   if (a.opts.count("--json")) {

@@ -12,31 +12,40 @@ extern "C" {
 
 namespace fcv::flt {
 
-bool qhull_facets(const double (&pts)[4][3], const char* options, std::vector<HullFacet>& facets) {
+bool qhull_facets_nd(const std::vector<double>& points, int dim, const char* options, std::vector<HullFacetN>& facets) {
   static thread_local FILE* sink = std::fopen("/dev/null", "w");  // qhull's messages: not ours to print
   facets.clear();
   qhT qh_qh;
   qhT* qh = &qh_qh;
   qh_zero(qh, sink);
-  coordT points[12];
-  for (int i = 0; i < 4; ++i)
-    for (int k = 0; k < 3; ++k) points[3 * i + k] = pts[i][k];
+  std::vector<coordT> pts(points.begin(), points.end());
   char cmd[128];
   std::snprintf(cmd, sizeof cmd, "qhull %s", options);
-  const int exitcode = qh_new_qhull(qh, 3, 4, points, False, cmd, nullptr, sink);
+  const int count = static_cast<int>(points.size()) / dim;
+  const int exitcode = qh_new_qhull(qh, dim, count, pts.data(), False, cmd, nullptr, sink);
   if (exitcode == 0) {
     facetT* facet;
     FORALLfacets {
-      HullFacet f;
-      for (int k = 0; k < 3; ++k) f.normal[k] = facet->normal[k];
+      HullFacetN f;
+      f.normal.assign(facet->normal, facet->normal + dim);
       f.offset = facet->offset;
-      facets.push_back(f);
+      facets.push_back(std::move(f));
     }
   }
   qh_freeqhull(qh, !qh_ALL);
   int curlong, totlong;
   qh_memfreeshort(qh, &curlong, &totlong);
   return exitcode == 0;
+}
+
+bool qhull_facets(const double (&pts)[4][3], const char* options, std::vector<HullFacet>& facets) {
+  std::vector<double> p;
+  for (const auto& x : pts) p.insert(p.end(), x, x + 3);
+  std::vector<HullFacetN> f;
+  facets.clear();
+  if (!qhull_facets_nd(p, 3, options, f)) return false;
+  for (const auto& x : f) facets.push_back({{x.normal[0], x.normal[1], x.normal[2]}, x.offset});
+  return true;
 }
 
 bool exact_rule(const ContactSet& cs, const Quad& q, ExactRule rule, double tol) {

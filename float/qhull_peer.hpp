@@ -21,6 +21,13 @@ struct HullFacet {
 // qhull on four 3D points with the given options (without the leading "qhull"); false on a qhull error.
 bool qhull_facets(const double (&pts)[4][3], const char* options, std::vector<HullFacet>& facets);
 
+// Any dimension: points holds count·dim coordinates.
+struct HullFacetN {
+  std::vector<double> normal;
+  double offset;
+};
+bool qhull_facets_nd(const std::vector<double>& points, int dim, const char* options, std::vector<HullFacetN>& facets);
+
 // The facet rule of a peer, evaluated exactly on the exact wrenches of the quadruple (no qhull: its merging and
 // joggling are what "rounding" means for a peer). For each facet of the tetrahedron with outward normal a and
 // plane a·x = b, the origin's signed distance is −b/‖a‖. A flat tetrahedron is a qhull error: not FC.

@@ -48,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
               std::abort();
             }
           for (const auto& m : registry()) {
-            if (m.tier != Tier::Float || m.status_batch || !m.is_available()) continue;
+            if (m.tier != Tier::Float || m.spatial() || m.status_batch || !m.is_available()) continue;
             if (m.decide(cs, q) == truth) continue;
             if (std::FILE* f = record_file()) {
               std::fprintf(f, "%s %s exact=%d said=%d", cls.c_str(), m.name.c_str(), truth ? 1 : 0, truth ? 0 : 1);

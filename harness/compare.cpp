@@ -51,6 +51,8 @@ std::uint64_t run_method_check(const Method& m, const ContactSet& cs, bool all_q
   if (!m.is_available()) throw std::invalid_argument("method '" + m.name + "' is not available: " + m.why_unavailable);
   if (m.input == "planar-frictionless-4" && (cs.dim != 2 || cs.mu != 0.0))
     throw std::invalid_argument("method '" + m.name + "' takes planar frictionless contacts (dim 2, mu 0)");
+  if (m.spatial() && cs.dim != 3)
+    throw std::invalid_argument("method '" + m.name + "' takes spatial contacts (dim 3)");
   const std::uint64_t q = quad_count(cs.size());
   if (!all_quadruples) return q;
   if (q > kMaxQueries)

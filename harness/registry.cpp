@@ -5,6 +5,7 @@
 #include "exact/findints_exact.hpp"
 #include "float/qhull_peer.hpp"
 #include "harness/scipy_peer.hpp"
+#include "harness/spatial.hpp"
 #include "exact/planar_fc_memo.hpp"
 #include "oracle/positive_span_lp.hpp"
 #include "oracle/quickhull.hpp"
@@ -121,6 +122,7 @@ std::vector<Method> build() {
                      Contract::DecidesFC, in, orc::quickhull_fc_all, orc::quickhull_fc, nullptr, nullptr, ""});
   r.push_back(Method{"lp", Tier::Oracle, "exact LP positive span (CGAL QP solver over Gmpq)", Contract::DecidesFC,
                      in, orc::lp_planar_fc_all, orc::lp_planar_fc, nullptr, nullptr, ""});
+  append_spatial_methods(r);
   return r;
 }
 

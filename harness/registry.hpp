@@ -40,6 +40,11 @@ struct Method {
   // Enumerators: the same exact evaluation for one quadruple (Algorithm 1 on its four contacts decides it alone).
   bool (*exact_eval)(const ContactSet&, const Quad&) = nullptr;
   bool is_available() const { return available == nullptr || available(); }
+  // Spatial methods: what a fault that persists in the exact evaluation (exact_eval) is called in tables —
+  // "linearization" for the polyhedral peers, "algorithmic" otherwise; status 2 is a hull/solver failure.
+  const char* algorithmic_label = "algorithmic";
+  bool hull_flag = false;  // status 2 means "hull failed" (qhull) rather than "solver failed"
+  bool spatial() const { return input.rfind("spatial", 0) == 0; }
 };
 
 const std::vector<Method>& registry();

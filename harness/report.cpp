@@ -261,7 +261,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
       const bool e = find_method("exact")->decide(cs, q);
       std::string wrong;
       for (const auto& m : registry())
-        if (m.tier == Tier::Float && m.is_available() && m.decide(cs, q) != e) {
+        if (m.tier == Tier::Float && !m.spatial() && m.is_available() && m.decide(cs, q) != e) {
           if (!wrong.empty()) wrong += ", ";
           wrong += "`";
           wrong += m.name;

@@ -35,7 +35,7 @@ TEST(Regressions, ExactVerdictsHold) {
       EXPECT_EQ(find_method(name)->decide(cs, q), expected) << f << " / " << name;
     std::string floats;
     for (const auto& m : registry())
-      if (m.tier == Tier::Float && m.is_available())
+      if (m.tier == Tier::Float && !m.spatial() && m.is_available())
         floats += " " + m.name + "=" + (m.decide(cs, q) ? "fc" : "not-fc");
     std::printf("  %s: exact %s;%s\n", std::filesystem::path(f).filename().c_str(), expected ? "fc" : "not-fc",
                 floats.c_str());

@@ -1,0 +1,321 @@
+// harness/compare3d.cpp — see compare3d.hpp.
+#include "harness/compare3d.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "harness/compare.hpp"
+#include "harness/progress.hpp"
+#include "model/exact_number.hpp"
+#include "oracle/complete.hpp"
+
+namespace fcv {
+
+namespace {
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+constexpr std::size_t kChunk = 4096;
+
+void write_certificate(std::ofstream& out, bool& first, const Quad& q, const orc::Certificate& c) {
+  std::string s = first ? "\n" : ",\n";
+  first = false;
+  s += "{\"quad\":[" + std::to_string(q[0]) + "," + std::to_string(q[1]) + "," + std::to_string(q[2]) + "," +
+       std::to_string(q[3]) + "],\"verdict\":\"" + orc::verdict_name(c.verdict) + "\",\"stage\":\"" + c.stage + "\"";
+  if (c.verdict == orc::Verdict::FC) {
+    s += ",\"forces\":[";
+    for (std::size_t i = 0; i < c.forces.size(); ++i) {
+      s += i ? ",[" : "[";
+      for (int d = 0; d < 3; ++d) s += (d ? ",\"" : "\"") + rational_string(c.forces[i][static_cast<std::size_t>(d)]) + "\"";
+      s += "]";
+    }
+    s += "]";
+  } else if (c.verdict == orc::Verdict::NotFC) {
+    s += ",\"direction\":[";
+    for (int d = 0; d < 6; ++d) s += (d ? ",\"" : "\"") + rational_string(c.direction[static_cast<std::size_t>(d)]) + "\"";
+    s += "]";
+  }
+  s += "}";
+  out << s;
+}
+
+// Status of a method on every query, chunk by chunk, with progress.
+std::vector<std::uint8_t> statuses(const Method& m, const ContactSet& cs, const std::vector<Quad>& qs, bool progress,
+                                   double* seconds) {
+  ProgressPrinter pp(m.name, progress);
+  const double t0 = now_s();
+  std::vector<std::uint8_t> all;
+  all.reserve(qs.size());
+  std::vector<Quad> chunk;
+  std::vector<std::uint8_t> st;
+  for (std::size_t i0 = 0; i0 < qs.size(); i0 += kChunk) {
+    const std::size_t i1 = std::min(qs.size(), i0 + kChunk);
+    chunk.assign(qs.begin() + static_cast<std::ptrdiff_t>(i0), qs.begin() + static_cast<std::ptrdiff_t>(i1));
+    m.status_batch(cs, chunk, st);
+    if (st.size() != chunk.size()) throw std::runtime_error("method '" + m.name + "' answered the wrong number of grasps");
+    all.insert(all.end(), st.begin(), st.end());
+    pp.hook()(i1, qs.size());
+  }
+  *seconds = now_s() - t0;
+  return all;
+}
+}  // namespace
+
+SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std::string>& names,
+                                     const SpatialOptions& opt) {
+  SpatialCompareResult r;
+  r.file = cs.file;
+  r.object = cs.object;
+  r.n = cs.size();
+  r.mu = cs.mu;
+  r.oracle = find_method(opt.oracle);
+  if (!r.oracle) throw std::invalid_argument("unknown oracle '" + opt.oracle + "'");
+  if (!r.oracle->spatial() || r.oracle->tier == Tier::Float)
+    throw std::invalid_argument("oracle '" + opt.oracle + "' is not a spatial exact oracle (use complete)");
+  run_method_check(*r.oracle, cs, false);
+  std::vector<const Method*> ms;
+  for (const auto& n : names) {
+    const Method* m = find_method(n);
+    if (!m) throw std::invalid_argument("unknown method '" + n + "' (fcv methods lists them)");
+    run_method_check(*m, cs, false);
+    if (!m->spatial()) throw std::invalid_argument("method '" + n + "' takes planar contacts");
+    ms.push_back(m);
+  }
+  if (cs.size() < 4) throw std::invalid_argument("a spatial compare needs at least 4 contacts");
+  std::vector<Quad> qs;
+  if (opt.sample) {
+    qs = sample_quads(static_cast<std::uint32_t>(cs.size()), opt.sample, opt.seed);
+    r.sampled = true;
+    r.seed = opt.seed;
+  } else {
+    if (quad_count(cs.size()) > 200000000ULL)
+      throw std::invalid_argument(std::to_string(cs.size()) + " contacts: too many quadruples for an all-quadruple "
+                                  "spatial run; use --sample K");
+    qs = sample_quads(static_cast<std::uint32_t>(cs.size()), quad_count(cs.size()), 1);  // all, lexicographic
+  }
+  r.queries = qs.size();
+
+  // The oracle, with certificates when asked (streamed, chunk by chunk).
+  std::vector<std::uint8_t> truth;
+  {
+    const bool certs = !opt.certificates.empty();
+    if (certs && r.oracle->name != "complete")
+      throw std::invalid_argument("--certificates needs the oracle 'complete'");
+    std::ofstream out;
+    bool first = true;
+    if (certs) {
+      out.open(opt.certificates, std::ios::binary);
+      if (!out) throw std::runtime_error("cannot write " + opt.certificates);
+      out << "{\"input\":{\"file\":\"" << cs.file << "\",\"object\":\"" << cs.object << "\",\"dim\":3,\"n\":"
+          << cs.size() << ",\"mu\":" << [&] {
+               char b[64];
+               std::snprintf(b, sizeof b, "%.17g", cs.mu);
+               return std::string(b);
+             }()
+          << "},\"mu\":\"" << rational_string(exact_q(cs.mu)) << "\",\"certificates\":[";
+    }
+    ProgressPrinter pp(r.oracle->name, opt.progress);
+    const double t0 = now_s();
+    std::vector<Quad> chunk;
+    std::vector<std::uint8_t> st;
+    std::vector<orc::Certificate> cv;
+    for (std::size_t i0 = 0; i0 < qs.size(); i0 += kChunk) {
+      const std::size_t i1 = std::min(qs.size(), i0 + kChunk);
+      chunk.assign(qs.begin() + static_cast<std::ptrdiff_t>(i0), qs.begin() + static_cast<std::ptrdiff_t>(i1));
+      if (r.oracle->name == "complete") {
+        orc::complete_status_batch(cs, chunk, st, &cv);
+        for (std::size_t i = 0; i < chunk.size(); ++i) {
+          ++r.stages[cv[i].stage];
+          if (certs) write_certificate(out, first, chunk[i], cv[i]);
+        }
+      } else {
+        r.oracle->status_batch(cs, chunk, st);
+      }
+      truth.insert(truth.end(), st.begin(), st.end());
+      pp.hook()(i1, qs.size());
+    }
+    r.oracle_seconds = now_s() - t0;
+    if (certs) {
+      out << "\n]}\n";
+      if (!out) throw std::runtime_error("cannot write " + opt.certificates);
+    }
+  }
+  for (auto t : truth) {
+    if (t == 1) ++r.oracle_fc;
+    else if (t == 0) ++r.oracle_not_fc;
+    else ++r.oracle_undecided;
+  }
+
+  for (const Method* m : ms) {
+    SpatialMethodResult mr;
+    mr.method = m;
+    std::vector<std::uint8_t> said;
+    if (m == r.oracle) said = truth, mr.seconds = r.oracle_seconds;
+    else said = statuses(*m, cs, qs, opt.progress, &mr.seconds);
+    mr.attributed = m->tier == Tier::Float;
+    const bool filter = m->contract == Contract::Necessary;
+    std::vector<std::size_t> faults;
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      const bool fc = said[i] == 1;
+      if (fc) ++mr.fc;
+      if (said[i] == 2) {
+        ++mr.failed;
+        if (truth[i] == 1) ++mr.failed_fc;
+      }
+      if (truth[i] == 2) {
+        if (fc && m != r.oracle) ++mr.fc_on_undecided;
+        continue;
+      }
+      const bool t = truth[i] == 1;
+      if (!t && !fc && (filter || true)) ++mr.rejected_not_fc;
+      if (fc == t) continue;
+      if (fc) ++mr.false_positive;
+      else ++mr.false_negative;
+      faults.push_back(i);
+    }
+    // attribution (exact_eval only on the faults)
+    if (mr.attributed) {
+      for (auto i : faults) {
+        const bool fc = said[i] == 1, t = truth[i] == 1;
+        const bool persists = m->exact_eval && m->exact_eval(cs, qs[i]) != t;
+        if (fc) (persists ? mr.fp_algorithmic : mr.fp_rounding)++;
+        else (persists ? mr.fn_algorithmic : mr.fn_rounding)++;
+      }
+    }
+    for (std::size_t e = 0; e < faults.size() && e < opt.max_examples; ++e) mr.examples.push_back(qs[faults[e]]);
+    r.methods.push_back(std::move(mr));
+  }
+  return r;
+}
+
+void compare_spatial_json(Json& j, const SpatialCompareResult& r, bool with_timing) {
+  j.begin_object();
+  j.key("input");
+  j.begin_object();
+  j.field("file", r.file);
+  j.field("object", r.object);
+  j.field("dim", 3);
+  j.field("n", r.n);
+  j.field("mu", r.mu);
+  j.end_object();
+  j.field("queries", r.queries);
+  if (r.sampled) {
+    j.key("sample");
+    j.begin_object();
+    j.field("count", r.queries);
+    j.field("seed", r.seed);
+    j.end_object();
+  }
+  j.field("oracle", r.oracle->name);
+  j.field("oracle_fc", r.oracle_fc);
+  j.field("oracle_not_fc", r.oracle_not_fc);
+  j.field("oracle_undecided", r.oracle_undecided);
+  if (with_timing) j.field("oracle_seconds", r.oracle_seconds);
+  if (!r.stages.empty()) {
+    j.key("certificate_stages");
+    j.begin_object();
+    for (const auto& [k, v] : r.stages) j.field(k, v);
+    j.end_object();
+  }
+  const std::uint64_t decided = r.queries - r.oracle_undecided;
+  j.key("methods");
+  j.begin_array();
+  for (const auto& m : r.methods) {
+    j.begin_object();
+    j.field("name", m.method->name);
+    j.field("tier", tier_name(m.method->tier));
+    j.field("contract", contract_name(m.method->contract));
+    j.field("source", m.method->source);
+    j.field("fc", m.fc);
+    if (m.method == r.oracle || m.method->name == "complete") j.field("undecided", m.failed);
+    else j.field(m.method->hull_flag ? "hull_failed" : "solver_failed", m.failed);
+    j.field("false_positive", m.false_positive);
+    j.field("false_negative", m.false_negative);
+    j.field("fault_ratio", r.queries ? double(m.faults()) / double(r.queries) : 0.0);
+    j.field("compared", decided);
+    j.key("faults_per_fc");
+    if (r.oracle_fc) j.value(double(m.faults()) / double(r.oracle_fc));
+    else j.null();
+    j.field("fc_where_oracle_undecided", m.fc_on_undecided);
+    if (m.method->contract == Contract::Necessary) {
+      j.field("soundness_violations", m.false_negative);
+      j.key("specificity");
+      if (r.oracle_not_fc) j.value(double(m.rejected_not_fc) / double(r.oracle_not_fc));
+      else j.null();
+    }
+    if (m.attributed) {
+      const std::string lab = m.method->algorithmic_label;
+      j.key("attribution");
+      j.begin_object();
+      j.key("false_positive");
+      j.begin_object();
+      j.field("rounding", m.fp_rounding);
+      j.field(lab, m.fp_algorithmic);
+      j.end_object();
+      j.key("false_negative");
+      j.begin_object();
+      j.field("rounding", m.fn_rounding);
+      j.field(lab, m.fn_algorithmic);
+      j.end_object();
+      j.end_object();
+    }
+    if (with_timing) j.field("seconds", m.seconds);
+    else j.key("seconds"), j.null();
+    j.key("examples");
+    j.begin_array();
+    for (const auto& q : m.examples) {
+      j.begin_array();
+      for (auto i : q) j.value(static_cast<std::uint64_t>(i));
+      j.end_array();
+    }
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+}
+
+std::string compare_spatial_table(const SpatialCompareResult& r) {
+  std::string s;
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "%s: object %s, n = %llu, mu = %.17g, queries = %llu (%s), oracle %s: %llu FC, %llu not FC, "
+                "%llu undecided\n",
+                r.file.c_str(), r.object.c_str(), (unsigned long long)r.n, r.mu, (unsigned long long)r.queries,
+                r.sampled ? "a fixed-seed sample of distinct quadruples" : "all C(n,4) quadruples",
+                r.oracle->name.c_str(), (unsigned long long)r.oracle_fc, (unsigned long long)r.oracle_not_fc,
+                (unsigned long long)r.oracle_undecided);
+  s += b;
+  std::snprintf(b, sizeof b, "%-16s %-6s %-10s %9s %9s %8s %8s %10s %9s %8s  %s\n", "method", "tier", "contract", "fc",
+                "undec/fail", "FP", "FN", "fault %", "seconds", "sound.viol", "attribution FP / FN (rounding, algorithmic|linearization)");
+  s += b;
+  for (const auto& m : r.methods) {
+    std::string attr = "-";
+    if (m.attributed) {
+      char a[200];
+      std::snprintf(a, sizeof a, "FP %llu/%llu  FN %llu/%llu (%s)", (unsigned long long)m.fp_rounding,
+                    (unsigned long long)m.fp_algorithmic, (unsigned long long)m.fn_rounding,
+                    (unsigned long long)m.fn_algorithmic, m.method->algorithmic_label);
+      attr = a;
+    }
+    std::string sv = "-";
+    if (m.method->contract == Contract::Necessary) {
+      char a[64];
+      std::snprintf(a, sizeof a, "%llu spec %.4f", (unsigned long long)m.false_negative,
+                    r.oracle_not_fc ? double(m.rejected_not_fc) / double(r.oracle_not_fc) : 0.0);
+      sv = a;
+    }
+    std::snprintf(b, sizeof b, "%-16s %-6s %-10s %9llu %9llu %8llu %8llu %10.5f %9.3f %8s  %s\n",
+                  m.method->name.c_str(), tier_name(m.method->tier), contract_name(m.method->contract),
+                  (unsigned long long)m.fc, (unsigned long long)m.failed, (unsigned long long)m.false_positive,
+                  (unsigned long long)m.false_negative, r.queries ? 100.0 * double(m.faults()) / double(r.queries) : 0.0,
+                  m.seconds, sv.c_str(), attr.c_str());
+    s += b;
+  }
+  return s;
+}
+
+}  // namespace fcv

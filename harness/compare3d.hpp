@@ -1,0 +1,63 @@
+// harness/compare3d.hpp — the side-by-side runner for spatial (dim 3, frictional) contact sets (DESIGN.md §3, §5).
+// The oracle (default `complete`) answers fc / not-fc / undecided with a certificate; grasps it leaves undecided are
+// counted apart and are not faults of anybody. For each other method: FP and FN on the decided grasps; for float
+// methods each fault is attributed — `linearization` (or `algorithmic`) when the method's own discretisation,
+// evaluated exactly / at 256 bits, still disagrees with the oracle, `rounding` otherwise; status 2 answers (qhull or
+// solver failures) are counted and answered "not FC". For necessary conditions (filters): soundness violations
+// (rejections of grasps the oracle certifies as FC) and specificity (rejected not-FC / all not-FC).
+#pragma once
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "harness/json.hpp"
+#include "harness/registry.hpp"
+#include "model/contacts.hpp"
+#include "model/quad.hpp"
+
+namespace fcv {
+
+struct SpatialOptions {
+  std::string oracle = "complete";
+  bool progress = true;
+  std::uint64_t sample = 0;  // 0: every C(n,4) quadruple; K: K distinct quadruples, SplitMix64(seed)
+  std::uint64_t seed = 1;
+  std::string certificates;  // write the oracle's certificates here (JSON, DESIGN.md §5); "" none
+  std::size_t max_examples = 5;
+};
+
+struct SpatialMethodResult {
+  const Method* method = nullptr;
+  std::uint64_t fc = 0;                      // answers "FC"
+  std::uint64_t failed = 0, failed_fc = 0;   // status 2 (undecided for the oracle; hull/solver failures for peers)
+  std::uint64_t false_positive = 0, false_negative = 0;  // on grasps the oracle decided
+  std::uint64_t fc_on_undecided = 0;         // said FC where the oracle is undecided (not a fault)
+  bool attributed = false;
+  std::uint64_t fp_rounding = 0, fp_algorithmic = 0, fn_rounding = 0, fn_algorithmic = 0;
+  std::uint64_t rejected_not_fc = 0;         // filters: specificity numerator
+  double seconds = 0;
+  std::vector<Quad> examples;
+  std::uint64_t faults() const { return false_positive + false_negative; }
+};
+
+struct SpatialCompareResult {
+  std::string file, object;
+  std::uint64_t n = 0, queries = 0;
+  double mu = 0;
+  bool sampled = false;
+  std::uint64_t seed = 0;
+  const Method* oracle = nullptr;
+  std::uint64_t oracle_fc = 0, oracle_not_fc = 0, oracle_undecided = 0;
+  double oracle_seconds = 0;
+  std::map<std::string, std::uint64_t> stages;  // which stage of `complete` produced each certificate
+  std::vector<SpatialMethodResult> methods;
+};
+
+// Throws std::invalid_argument for unknown/unavailable methods or input the methods do not take.
+SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std::string>& methods,
+                                     const SpatialOptions& opt);
+void compare_spatial_json(Json& j, const SpatialCompareResult& r, bool with_timing = true);
+std::string compare_spatial_table(const SpatialCompareResult& r);
+
+}  // namespace fcv
