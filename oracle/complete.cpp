@@ -524,7 +524,9 @@ bool barrier_stage(const CompleteOracle& o, const std::vector<std::uint32_t>& id
 
 // Marginal grasps: the wrench cones span a closed half space only, and every separating direction makes some u_i
 // vanish (typically two contacts that cannot resist a moment about the line through them). Project the numerical
-// direction d exactly onto { u_i = 0 } for the contacts where |u_i| ≤ tol·|d|, and check.
+// direction d exactly onto { u_i = 0 } for the contacts where |u_i| ≤ tol·|d|, and check. At μ = 0 the dual cone
+// is a half space and the active constraints are the hyperplanes v·w_i = 0 (a polyhedral cone: a rational
+// separating direction always exists, on the face the numerical one points at).
 template <class T>
 bool marginal_stage(const CompleteOracle& o, const std::vector<std::uint32_t>& idx, const Vec<T>& dv, const T& tol,
                     Certificate& out) {
@@ -534,6 +536,7 @@ bool marginal_stage(const CompleteOracle& o, const std::vector<std::uint32_t>& i
   norm = sqrt(norm);
   if (!(norm > 0)) return false;
   const ContactSet& cs = o.contacts();
+  const bool ray = cs.mu == 0.0;
   std::vector<std::vector<Q>> rows;
   for (auto i : idx) {
     const auto& x = cs.contacts[i];
@@ -541,8 +544,22 @@ bool marginal_stage(const CompleteOracle& o, const std::vector<std::uint32_t>& i
     const T u0 = dv(0) + dv(4) * p[2] - dv(5) * p[1];
     const T u1 = dv(1) + dv(5) * p[0] - dv(3) * p[2];
     const T u2 = dv(2) + dv(3) * p[1] - dv(4) * p[0];
+    const Q P[3] = {exact_q(x.p[0]), exact_q(x.p[1]), exact_q(x.p[2])};
+    if (ray) {
+      // μ = 0: −K_i* is the half space u·n ≤ 0; the active constraint is the hyperplane v·w_i = u_i·n_i = 0
+      const T n[3] = {T(x.n[0]), T(x.n[1]), T(x.n[2])};
+      const T un = u0 * n[0] + u1 * n[1] + u2 * n[2];
+      const T nl = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      const T pl = T(1) + sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      using std::abs;
+      if (abs(un) > norm * nl * pl * tol) continue;
+      const Q N[3] = {exact_q(x.n[0]), exact_q(x.n[1]), exact_q(x.n[2])};
+      const Q3 t = cross({P[0], P[1], P[2]}, {N[0], N[1], N[2]});  // v·w = a·n + b·(p × n)
+      rows.push_back({N[0], N[1], N[2], t[0], t[1], t[2]});
+      continue;
+    }
     if (sqrt(u0 * u0 + u1 * u1 + u2 * u2) > norm * tol) continue;
-    const Q P[3] = {exact_q(x.p[0]), exact_q(x.p[1]), exact_q(x.p[2])};  // rows of u = a + b × p
+    // rows of u = a + b × p
     rows.push_back({Q(1), Q(0), Q(0), Q(0), P[2], -P[1]});
     rows.push_back({Q(0), Q(1), Q(0), -P[2], Q(0), P[0]});
     rows.push_back({Q(0), Q(0), Q(1), P[1], -P[0], Q(0)});

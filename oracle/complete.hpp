@@ -25,8 +25,10 @@
 //      min σ s.t. G_iᵀ v + σ n_i ∈ K_i*), run in double, then MPFR at 113 and 256 bits. A primal point with t > 0
 //      is projected exactly onto G f = 0 (f − Gᵀ(GGᵀ)⁻¹G f over Q) and checked; a dual point with σ < 0 gives the
 //      direction −ν_G, checked as it is (its coordinates, rounded, are rationals).
-//   3. marginal grasps (no strict certificate exists): the last dual direction is projected exactly onto
-//      { u_i = 0 } for the contacts where u_i vanishes numerically, and checked.
+//   3. marginal grasps (no strict certificate exists; common on polyhedra: two contacts that cannot resist a moment
+//      about the line through them): after each precision, the last dual direction is projected exactly onto
+//      { u_i = 0 } for the contacts where u_i vanishes numerically (at μ = 0 onto the hyperplanes v·w_i = 0 of the
+//      active contacts), and checked.
 // No code is shared with float/ or exact/ (DESIGN.md §1): only model/, GMP, MPFR, Eigen, Boost.Multiprecision.
 #pragma once
 #include <gmpxx.h>
