@@ -1,0 +1,79 @@
+"""fcv compare on dim-3 files: the JSON contract of the spatial runner, certificates written by `complete` and
+re-verified by scripts/check_certificates.py (sympy, no shared code), tampering detected, bad use rejected."""
+import json
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT, run
+
+OBJECTS = ['tetrahedron', 'cube', 'polyhedron-18', 'l-prism', 'sphere', 'cylinder']
+CHECKER = ROOT / 'scripts' / 'check_certificates.py'
+
+
+def compare(fcv, tmp_path, obj, methods, sample, seed=1):
+    certs, js = tmp_path / (obj + '.certs.json'), tmp_path / (obj + '.json')
+    r = run(fcv, 'compare', ROOT / 'corpus' / '3d' / (obj + '.contacts'), '--methods', methods, '--sample', sample,
+            '--seed', seed, '--certificates', certs, '--json', js, '--quiet')
+    assert r.returncode == 0, r.stderr
+    return certs, json.loads(js.read_text()), r.stdout
+
+
+@pytest.mark.parametrize('obj', OBJECTS)
+def test_every_certificate_of_complete_is_accepted_by_the_sympy_checker(fcv, tmp_path, obj):
+    certs, j, _ = compare(fcv, tmp_path, obj, 'complete,linearized-8,qhull6-8,socp-float', 120)
+    assert j['queries'] == 120 and j['oracle'] == 'complete' and j['input']['dim'] == 3
+    rows = {m['name']: m for m in j['methods']}
+    assert set(rows) == {'complete', 'linearized-8', 'qhull6-8', 'socp-float'}
+    assert 'undecided' in rows['complete'] and rows['complete']['false_positive'] == 0
+    for m in rows.values():
+        for k in ('name', 'tier', 'contract', 'fc', 'false_positive', 'false_negative', 'fault_ratio', 'seconds'):
+            assert k in m, (m['name'], k)
+    for name in ('linearized-8', 'qhull6-8'):
+        a = rows[name]['attribution']
+        assert set(a['false_positive']) == {'rounding', 'linearization'}
+    c = json.loads(certs.read_text())
+    assert len(c['certificates']) == 120
+    verdicts = [x['verdict'] for x in c['certificates']]
+    assert verdicts.count('fc') == j['oracle_fc'] == rows['complete']['fc']
+    assert verdicts.count('undecided') == j['oracle_undecided']
+    r = run(sys.executable, CHECKER, certs, '--quiet')
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert 'invalid 0' in r.stdout
+
+
+def test_tampered_certificates_are_rejected(fcv, tmp_path):
+    certs, j, _ = compare(fcv, tmp_path, 'cube', 'complete', 60)
+    c = json.loads(certs.read_text())
+    kinds = {x['verdict'] for x in c['certificates']}
+    assert {'fc', 'not-fc'} <= kinds, 'the sample should hold both kinds'
+    for kind in ('fc', 'not-fc'):
+        bad = json.loads(certs.read_text())
+        x = next(e for e in bad['certificates'] if e['verdict'] == kind)
+        if kind == 'fc':
+            x['forces'][0][0] = str(-int(x['forces'][0][0].split('/')[0]) - 1) + '/1'
+        else:
+            x['direction'] = ['-' + v if not v.startswith('-') else v[1:] for v in x['direction']]
+        p = tmp_path / ('bad-%s.json' % kind)
+        p.write_text(json.dumps(bad))
+        r = run(sys.executable, CHECKER, p, '--quiet')
+        assert r.returncode == 1, (kind, r.stdout, r.stderr)
+
+
+def test_certificates_are_deterministic(fcv, tmp_path):
+    (tmp_path / 'a').mkdir()
+    (tmp_path / 'b').mkdir()
+    a, _, _ = compare(fcv, tmp_path / 'a', 'sphere', 'complete', 80, seed=9)
+    b, _, _ = compare(fcv, tmp_path / 'b', 'sphere', 'complete', 80, seed=9)
+    assert a.read_bytes() == b.read_bytes()
+
+
+def test_spatial_use_errors(fcv, tmp_path):
+    planar = ROOT / 'corpus' / '2d' / 'hexagon.contacts'
+    r = run(fcv, 'compare', planar, '--methods', 'exact', '--certificates', tmp_path / 'c.json', '--quiet')
+    assert r.returncode == 2 and 'dim-3' in r.stderr
+    r = run(fcv, 'compare', planar, '--methods', 'linearized-8', '--quiet')
+    assert r.returncode == 2 and 'dim 3' in r.stderr
+    r = run(fcv, 'compare', ROOT / 'corpus' / '3d' / 'cube.contacts', '--methods', 'naive', '--quiet')
+    assert r.returncode == 2 and 'planar' in r.stderr
