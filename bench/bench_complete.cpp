@@ -35,9 +35,11 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--grasps") && i + 1 < argc) total = std::strtoull(argv[++i], nullptr, 10);
     else if (!std::strcmp(argv[i], "--objects") && i + 1 < argc) {
-      only = ",";
-      only += argv[++i];
-      only += ",";
+      const std::string list(argv[++i]);
+      only.reserve(list.size() + 2);
+      only.push_back(',');
+      only.append(list);
+      only.push_back(',');
     }
     else {
       std::fprintf(stderr, "usage: fcv_bench_complete [--grasps K] [--objects a,b,...]\n");
