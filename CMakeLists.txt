@@ -29,9 +29,10 @@ target_link_libraries(fcv_model PUBLIC ${GMPXX_LIB} ${GMP_LIB})
 # float/: faithful float implementations, one file per method.
 add_library(fcv_float STATIC float/naive.cpp float/naive_corrected.cpp float/naive_ld.cpp float/naive_fma.cpp
             float/findints.cpp float/findints_corrected.cpp float/qd.cpp float/qhull_peer.cpp float/qhull_graspit.cpp
-            float/qhull_openrave.cpp float/qhull_simox.cpp float/qhull6_8.cpp)
+            float/qhull_openrave.cpp float/qhull_simox.cpp float/qhull6_8.cpp float/nsc_filter.cpp float/nsc_filter_mpfr.cpp float/nsc_filter_exact.cpp)
 find_library(QHULL_R_LIB qhull_r REQUIRED)
-target_link_libraries(fcv_float PUBLIC fcv_model ${QHULL_R_LIB})
+find_library(MPFR_LIB mpfr REQUIRED)
+target_link_libraries(fcv_float PUBLIC fcv_model ${QHULL_R_LIB} CGAL::CGAL ${MPFR_LIB})
 set_source_files_properties(float/naive_fma.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
 
 # exact/: exact counterparts (never calls float/).
@@ -68,7 +69,7 @@ string(APPEND _emb "}  // namespace\nconst std::vector<EmbeddedFile>& embedded_c
 file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp CONTENT "${_emb}")
 
 # harness/: registry, side-by-side runner, fault classification, report.
-add_library(fcv_harness STATIC harness/registry.cpp harness/spatial.cpp harness/compare3d.cpp harness/compare.cpp harness/progress.cpp harness/scipy_peer.cpp
+add_library(fcv_harness STATIC harness/registry.cpp harness/spatial.cpp harness/compare3d.cpp harness/report3d.cpp harness/compare.cpp harness/progress.cpp harness/scipy_peer.cpp
             harness/socp_peer.cpp harness/python_peer.cpp
             harness/embedded_corpus.cpp
             ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)
@@ -77,7 +78,7 @@ target_compile_definitions(fcv_harness PRIVATE FCV_DEFAULT_PYTHON="${FCV_PYTHON}
                            FCV_DEFAULT_SCRIPTS="${CMAKE_SOURCE_DIR}/scripts")
 
 # fuzz/: degeneracy generators, the fcv fuzz campaign, the shrinker (libFuzzer targets: fuzz/build.sh).
-add_library(fcv_fuzzlib STATIC fuzz/generators.cpp fuzz/campaign.cpp fuzz/shrink.cpp)
+add_library(fcv_fuzzlib STATIC fuzz/generators.cpp fuzz/generators3d.cpp fuzz/campaign.cpp fuzz/shrink.cpp)
 target_link_libraries(fcv_fuzzlib PUBLIC fcv_harness)
 
 # The default campaign (fcv report) sits above fuzz/: it includes a fuzzing section.
@@ -89,7 +90,7 @@ option(FCV_FUZZ_TARGETS "Build the libFuzzer targets" OFF)
 set(FCV_FUZZ_ENGINE "-fsanitize=fuzzer" CACHE STRING "link flags of the fuzzing engine (OSS-Fuzz: LIB_FUZZING_ENGINE)")
 if(FCV_FUZZ_TARGETS)
   separate_arguments(_engine UNIX_COMMAND "${FCV_FUZZ_ENGINE}")
-  foreach(t fuzz_contacts_parser fuzz_planar_differential)
+  foreach(t fuzz_contacts_parser fuzz_planar_differential fuzz_spatial_differential)
     add_executable(${t} fuzz/${t}.cpp)
     target_link_libraries(${t} PRIVATE fcv_fuzzlib)
     target_link_options(${t} PRIVATE ${_engine})
@@ -109,4 +110,5 @@ target_link_libraries(fcv_bench_complete PRIVATE fcv_harness)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)
+  target_link_libraries(test_fuzz_spatial PRIVATE fcv_fuzzlib)  # the 3D decoders of the libFuzzer target (fuzz/)
 endif()

@@ -2,7 +2,7 @@
 //   fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--quiet]
 //   fcv enumerate FILE --method NAME --out OUT [--quiet]
 //   fcv classify FILE --method NAME --quads QFILE [--out OUT]
-//   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--quiet]
+//   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]
 //   fcv fuzz [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]
 //   fcv shrink FILE --method NAME [--out DIR]
 //   fcv methods
@@ -40,7 +40,7 @@ const char* kUsage =
     "  fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--quiet]\n"
     "  fcv enumerate FILE --method NAME --out OUT [--quiet]\n"
     "  fcv classify FILE --method NAME --quads QFILE [--out OUT]\n"
-    "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--quiet]\n"
+    "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]\n"
     "  fcv fuzz [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]\n"
     "  fcv shrink FILE --method NAME [--out DIR]\n"
     "  fcv methods\n";
@@ -255,8 +255,9 @@ int cmd_classify(int argc, char** argv) {
 }
 
 int cmd_report(int argc, char** argv) {
-  Args a = parse_args(argc, argv, 2, {"--corpus", "--out", "--sample", "--peer-sample", "--fuzz-count"},
-                      {"--no-timing", "--quiet"});
+  Args a = parse_args(argc, argv, 2,
+                      {"--corpus", "--out", "--sample", "--peer-sample", "--fuzz-count", "--table1-n", "--spatial-sample"},
+                      {"--no-timing", "--quiet", "--full"});
   if (!a.positional.empty()) throw UsageError("report takes no positional arguments");
   ReportOptions ro;
   ro.out_dir = a.opt("--out", ".");
@@ -265,7 +266,11 @@ int cmd_report(int argc, char** argv) {
   a.whole("--sample", ro.oracle_sample);
   a.whole("--peer-sample", ro.peer_sample);
   a.whole("--fuzz-count", ro.fuzz_count);
-  std::vector<ContactSet> objects;
+  if (a.flag("--full")) ro.table1_n = 100;
+  a.whole("--table1-n", ro.table1_n);
+  a.whole("--spatial-sample", ro.spatial_sample);
+  if (ro.table1_n < 4) throw UsageError("--table1-n needs at least 4 contacts");
+  std::vector<ContactSet> objects, objects3d;
   if (a.opts.count("--corpus")) {
     const std::string dir = a.opt("--corpus");
     std::vector<std::string> files;
@@ -276,20 +281,24 @@ int cmd_report(int argc, char** argv) {
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {
       ContactSet cs = read_contacts_file(f);
-      if (cs.dim != 2 || cs.mu != 0.0) {
-        std::fprintf(stderr, "fcv: %s: not planar frictionless (dim %d, mu %g): not in this 2D report\n", f.c_str(),
-                     cs.dim, cs.mu);
+      if (cs.dim == 3) {
+        objects3d.push_back(std::move(cs));
+        continue;
+      }
+      if (cs.mu != 0.0) {
+        std::fprintf(stderr, "fcv: %s: planar with friction (mu %g): not in this report\n", f.c_str(), cs.mu);
         continue;
       }
       objects.push_back(std::move(cs));
     }
-    if (objects.empty()) throw InputError(dir, 0, "no planar frictionless .contacts files");
+    if (objects.empty() && objects3d.empty()) throw InputError(dir, 0, "no .contacts files for the report");
     ro.corpus_label = dir;
   } else {
     objects = embedded_objects();
+    objects3d = embedded_objects_3d();
   }
   std::filesystem::create_directories(ro.out_dir);
-  run_report(objects, ro);
+  run_report(objects, objects3d, ro);
   std::fprintf(stderr, "fcv: wrote %s/report.md and %s/report.json\n", ro.out_dir.c_str(), ro.out_dir.c_str());
   return 0;
 }

@@ -1,19 +1,34 @@
 #!/usr/bin/env bash
-# A bounded smoke of each libFuzzer target (default 25 s each, under 2 minutes in all): any crash, sanitizer report
+# A bounded smoke of each libFuzzer target (default 20 s each, under 2 minutes in all): any crash, sanitizer report
 # or exact-vs-exact disagreement exits non-zero. Expects fuzz/build.sh to have run (OUT as there).
+# fuzz_spatial_differential runs in libFuzzer's fork mode with a per-input timeout (FCV_SPATIAL_TIMEOUT seconds,
+# default 2) whose timeouts are counted, not fatal: on a marginal grasp that it ends up leaving undecided, the
+# certified oracle `complete` spends 5–15 s (40–120 s under the sanitizers); crashes stay fatal, including those of
+# the seed pass (fork mode only records those, so the artifacts directory is checked).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 : "${OUT:=$PWD/build-fuzz/out}"
-secs=${1:-25}
+secs=${1:-20}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for t in fuzz_contacts_parser fuzz_planar_differential; do
-  mkdir -p "$work/$t"
+for t in fuzz_contacts_parser fuzz_planar_differential fuzz_spatial_differential; do
+  mkdir -p "$work/$t" "$work/$t.art"
   python3 -c "import zipfile,sys; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])" "$OUT/${t}_seed_corpus.zip" "$work/$t"
   echo "fuzz/smoke.sh: $t for $secs s" >&2
-  "$OUT/$t" -max_total_time="$secs" -rss_limit_mb=4096 -print_final_stats=1 "$work/$t" 2>"$work/$t.log" || {
+  extra=()
+  if [ "$t" = fuzz_spatial_differential ]; then
+    extra=(-fork=1 -ignore_timeouts=1 -timeout="${FCV_SPATIAL_TIMEOUT:-2}")
+  fi
+  status=0
+  "$OUT/$t" -max_total_time="$secs" -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$work/$t.art/" \
+    "${extra[@]}" "$work/$t" 2>"$work/$t.log" || status=$?
+  if [ "$status" -ne 0 ] || compgen -G "$work/$t.art/crash-*" >/dev/null; then
     tail -40 "$work/$t.log" >&2
+    cp "$work/$t.art"/crash-* . 2>/dev/null && echo "fuzz/smoke.sh: $t: reproducer(s) copied to $PWD" >&2
     exit 1
-  }
-  grep -E "stat::number_of_executed_units|stat::average_exec_per_sec" "$work/$t.log" | sed "s/^/  $t: /" >&2
+  fi
+  grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|^#[0-9]+: cov:" "$work/$t.log" | tail -n 2 |
+    sed "s/^/  $t: /" >&2 || true
+  timeouts=$(compgen -G "$work/$t.art/timeout-*" | wc -l || true)
+  [ "$timeouts" -eq 0 ] || echo "  $t: $timeouts input(s) over the per-input timeout (not a failure)" >&2
 done

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <thread>
 
 #include "harness/compare.hpp"
 #include "harness/progress.hpp"
@@ -170,12 +171,47 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
         continue;
       }
       const bool t = truth[i] == 1;
-      if (!t && !fc && (filter || true)) ++mr.rejected_not_fc;
+      if (!t && !fc) ++mr.rejected_not_fc;
       if (fc == t) continue;
-      if (fc) ++mr.false_positive;
-      else ++mr.false_negative;
+      if (fc) {
+        ++mr.false_positive;
+        if (filter) continue;  // a filter's false positive is not a fault (it is the complete method's job)
+      } else {
+        ++mr.false_negative;
+      }
       faults.push_back(i);
     }
+    mr.filter = filter;
+    if (filter && m->exact_eval) {
+      // the same algorithm evaluated exactly, on every query
+      mr.evaluated_exactly = true;
+      ProgressPrinter pp(m->name + " (evaluated exactly)", opt.progress);
+      const double t0 = now_s();
+      std::vector<std::uint8_t> ex(qs.size());
+      {
+        std::vector<std::thread> th;
+        for (unsigned t = 0; t < 2; ++t)
+          th.emplace_back([&, t] {
+            for (std::size_t i = t; i < qs.size(); i += 2) ex[i] = m->exact_eval(cs, qs[i]) ? 1 : 0;
+          });
+        for (auto& x : th) x.join();
+      }
+      pp.hook()(qs.size(), qs.size());
+      mr.exact_seconds = now_s() - t0;
+      for (std::size_t i = 0; i < qs.size(); ++i) {
+        const bool pass = said[i] == 1, epass = ex[i] == 1;
+        if (pass != epass) ++mr.float_vs_exact;
+        if (truth[i] == 2) continue;
+        if (truth[i] == 1 && !epass) {
+          ++mr.exact_soundness_violations;
+          if (m->explain_exact) ++mr.exact_violations_by_branch[m->explain_exact(cs, qs[i])];
+        }
+        if (truth[i] == 0 && !epass) ++mr.exact_rejected_not_fc;
+      }
+    }
+    if (filter && m->explain)
+      for (auto i : faults)
+        if (said[i] != 1) ++mr.violations_by_branch[m->explain(cs, qs[i])];
     // attribution (exact_eval only on the faults)
     if (mr.attributed) {
       for (auto i : faults) {
@@ -245,6 +281,25 @@ void compare_spatial_json(Json& j, const SpatialCompareResult& r, bool with_timi
       j.key("specificity");
       if (r.oracle_not_fc) j.value(double(m.rejected_not_fc) / double(r.oracle_not_fc));
       else j.null();
+      j.key("soundness_violations_by_branch");
+      j.begin_object();
+      for (const auto& [k, v] : m.violations_by_branch) j.field(k, v);
+      j.end_object();
+      if (m.evaluated_exactly) {
+        j.key("exact_evaluation");
+        j.begin_object();
+        j.field("disagreements_with_float", m.float_vs_exact);
+        j.field("soundness_violations", m.exact_soundness_violations);
+        j.key("specificity");
+        if (r.oracle_not_fc) j.value(double(m.exact_rejected_not_fc) / double(r.oracle_not_fc));
+        else j.null();
+        j.key("soundness_violations_by_branch");
+        j.begin_object();
+        for (const auto& [k, v] : m.exact_violations_by_branch) j.field(k, v);
+        j.end_object();
+        if (with_timing) j.field("seconds", m.exact_seconds);
+        j.end_object();
+      }
     }
     if (m.attributed) {
       const std::string lab = m.method->algorithmic_label;
@@ -314,6 +369,26 @@ std::string compare_spatial_table(const SpatialCompareResult& r) {
                   (unsigned long long)m.false_negative, r.queries ? 100.0 * double(m.faults()) / double(r.queries) : 0.0,
                   m.seconds, sv.c_str(), attr.c_str());
     s += b;
+  }
+  for (const auto& m : r.methods) {
+    if (!m.filter) continue;
+    std::snprintf(b, sizeof b, "%s: soundness_violations %llu, specificity %.6f, false positives (passes not FC) %llu\n",
+                  m.method->name.c_str(), (unsigned long long)m.false_negative,
+                  r.oracle_not_fc ? double(m.rejected_not_fc) / double(r.oracle_not_fc) : 0.0,
+                  (unsigned long long)m.false_positive);
+    s += b;
+    for (const auto& [k, v] : m.violations_by_branch) s += "  violation at " + k + ": " + std::to_string(v) + "\n";
+    if (m.evaluated_exactly) {
+      std::snprintf(b, sizeof b,
+                    "  evaluated exactly: soundness_violations %llu (algorithmic), specificity %.6f, float vs exact "
+                    "disagreements %llu\n",
+                    (unsigned long long)m.exact_soundness_violations,
+                    r.oracle_not_fc ? double(m.exact_rejected_not_fc) / double(r.oracle_not_fc) : 0.0,
+                    (unsigned long long)m.float_vs_exact);
+      s += b;
+      for (const auto& [k, v] : m.exact_violations_by_branch)
+        s += "  exact violation at " + k + ": " + std::to_string(v) + "\n";
+    }
   }
   return s;
 }

@@ -36,9 +36,17 @@ struct SpatialMethodResult {
   bool attributed = false;
   std::uint64_t fp_rounding = 0, fp_algorithmic = 0, fn_rounding = 0, fn_algorithmic = 0;
   std::uint64_t rejected_not_fc = 0;         // filters: specificity numerator
+  // Filters with an exact evaluation (evaluated on every query): disagreements float vs exact ("rounding faults"),
+  // the exact evaluation's own soundness violations (algorithmic), and both tallied per test and branch.
+  bool evaluated_exactly = false;
+  double exact_seconds = 0;
+  std::uint64_t float_vs_exact = 0, exact_soundness_violations = 0, exact_rejected_not_fc = 0;
+  std::map<std::string, std::uint64_t> violations_by_branch, exact_violations_by_branch;
   double seconds = 0;
   std::vector<Quad> examples;
-  std::uint64_t faults() const { return false_positive + false_negative; }
+  bool filter = false;
+  // A filter (necessary condition) errs only by rejecting an FC grasp; its false positives are its job.
+  std::uint64_t faults() const { return filter ? false_negative : false_positive + false_negative; }
 };
 
 struct SpatialCompareResult {

@@ -26,6 +26,7 @@ class Json {
     out_ += buf;
   }
   void null() { sep(); out_ += "null"; }
+  void raw(const std::string& json_value) { sep(); out_ += json_value; }  // an already-written value
   template <class T>
   void field(const std::string& k, const T& v) { key(k); value(v); }
   const std::string& str() const { return out_; }

@@ -45,6 +45,10 @@ struct Method {
   const char* algorithmic_label = "algorithmic";
   bool hull_flag = false;  // status 2 means "hull failed" (qhull) rather than "solver failed"
   bool spatial() const { return input.rfind("spatial", 0) == 0; }
+  // Filters: which test and sub-case decided a grasp ("test N / branch"), for the method itself and for its exact
+  // evaluation (soundness violations are tallied per test and branch).
+  std::string (*explain)(const ContactSet&, const Quad&) = nullptr;
+  std::string (*explain_exact)(const ContactSet&, const Quad&) = nullptr;
 };
 
 const std::vector<Method>& registry();

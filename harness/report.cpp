@@ -10,6 +10,7 @@
 #include "harness/compare.hpp"
 #include "harness/embedded_corpus.hpp"
 #include "harness/json.hpp"
+#include "harness/report3d.hpp"
 #include "model/contacts_io.hpp"
 #include "model/sample.hpp"
 
@@ -75,7 +76,8 @@ struct ObjectRun {
 
 }  // namespace
 
-std::string run_report(const std::vector<ContactSet>& objects, const ReportOptions& opt) {
+std::string run_report(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d,
+                       const ReportOptions& opt) {
   std::vector<ObjectRun> runs;
   const Method* qh = find_method("quickhull");
   const Method* gmp = find_method("exact-gmp");
@@ -277,6 +279,17 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
   md += "| Test object | sampled quadruples | `quickhull` agrees | `exact-gmp` agrees |\n|---|---:|---:|---:|\n";
   for (const auto& r : runs)
     md += "| " + r.cmp.object + " | " + num(r.sample) + " | " + num(r.qh_agree) + " | " + num(r.gmp_agree) + " |\n";
+  std::string md3;
+  Json j3;
+  if (!objects3d.empty()) {
+    Report3DOptions o3;
+    o3.timing = opt.timing;
+    o3.progress = opt.progress;
+    o3.table1_n = opt.table1_n;
+    o3.spatial_sample = opt.spatial_sample;
+    report_3d(objects3d, o3, md3, j3);
+    md += md3;
+  }
   md += "\n## How to read this report\n\n"
         "* A fault is a quadruple on which a float method's answer differs from the exact answer on the same input "
         "doubles. `findints` is the thesis' Algorithm 1 with FINDINTS (NSC-AL) in IEEE double, as the chapter reads; "
@@ -330,6 +343,10 @@ std::string run_report(const std::vector<ContactSet>& objects, const ReportOptio
   if (opt.fuzz_count) {
     j.key("fuzz");
     fuzz::fuzz_json(j, fz, opt.timing);
+  }
+  if (!objects3d.empty()) {
+    j.key("spatial");
+    j.raw(j3.str());
   }
   j.end_object();
 

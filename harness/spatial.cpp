@@ -4,10 +4,13 @@
 #include <mpfr.h>
 
 #include <boost/multiprecision/mpfr.hpp>
+#include <cmath>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 
 #include "float/linearized_cone.hpp"
+#include "float/nsc_filter.hpp"
 #include "float/qhull6_8.hpp"
 #include "float/qhull_peer.hpp"
 #include "harness/socp_peer.hpp"
@@ -31,9 +34,11 @@ mpq_class q_of(const Mp256& x) {
 // The peer: edges and torques in double, the double wrenches taken as exact rationals, decided by the exact LP.
 // The reference (high precision): edges at 256 bits, converted to rationals, torques p × e computed exactly — so
 // every edge wrench is exactly a force on the line through its contact (only the edge directions carry a 2^-256
-// rounding). What persists there is the linearization itself.
+// rounding). What persists there is the linearization itself. Status 0 / 1 (not FC / FC), or 2 when a double edge
+// is not finite (|n|² overflowing, or underflowing to 0, in the normalisation of a normal of magnitude beyond
+// 2^±511): the peer fails ("not FC", counted apart) rather than handing NaN to GMP (mpq_set_d raises SIGFPE).
 template <class T>
-bool linearized_at(const ContactSet& cs, const std::vector<std::uint32_t>& idx, int m, bool exact_torque) {
+std::uint8_t linearized_status(const ContactSet& cs, const std::vector<std::uint32_t>& idx, int m, bool exact_torque) {
   std::vector<std::vector<mpq_class>> v;
   for (auto i : idx) {
     std::vector<flt::Wrench6<T>> w;
@@ -41,7 +46,11 @@ bool linearized_at(const ContactSet& cs, const std::vector<std::uint32_t>& idx, 
     const mpq_class p[3] = {exact_q(cs.contacts[i].p[0]), exact_q(cs.contacts[i].p[1]), exact_q(cs.contacts[i].p[2])};
     for (const auto& x : w) {
       std::vector<mpq_class> r;
-      for (const auto& c : x) r.push_back(q_of(c));
+      for (const auto& c : x) {
+        if constexpr (std::is_same_v<T, double>)
+          if (!std::isfinite(c)) return 2;
+        r.push_back(q_of(c));
+      }
       if (exact_torque) {
         r[3] = p[1] * r[2] - p[2] * r[1];
         r[4] = p[2] * r[0] - p[0] * r[2];
@@ -50,7 +59,11 @@ bool linearized_at(const ContactSet& cs, const std::vector<std::uint32_t>& idx, 
       v.push_back(std::move(r));
     }
   }
-  return orc::positively_spans(v, 6);
+  return orc::positively_spans(v, 6) ? 1 : 0;
+}
+template <class T>
+bool linearized_at(const ContactSet& cs, const std::vector<std::uint32_t>& idx, int m, bool exact_torque) {
+  return linearized_status<T>(cs, idx, m, exact_torque) == 1;
 }
 
 std::vector<std::uint32_t> as_vec(const Quad& q) { return {q[0], q[1], q[2], q[3]}; }
@@ -72,7 +85,7 @@ void parallel_for(std::size_t n, F&& f) {
 template <int M>
 void linearized_batch(const ContactSet& cs, const std::vector<Quad>& qs, std::vector<std::uint8_t>& st) {
   st.assign(qs.size(), 0);
-  parallel_for(qs.size(), [&](std::size_t i) { st[i] = linearized_at<double>(cs, as_vec(qs[i]), M, false) ? 1 : 0; });
+  parallel_for(qs.size(), [&](std::size_t i) { st[i] = linearized_status<double>(cs, as_vec(qs[i]), M, false); });
 }
 template <int M>
 bool linearized_exactly(const ContactSet& cs, const Quad& q) {
@@ -97,6 +110,32 @@ void socp_batch(const ContactSet& cs, const std::vector<Quad>& qs, std::vector<s
   for (const auto& x : a) st.push_back(x.status);
 }
 bool socp_avail() { return socp_available(); }
+
+// Seed 000's filter: the faithful double code, MPFR at 113 / 256 bits, exact (CORE::Expr), and the corrected one.
+template <int Kind, flt::NscVariant V>
+flt::NscOutcome nsc(const ContactSet& cs, const Quad& q) {
+  if constexpr (Kind == 0) return flt::nsc_filter_double(cs, q, V);
+  else if constexpr (Kind == 1) return flt::nsc_filter_mpfr(cs, q, V, 113);
+  else if constexpr (Kind == 2) return flt::nsc_filter_mpfr(cs, q, V, 256);
+  else return flt::nsc_filter_exact(cs, q, V);
+}
+template <int Kind, flt::NscVariant V>
+void nsc_batch(const ContactSet& cs, const std::vector<Quad>& qs, std::vector<std::uint8_t>& st) {
+  st.assign(qs.size(), 0);
+  parallel_for(qs.size(), [&](std::size_t i) { st[i] = nsc<Kind, V>(cs, qs[i]).pass ? 1 : 0; });
+}
+template <int Kind, flt::NscVariant V>
+bool nsc_pass(const ContactSet& cs, const Quad& q) {
+  return nsc<Kind, V>(cs, q).pass;
+}
+template <int Kind, flt::NscVariant V>
+std::string nsc_explain(const ContactSet& cs, const Quad& q) {
+  const flt::NscOutcome o = nsc<Kind, V>(cs, q);
+  if (o.pass) return "passed";
+  return (o.test == 0 ? std::string("test 1 (forces)") : "test " + std::to_string(o.test + 1) + " (torques at p" +
+                                                            std::to_string(o.test) + ")") +
+         " / " + o.branch;
+}
 
 Method spatial(std::string name, Tier tier, std::string source,
                void (*batch)(const ContactSet&, const std::vector<Quad>&, std::vector<std::uint8_t>&),
@@ -130,6 +169,31 @@ void append_spatial_methods(std::vector<Method>& r) {
                       "GraspIt! src/gws.cpp: 8-edge wrenches, qhull 'Pp n Qx C-0.0001' in R^6, no offset > 0",
                       qhull_batch, linearized_exactly<8>, lin));
   r.back().hull_flag = true;
+  using flt::NscVariant;
+  auto filter = [&](std::string name, Tier tier, std::string source,
+                    void (*batch)(const ContactSet&, const std::vector<Quad>&, std::vector<std::uint8_t>&),
+                    bool (*exactly)(const ContactSet&, const Quad&), std::string (*explain)(const ContactSet&, const Quad&),
+                    std::string (*explain_exact)(const ContactSet&, const Quad&)) {
+    Method m = spatial(std::move(name), tier, std::move(source), batch, exactly, "algorithmic");
+    m.contract = Contract::Necessary;
+    m.explain = explain;
+    m.explain_exact = explain_exact;
+    r.push_back(m);
+  };
+  constexpr auto F = NscVariant::Faithful;
+  constexpr auto C = NscVariant::Corrected;
+  filter("nsc-filter", Tier::Float, "seed 000 §3.1–§5.2 (Niparnan et al.): force and torque positive span, double",
+         nsc_batch<0, F>, nsc_pass<3, F>, nsc_explain<0, F>, nsc_explain<3, F>);
+  filter("nsc-filter-mpfr", Tier::Float, "seed 000's filter at MPFR 113 bits", nsc_batch<1, F>, nsc_pass<3, F>,
+         nsc_explain<1, F>, nsc_explain<3, F>);
+  filter("nsc-filter-mpfr256", Tier::Float, "seed 000's filter at MPFR 256 bits", nsc_batch<2, F>, nsc_pass<3, F>,
+         nsc_explain<2, F>, nsc_explain<3, F>);
+  filter("nsc-filter-exact", Tier::Exact, "seed 000's filter evaluated exactly (CORE::Expr, square roots and all)",
+         nsc_batch<3, F>, nullptr, nsc_explain<3, F>, nullptr);
+  filter("nsc-filter-corrected", Tier::Float, "seed 000's filter with fcv's corrections (see float/nsc_filter_algorithm.hpp), double",
+         nsc_batch<0, C>, nsc_pass<3, C>, nsc_explain<0, C>, nsc_explain<3, C>);
+  filter("nsc-filter-corrected-exact", Tier::Exact, "fcv's corrected filter evaluated exactly (CORE::Expr)",
+         nsc_batch<3, C>, nullptr, nsc_explain<3, C>, nullptr);
   Method s = spatial("socp-float", Tier::Float,
                      "seed 000 §7.1, Han, Trinkle & Li 2000 as a float SOCP (cvxpy + Clarabel, default tolerances)",
                      socp_batch, nullptr, "algorithmic");

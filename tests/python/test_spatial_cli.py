@@ -77,3 +77,51 @@ def test_spatial_use_errors(fcv, tmp_path):
     assert r.returncode == 2 and 'dim 3' in r.stderr
     r = run(fcv, 'compare', ROOT / 'corpus' / '3d' / 'cube.contacts', '--methods', 'naive', '--quiet')
     assert r.returncode == 2 and 'planar' in r.stderr
+
+
+def test_report_3d_sections_are_deterministic(fcv, tmp_path):
+    corpus = tmp_path / 'corpus'
+    corpus.mkdir()
+    for obj in ('cube', 'sphere'):
+        (corpus / (obj + '.contacts')).write_bytes((ROOT / 'corpus' / '3d' / (obj + '.contacts')).read_bytes())
+    outs = []
+    for k in range(2):
+        o = tmp_path / ('out%d' % k)
+        r = run(fcv, 'report', '--corpus', corpus, '--out', o, '--no-timing', '--table1-n', '14',
+                '--spatial-sample', '40', '--fuzz-count', '2', '--quiet')
+        assert r.returncode == 0, r.stderr
+        outs.append(o)
+    for name in ('report.md', 'report.json'):
+        assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes()
+    md = (outs[0] / 'report.md').read_text()
+    assert '3D: the certified oracle against linearized friction cones' in md
+    assert 'Seed 000, Table 1' in md and '15,486.24' in md  # the paper's numbers beside ours
+    d = json.loads((outs[0] / 'report.json').read_text())
+    t1 = d['spatial']['table1']
+    assert [t['object'] for t in t1] == ['cube', 'sphere']
+    for t in t1:
+        assert t['grasps'] == 1001 and t['n'] == 14  # C(14, 4)
+        rows = {m['name']: m for m in t['compare']['methods']}
+        assert rows['nsc-filter-corrected']['soundness_violations'] == 0
+        assert rows['nsc-filter-corrected']['exact_evaluation']['soundness_violations'] == 0
+        assert 0 <= rows['nsc-filter']['specificity'] <= 1
+        # the pipeline keeps every FC grasp the filter passes
+        assert t['fc_kept_by_pipeline'] == t['compare']['oracle_fc'] - rows['nsc-filter']['soundness_violations']
+    assert len(d['spatial']['linearized']) == 2
+
+
+def test_compare_filters_prints_soundness_and_specificity(fcv, tmp_path):
+    js = tmp_path / 'f.json'
+    r = run(fcv, 'compare', ROOT / 'corpus' / '3d' / 'l-prism.contacts', '--methods',
+            'nsc-filter,nsc-filter-exact,nsc-filter-mpfr,nsc-filter-corrected', '--oracle', 'complete',
+            '--sample', '300', '--json', js, '--quiet')
+    assert r.returncode == 0, r.stderr
+    j = json.loads(js.read_text())
+    rows = {m['name']: m for m in j['methods']}
+    for name in ('nsc-filter', 'nsc-filter-exact', 'nsc-filter-mpfr', 'nsc-filter-corrected'):
+        assert name + ': soundness_violations ' in r.stdout
+        assert rows[name]['contract'] == 'necessary'
+        assert 'soundness_violations' in rows[name] and 'specificity' in rows[name]
+    assert rows['nsc-filter-corrected']['soundness_violations'] == 0
+    # the exact tier row and the faithful filter's exact evaluation are the same computation
+    assert rows['nsc-filter-exact']['soundness_violations'] == rows['nsc-filter']['exact_evaluation']['soundness_violations']

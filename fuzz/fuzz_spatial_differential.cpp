@@ -1,0 +1,110 @@
+// fuzz/fuzz_spatial_differential.cpp — libFuzzer target, spatial frictional four-contact input: the bytes decode
+// through the degeneracy-making 3D decoders of fuzz/generators3d.hpp into 4–6 contacts (dim 3, μ from a short
+// list), the next word picks ONE of their quadruples, and the certified oracle `complete` decides it.
+//
+// Exact against exact (a violation is a bug in fcv: the set goes to stderr in the contacts format, then abort):
+//   (a) every fc / not-fc certificate of `complete` passes the oracle's exact check, CompleteOracle::valid;
+//   (b) the inscribed 8-edge pyramid at 256 bits decided by the exact LP (linearized_fc(…, 8, true)), an inner
+//       approximation, never says FC where `complete` certifies not FC.
+// Float beside it: every spatial float method of the registry that is available — linearized-4, linearized-8,
+// linearized-16, qhull6-8 (and the filters of the registry, whose faults are soundness violations only: a necessary
+// condition rejecting an FC grasp) — through its batch status. `socp-float` is left out: it starts a Python process per
+// call, far too slow for libFuzzer (bench_complete and `fcv compare` run it in batches). A float answer that
+// differs from a decided `complete` verdict (undecided grasps are skipped) is recorded, not a crash: appended as
+// one line `CLASS METHOD complete=fc|not-fc said=0|1|2 mu=%a` and the four contacts (px py pz nx ny nz, %a) to the
+// file named by $FCV_FUZZ_RECORD when that is set (said=2: the hull or solver failed, answered "not FC").
+//
+// Speed: the exact LPs of linearized-m cost ~1 ms and more under the sanitizers, so the heavy part — the
+// linearized-16 peer and check (b) — runs on one execution in eight only: those whose word after the quadruple
+// pick is 1 mod 8 (a word of the input, so an input always takes the same path; inputs that have run out of bytes
+// read zero words and skip it).
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "fuzz/generators3d.hpp"
+#include "harness/registry.hpp"
+#include "harness/spatial.hpp"
+#include "model/contacts_io.hpp"
+#include "oracle/complete.hpp"
+
+namespace {
+std::FILE* record_file() {
+  static std::FILE* f = [] {
+    const char* path = std::getenv("FCV_FUZZ_RECORD");
+    return path && *path ? std::fopen(path, "a") : nullptr;
+  }();
+  return f;
+}
+
+[[noreturn]] void bug(const char* what, const fcv::ContactSet& cs, const fcv::Quad& q, const fcv::orc::Certificate& c) {
+  std::fprintf(stderr, "fcv fuzz: %s (complete: %s, stage %s) on quadruple %u %u %u %u of\n%s", what,
+               fcv::orc::verdict_name(c.verdict), c.stage.c_str(), q[0], q[1], q[2], q[3],
+               fcv::format_contacts(cs).c_str());
+  std::abort();
+}
+
+const std::vector<const fcv::Method*>& float_methods() {
+  static const std::vector<const fcv::Method*> v = [] {
+    std::vector<const fcv::Method*> r;
+    for (const auto& m : fcv::registry())
+      if (m.spatial() && m.tier == fcv::Tier::Float && m.status_batch && m.name != "socp-float" && m.is_available())
+        r.push_back(&m);
+    return r;
+  }();
+  return v;
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace fcv;
+  fuzz::ByteWords words(data, size);
+  std::string cls;
+  const ContactSet cs = fuzz::decode_any_spatial(words, &cls);
+  const auto n = static_cast<std::uint32_t>(cs.size());
+  std::uint32_t pick = words.below(static_cast<std::uint32_t>(quad_count(n)));
+  const bool heavy = words.next() % 8 == 1;
+  Quad q{};
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j)
+      for (std::uint32_t k = j + 1; k < n; ++k)
+        for (std::uint32_t l = k + 1; l < n; ++l)
+          if (pick-- == 0) q = {i, j, k, l};
+  const std::vector<std::uint32_t> idx{q[0], q[1], q[2], q[3]};
+
+  const orc::CompleteOracle oracle(cs);
+  const orc::Certificate cert = oracle.decide(idx);
+  if (cert.verdict != orc::Verdict::Undecided && !oracle.valid(idx, cert))
+    bug("a certificate of complete fails its exact check", cs, q, cert);
+  if (heavy && cert.verdict == orc::Verdict::NotFC && linearized_fc(cs, idx, 8, true))
+    bug("the inscribed 8-edge pyramid (256 bits, exact LP) says FC where complete certifies not FC", cs, q, cert);
+  if (cert.verdict == orc::Verdict::Undecided) return 0;
+  const bool truth = cert.verdict == orc::Verdict::FC;
+
+  std::vector<std::uint8_t> st;
+  for (const Method* m : float_methods()) {
+    if (!heavy && m->name == "linearized-16") continue;
+    m->status_batch(cs, {q}, st);
+    if (st.size() != 1) bug(("the batch status of " + m->name + " has the wrong length").c_str(), cs, q, cert);
+    const bool said_fc = st[0] == 1;
+    // decides-FC: any difference; a necessary condition (filter) errs only by rejecting an FC grasp, a sufficient
+    // one only by accepting a grasp that is not FC
+    const bool fault = m->contract == Contract::DecidesFC    ? said_fc != truth
+                       : m->contract == Contract::Necessary ? truth && !said_fc
+                                                            : !truth && said_fc;
+    if (!fault) continue;
+    if (std::FILE* f = record_file()) {
+      std::fprintf(f, "%s %s complete=%s said=%d mu=%a", cls.c_str(), m->name.c_str(), truth ? "fc" : "not-fc",
+                   static_cast<int>(st[0]), cs.mu);
+      for (auto x : q) {
+        const Contact& c = cs.contacts[x];
+        std::fprintf(f, "  %a %a %a %a %a %a", c.p[0], c.p[1], c.p[2], c.n[0], c.n[1], c.n[2]);
+      }
+      std::fprintf(f, "\n");
+      std::fflush(f);
+    }
+  }
+  return 0;
+}
