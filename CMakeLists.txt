@@ -107,6 +107,8 @@ add_executable(fcv_bench_findints bench/bench_findints.cpp)
 target_link_libraries(fcv_bench_findints PRIVATE fcv_harness)
 add_executable(fcv_bench_complete bench/bench_complete.cpp)
 target_link_libraries(fcv_bench_complete PRIVATE fcv_harness)
+add_executable(fcv_bench_nsc bench/bench_nsc.cpp)
+target_link_libraries(fcv_bench_nsc PRIVATE fcv_harness)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -7,3 +7,5 @@ bash scripts/build.sh >/dev/null
 .venv/bin/python scripts/gen_corpus_2d.py build/bench-corpus-400 --count 400
 ./build/fcv_bench_exact
 ./build/fcv_bench_findints --dir400 build/bench-corpus-400 "$@"
+./build/fcv_bench_complete
+./build/fcv_bench_nsc

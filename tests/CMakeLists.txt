@@ -15,6 +15,7 @@ set_tests_properties(pytest PROPERTIES ENVIRONMENT "FCV_BIN=$<TARGET_FILE:fcv>" 
 add_test(NAME bench_smoke COMMAND fcv_bench_exact ${CMAKE_SOURCE_DIR}/corpus/2d/star.contacts --reps 1 --gmp-quads 2000)
 add_test(NAME bench_findints_smoke COMMAND fcv_bench_findints --reps 1 --objects star)
 add_test(NAME bench_complete_smoke COMMAND fcv_bench_complete --grasps 120)
+add_test(NAME bench_nsc_smoke COMMAND fcv_bench_nsc --grasps 50 --reps 1)
 # A bounded differential campaign: fcv fuzz exits 1 if two exact paths ever disagree.
 add_test(NAME fuzz_smoke COMMAND fcv fuzz --count 128 --seed 7 --quiet)
 add_test(NAME fuzz_seconds_smoke COMMAND fcv fuzz --seconds 10 --seed 11 --quiet)
