@@ -7,17 +7,22 @@
 //   (b) the inscribed 8-edge pyramid at 256 bits decided by the exact LP (linearized_fc(…, 8, true)), an inner
 //       approximation, never says FC where `complete` certifies not FC.
 // Float beside it: every spatial float method of the registry that is available — linearized-4, linearized-8,
-// linearized-16, qhull6-8 (and the filters of the registry, whose faults are soundness violations only: a necessary
-// condition rejecting an FC grasp) — through its batch status. `socp-float` is left out: it starts a Python process per
-// call, far too slow for libFuzzer (bench_complete and `fcv compare` run it in batches). A float answer that
-// differs from a decided `complete` verdict (undecided grasps are skipped) is recorded, not a crash: appended as
-// one line `CLASS METHOD complete=fc|not-fc said=0|1|2 mu=%a` and the four contacts (px py pz nx ny nz, %a) to the
-// file named by $FCV_FUZZ_RECORD when that is set (said=2: the hull or solver failed, answered "not FC").
+// linearized-16, qhull6-8 (and the filters of the registry, whose faults are soundness violations only: a
+// necessary condition rejecting an FC grasp) — through its batch status. `socp-float` is left out: it starts a
+// Python process per call, far too slow for libFuzzer (bench_complete and `fcv compare` run it in batches). A float
+// answer that differs from a decided `complete` verdict (undecided grasps are skipped) is recorded, not a crash:
+// appended as one line `CLASS METHOD complete=fc|not-fc said=0|1|2 mu=%a` and the four contacts (px py pz nx ny nz,
+// %a) to the file named by $FCV_FUZZ_RECORD when that is set (said=2: the hull or solver failed, answered "not
+// FC"). Fork mode replays corpus inputs in every job, so the file repeats lines: `sort -u` it.
 //
-// Speed: the exact LPs of linearized-m cost ~1 ms and more under the sanitizers, so the heavy part — the
-// linearized-16 peer and check (b) — runs on one execution in eight only: those whose word after the quadruple
-// pick is 1 mod 8 (a word of the input, so an input always takes the same path; inputs that have run out of bytes
-// read zero words and skip it).
+// Speed: far below 300 exec/s, so the heavy part — the linearized-16 peer and check (b) — runs on one execution in
+// eight only: those whose word after the quadruple pick is 1 mod 8 (a word of the input, so an input always takes
+// the same path; inputs that have run out of bytes read zero words and skip it). A decided grasp costs ~3 ms under
+// ASan + UBSan, but `complete` spends 40–200 s (3–15 s without sanitizers) on a grasp it ends up leaving undecided
+// (marginal grasps of opposite-normals and concurrent, most exponents sets), so run this target in fork mode with a
+// per-input timeout whose timeouts are not fatal, as fuzz/smoke.sh does:
+//   fuzz_spatial_differential -fork=1 -ignore_timeouts=1 -timeout=2 CORPUS
+// (about 5 exec/s on one core).
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>

@@ -353,17 +353,18 @@ ContactSet rational_rotation(WordSource& s) {
 
 const std::vector<GeneratorClass>& spatial_generator_classes() {
   static const std::vector<GeneratorClass> g = {
-      {"nudged-exact", "contacts on the faces of a dyadic axis-aligned box, axis normals, a few coordinates nudged by ulps",
+      {"nudged-exact", "contacts on the faces of a dyadic box, axis normals, a few coordinates nudged by ulps",
        nudged_exact},
-      {"concurrent", "contacts on a sphere off the origin, normals at its centre (lines of action exactly or nearly "
-                     "concurrent)",
+      {"concurrent", "contacts on a sphere off the origin, normals at its centre (lines of action concurrent)",
        concurrent},
       {"parallel-faces", "contacts on two parallel planes with exactly opposite normals", parallel_faces},
-      {"mirrored-repeated", "raw contacts, then exact repeats and mirrors through coordinate planes", mirrored_repeated},
+      {"mirrored-repeated", "raw contacts, then exact repeats and mirrors through coordinate planes",
+       mirrored_repeated},
       {"opposite-normals", "antipodal pairs with exactly opposite normals, cones overlapping or exactly touching",
        opposite_normals},
       {"exponents", "box and dyadic contacts scaled by 2^e, e in [-600, 600]", exponents},
-      {"rational-rotation", "box contacts turned by a rational rotation (integer quaternion), rounded", rational_rotation},
+      {"rational-rotation", "box contacts turned by a rational rotation (integer quaternion), rounded",
+       rational_rotation},
   };
   return g;
 }

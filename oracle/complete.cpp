@@ -494,7 +494,11 @@ bool barrier_stage(const CompleteOracle& o, const std::vector<std::uint32_t>& id
   auto try_fc = [&](const Vec<T>& y) {
     const std::size_t nv = ray ? k : 3 * k;
     std::vector<Q> yq(nv);
-    for (std::size_t j = 0; j < nv; ++j) yq[j] = to_q(y(static_cast<Eigen::Index>(j)));
+    for (std::size_t j = 0; j < nv; ++j) {
+      const T& x = y(static_cast<Eigen::Index>(j));
+      if (!(x - x == T(0))) return false;  // not finite (extreme scaling): no candidate
+      yq[j] = to_q(x);
+    }
     if (!project(G, yq)) return false;
     Certificate cert;
     cert.verdict = Verdict::FC;
@@ -513,7 +517,10 @@ bool barrier_stage(const CompleteOracle& o, const std::vector<std::uint32_t>& id
   auto try_not_fc = [&](const Vec<T>& d) {
     Certificate cert;
     cert.verdict = Verdict::NotFC;
-    for (int j = 0; j < 6; ++j) cert.direction[static_cast<std::size_t>(j)] = to_q(d(j));
+    for (int j = 0; j < 6; ++j) {
+      if (!(d(j) - d(j) == T(0))) return false;  // not finite: no candidate
+      cert.direction[static_cast<std::size_t>(j)] = to_q(d(j));
+    }
     if (!o.valid(idx, cert)) return false;
     out = std::move(cert);
     return true;
@@ -573,7 +580,9 @@ bool marginal_stage(const CompleteOracle& o, const std::vector<std::uint32_t>& i
   for (int j = 0; j < 6; ++j) dd(j) = to_d(T(dv(j) / norm));
   for (std::size_t m = 0; m < basis.size(); ++m)
     for (int j = 0; j < 6; ++j) B(j, static_cast<Eigen::Index>(m)) = basis[m][static_cast<std::size_t>(j)].get_d();
+  if (!dd.allFinite() || !B.allFinite()) return false;  // directions beyond the double range: no projection
   const Eigen::VectorXd z = B.colPivHouseholderQr().solve(dd);
+  if (!z.allFinite()) return false;
   Certificate d;
   d.verdict = Verdict::NotFC;
   d.stage = "marginal";

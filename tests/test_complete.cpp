@@ -219,3 +219,18 @@ TEST(Complete, AgreesWithLinearizedPyramidsAsTheyGrow) {
     EXPECT_LE(prev_missed * 10, fc) << obj << ": the 32-edge pyramid should find at least 90% of the FC grasps";
   }
 }
+
+TEST(Complete, ExtremeExponentsNeitherCrashNorLie) {
+  // Found by fuzz_spatial_differential (exponents class): directions beyond the double range used to reach an exact
+  // conversion of a non-finite double (SIGFPE). Now the grasp is decided with a valid certificate or left undecided.
+  Builder b(0.5);
+  b.add(0x1p+593, 0x1.cp+595, -0x1.7p+595, 0, -0x1p-581, 0)
+      .add(0x1.8p+594, 0, 0, -0x1p-79, 0x1p-80, -0x1p-80)
+      .add(0x1.cp+595, -0x1.8p+594, -0x1p+594, 0, 0, -0x1p+281)
+      .add(0x1.4p+595, -0x1.2p+596, -0x1.8p+594, 0, 0x1p-532, 0);
+  const orc::CompleteOracle o(b.cs);
+  const auto c = o.decide(all(b.cs));
+  if (c.verdict != Verdict::Undecided) {
+    EXPECT_TRUE(o.valid(all(b.cs), c));
+  }
+}
