@@ -7,8 +7,9 @@
 // Three evaluations of the same template code, each in its own translation unit:
 //   nsc_filter_double  IEEE double, -ffp-contract=off                                    (float/nsc_filter.cpp)
 //   nsc_filter_mpfr    boost::multiprecision MPFR at 113 or 256 bits                      (float/nsc_filter_mpfr.cpp)
-//   nsc_filter_exact   CORE::Expr: +, −, ×, ÷ and square roots exact, every comparison exact
-//                      (float/nsc_filter_exact.cpp)
+//   nsc_filter_exact   exact: an interval-arithmetic run (CGAL::Interval_nt) whose every sign must be certain, and
+//                      when one is not, CORE::Expr (+, −, ×, ÷ and square roots exact, every comparison exact); the
+//                      answer is the exact evaluation's either way (float/nsc_filter_exact.cpp)
 // Inputs: a dim-3 ContactSet (normals inward, any length, μ = cs.mu taken as the rational it is) and four distinct
 // valid indices q (precondition, not checked).
 #pragma once
@@ -33,9 +34,16 @@ NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, in
 NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v);
 
 // For tests and attribution: the same, and the number of comparisons whose exact sign was 0 (ties; "exact-degenerate"
-// input when > 0). MPFR and exact may disagree only on such inputs.
+// input when > 0). MPFR and exact may disagree only on such inputs. The count is of the comparisons on the path taken:
+// a conjunction of strict signs stops at the first non-positive term known cheaply, and the interval and CORE stages
+// of the exact evaluation know different terms first, so the two stages can count differently on a degenerate input.
 // fix_521 (tests only): the Faithful variant with only correction C7 (§5.2.1's ordering rule) applied.
-NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521 = false);
+// used_core (optional): set to whether the interval stage was uncertain and CORE::Expr decided.
+NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521 = false,
+                            bool* used_core = nullptr);
+// For tests: the CORE::Expr stage alone (no interval filter in front).
+NscOutcome nsc_filter_exact_core(const ContactSet& cs, const Quad& q, NscVariant v, int* ties = nullptr,
+                                 bool fix_521 = false);
 NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, int bits, int* ties);
 
 // For tests: the ideal necessary condition of §3.1, decided exactly (CORE::Expr) without the paper's machinery:

@@ -1,8 +1,16 @@
-// float/nsc_filter_exact.cpp — `nsc-filter` evaluated exactly: the same template code as the double filter with
-// T = CORE::Expr (CGAL's header-only CORE: +, −, ×, ÷ and square roots exact, every sign decided exactly). It lives
-// beside the float code, as naive's exact evaluation does, because it is the float algorithm run without rounding
-// (its soundness violations are then the algorithm's own). The algorithm: float/nsc_filter_algorithm.hpp.
+// float/nsc_filter_exact.cpp — `nsc-filter` evaluated exactly: the same template code as the double filter, run
+// first with T = CGAL::Interval_nt (every sign must be certain, else the run is abandoned) and, when an interval sign
+// is uncertain, again with T = CORE::Expr (CGAL's header-only CORE: +, −, ×, ÷ and square roots exact, every sign
+// decided exactly). A certain interval sign is the exact sign (the interval encloses the exact value of the same
+// expression), so both stages take the same branches and the answer is the exact evaluation's: one exact path with a
+// filter in front, as CGAL's Filtered_predicate is. It lives beside the float code, as naive's exact evaluation does,
+// because it is the float algorithm run without rounding (its soundness violations are then the algorithm's own).
+// The algorithm: float/nsc_filter_algorithm.hpp.
 #include <CGAL/CORE_Expr.h>
+#include <CGAL/FPU.h>
+#include <CGAL/Interval_nt.h>
+
+#include <cstdint>
 
 #include "float/nsc_filter.hpp"
 #include "float/nsc_filter_algorithm.hpp"
@@ -10,8 +18,70 @@
 
 namespace fcv::flt {
 
-NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521) {
+namespace nsc {
+// The interval stage's scalar: CGAL::Interval_nt (unprotected: the caller holds Protect_FPU_rounding) with an
+// identity, so that Sign<T>::identical can do what it does for CORE::Expr (the same node): every value made by an
+// operation or a conversion gets a fresh id, copies keep it. cross(a, a) and the shared Axis of contacts with
+// bit-identical normals are then exact zeros here too, instead of intervals around 0 that would send the grasp to
+// CORE (on the cube, one pair of contacts in six shares a face).
+struct Ti {
+  CGAL::Interval_nt<false> v;
+  std::uint64_t id;
+  static std::uint64_t fresh() {
+    thread_local std::uint64_t next = 0;
+    return ++next;
+  }
+  Ti() : v(0), id(fresh()) {}
+  Ti(int x) : v(x), id(fresh()) {}     // NOLINT: implicit, as for the other scalars
+  Ti(double x) : v(x), id(fresh()) {}  // NOLINT
+  explicit Ti(CGAL::Interval_nt<false> x) : v(x), id(fresh()) {}
+};
+inline Ti operator+(const Ti& a, const Ti& b) { return Ti(a.v + b.v); }
+inline Ti operator-(const Ti& a, const Ti& b) { return Ti(a.v - b.v); }
+inline Ti operator*(const Ti& a, const Ti& b) { return Ti(a.v * b.v); }
+inline Ti operator/(const Ti& a, const Ti& b) { return Ti(a.v / b.v); }
+inline Ti operator-(const Ti& a) { return Ti(-a.v); }
+inline Ti sqrt(const Ti& a) { return Ti(CGAL::sqrt(a.v)); }
+
+struct UncertainSign {};
+template <>
+struct Sign<Ti> {
+  static int of(const Ti& t) {
+    const auto& x = t.v;
+    if (x.inf() > 0) return 1;
+    if (x.sup() < 0) return -1;
+    if (x.inf() == 0 && x.sup() == 0) return 0;  // an exact zero stays [0, 0] in interval arithmetic
+    throw UncertainSign{};                       // also NaN bounds (overflow of ±∞ − ±∞)
+  }
+  static bool quick(const Ti& x, int& s) {
+    try {
+      s = of(x);
+    } catch (const UncertainSign&) {
+      return false;
+    }
+    return true;
+  }
+  static bool identical(const Ti& a, const Ti& b) { return a.id == b.id; }
+};
+}  // namespace nsc
+
+NscOutcome nsc_filter_exact_core(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521) {
   return nsc::nsc_filter<CORE::Expr>(cs, q, v, ties, fix_521);
+}
+
+NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521,
+                            bool* used_core) {
+  {
+    CGAL::Protect_FPU_rounding<true> guard;  // round toward +∞ for the interval bounds; restored on every exit
+    try {
+      const NscOutcome o = nsc::nsc_filter<nsc::Ti>(cs, q, v, ties, fix_521);
+      if (used_core) *used_core = false;
+      return o;
+    } catch (const nsc::UncertainSign&) {
+    }
+  }
+  if (used_core) *used_core = true;
+  return nsc_filter_exact_core(cs, q, v, ties, fix_521);
 }
 
 NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v) {

@@ -10,6 +10,8 @@ cd "$(dirname "$0")/.."
 : "${CXXFLAGS:=-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link}"
 : "${LIB_FUZZING_ENGINE:=-fsanitize=fuzzer}"
 : "${OUT:=$PWD/build-fuzz/out}"
+# fcv's addition to any CXXFLAGS: library templates get no coverage instrumentation (fuzz/coverage_ignorelist.txt)
+CXXFLAGS="$CXXFLAGS -fsanitize-coverage-ignorelist=$PWD/fuzz/coverage_ignorelist.txt"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER="$CXX" -DCMAKE_CXX_FLAGS="$CXXFLAGS" -DCMAKE_EXE_LINKER_FLAGS="$CXXFLAGS" \
   -DBUILD_TESTING=OFF -DFCV_FUZZ_TARGETS=ON -DFCV_FUZZ_ENGINE="$LIB_FUZZING_ENGINE" >/dev/null

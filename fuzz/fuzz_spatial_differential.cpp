@@ -6,23 +6,22 @@
 //   (a) every fc / not-fc certificate of `complete` passes the oracle's exact check, CompleteOracle::valid;
 //   (b) the inscribed 8-edge pyramid at 256 bits decided by the exact LP (linearized_fc(…, 8, true)), an inner
 //       approximation, never says FC where `complete` certifies not FC.
-// Float beside it: every spatial float method of the registry that is available — linearized-4, linearized-8,
-// linearized-16, qhull6-8 (and the filters of the registry, whose faults are soundness violations only: a
-// necessary condition rejecting an FC grasp) — through its batch status. `socp-float` is left out: it starts a
-// Python process per call, far too slow for libFuzzer (bench_complete and `fcv compare` run it in batches). A float
-// answer that differs from a decided `complete` verdict (undecided grasps are skipped) is recorded, not a crash:
-// appended as one line `CLASS METHOD complete=fc|not-fc said=0|1|2 mu=%a` and the four contacts (px py pz nx ny nz,
-// %a) to the file named by $FCV_FUZZ_RECORD when that is set (said=2: the hull or solver failed, answered "not
-// FC"). Fork mode replays corpus inputs in every job, so the file repeats lines: `sort -u` it.
-//
-// Speed: far below 300 exec/s, so the heavy part — the linearized-16 peer and check (b) — runs on one execution in
-// eight only: those whose word after the quadruple pick is 1 mod 8 (a word of the input, so an input always takes
-// the same path; inputs that have run out of bytes read zero words and skip it). A decided grasp costs ~3 ms under
-// ASan + UBSan, but `complete` spends 40–200 s (3–15 s without sanitizers) on a grasp it ends up leaving undecided
-// (marginal grasps of opposite-normals and concurrent, most exponents sets), so run this target in fork mode with a
-// per-input timeout whose timeouts are not fatal, as fuzz/smoke.sh does:
-//   fuzz_spatial_differential -fork=1 -ignore_timeouts=1 -timeout=2 CORPUS
-// (about 5 exec/s on one core).
+// The oracle here is `complete` capped at double precision (decide(idx, 53): the double barrier stage and its marginal
+// projection); a grasp it leaves undecided at that cap is skipped. The MPFR stages are left to `fcv compare` and
+// `fcv fuzz`: under ASan + UBSan they cost 40–200 s on a marginal grasp they end up leaving undecided.
+// Float beside it: the spatial float methods of the registry that are available. The filters (nsc-filter,
+// nsc-filter-corrected: microseconds; a necessary condition errs only by rejecting an FC grasp) run on every input;
+// of the peers that cost milliseconds (linearized-4/8/16 through the exact LP, qhull6-8 through qhull in R⁶) one runs
+// per input, chosen by the word after the quadruple pick, so every peer meets every kind of input and an input always
+// takes the same path. `socp-float` is left out: it starts a Python process per call, far too slow for libFuzzer
+// (bench_complete and `fcv compare` run it in batches). Check (b) runs when the chosen word is 1 mod 8.
+// A float answer that differs from a decided `complete` verdict is recorded, not a crash: appended as one line
+// `CLASS METHOD complete=fc|not-fc said=0|1|2 mu=%a` and the four contacts (px py pz nx ny nz, %a) to the file
+// named by $FCV_FUZZ_RECORD when that is set (said=2: the hull or solver failed, answered "not FC"). Fork mode
+// replays corpus inputs in every job, so the file repeats lines: `sort -u` it.
+// Speed (fuzz/smoke.sh reports it): a few hundred executions per second per core under ASan + UBSan. Fork mode with a
+// per-input timeout that is not fatal remains the way to run it (`-fork=1 -ignore_timeouts=1 -timeout=2`), for the
+// rare input whose LP or hull is slow.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -51,12 +50,15 @@ std::FILE* record_file() {
   std::abort();
 }
 
-const std::vector<const fcv::Method*>& float_methods() {
-  static const std::vector<const fcv::Method*> v = [] {
-    std::vector<const fcv::Method*> r;
+struct FloatMethods {
+  std::vector<const fcv::Method*> cheap, peers;  // the filters (µs); the peers (ms: exact LP or qhull in R⁶)
+};
+const FloatMethods& float_methods() {
+  static const FloatMethods v = [] {
+    FloatMethods r;
     for (const auto& m : fcv::registry())
       if (m.spatial() && m.tier == fcv::Tier::Float && m.status_batch && m.name != "socp-float" && m.is_available())
-        r.push_back(&m);
+        (m.contract == fcv::Contract::Necessary ? r.cheap : r.peers).push_back(&m);
     return r;
   }();
   return v;
@@ -70,7 +72,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const ContactSet cs = fuzz::decode_any_spatial(words, &cls);
   const auto n = static_cast<std::uint32_t>(cs.size());
   std::uint32_t pick = words.below(static_cast<std::uint32_t>(quad_count(n)));
-  const bool heavy = words.next() % 8 == 1;
+  const std::uint64_t choice = words.next();
+  const bool heavy = choice % 8 == 1;
   Quad q{};
   for (std::uint32_t i = 0; i < n; ++i)
     for (std::uint32_t j = i + 1; j < n; ++j)
@@ -80,7 +83,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::vector<std::uint32_t> idx{q[0], q[1], q[2], q[3]};
 
   const orc::CompleteOracle oracle(cs);
-  const orc::Certificate cert = oracle.decide(idx);
+  const orc::Certificate cert = oracle.decide(idx, 53);
   if (cert.verdict != orc::Verdict::Undecided && !oracle.valid(idx, cert))
     bug("a certificate of complete fails its exact check", cs, q, cert);
   if (heavy && cert.verdict == orc::Verdict::NotFC && linearized_fc(cs, idx, 8, true))
@@ -89,8 +92,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool truth = cert.verdict == orc::Verdict::FC;
 
   std::vector<std::uint8_t> st;
-  for (const Method* m : float_methods()) {
-    if (!heavy && m->name == "linearized-16") continue;
+  const auto& peers = float_methods().peers;
+  std::vector<const Method*> run = float_methods().cheap;
+  if (!peers.empty()) run.push_back(peers[(choice / 8) % peers.size()]);
+  for (const Method* m : run) {
     m->status_batch(cs, {q}, st);
     if (st.size() != 1) bug(("the batch status of " + m->name + " has the wrong length").c_str(), cs, q, cert);
     const bool said_fc = st[0] == 1;

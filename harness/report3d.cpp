@@ -165,7 +165,7 @@ void report_3d(const std::vector<ContactSet>& objects, const Report3DOptions& op
         "on every grasp, then `complete` on the grasps it passes. Both on 2 threads. #FP: grasps the filter passes "
         "that are not FC; specificity = rejected not-FC / all not-FC (seed 000 §7.2). Our columns: soundness "
         "violations (FC grasps the filter rejects — it claims a necessary condition), rounding faults (grasps where "
-        "the double filter and the same filter evaluated exactly with CORE::Expr disagree), algorithmic faults "
+        "the double filter and the same filter evaluated exactly (interval arithmetic, CORE::Expr where an interval sign is uncertain) disagree), algorithmic faults "
         "(soundness violations of the exact evaluation: the paper's own), and the same for `nsc-filter-corrected`. "
         "Our objects are not the paper's.\n\n";
   md += "| object | n | grasps | unfiltered (s) | filtered (s) | speedup | #solution | #FP | specificity | soundness "

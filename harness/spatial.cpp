@@ -111,7 +111,7 @@ void socp_batch(const ContactSet& cs, const std::vector<Quad>& qs, std::vector<s
 }
 bool socp_avail() { return socp_available(); }
 
-// Seed 000's filter: the faithful double code, MPFR at 113 / 256 bits, exact (CORE::Expr), and the corrected one.
+// Seed 000's filter: the faithful double code, MPFR at 113 / 256 bits, exact (interval filter, then CORE::Expr), and the corrected one.
 template <int Kind, flt::NscVariant V>
 flt::NscOutcome nsc(const ContactSet& cs, const Quad& q) {
   if constexpr (Kind == 0) return flt::nsc_filter_double(cs, q, V);
@@ -188,11 +188,11 @@ void append_spatial_methods(std::vector<Method>& r) {
          nsc_explain<1, F>, nsc_explain<3, F>);
   filter("nsc-filter-mpfr256", Tier::Float, "seed 000's filter at MPFR 256 bits", nsc_batch<2, F>, nsc_pass<3, F>,
          nsc_explain<2, F>, nsc_explain<3, F>);
-  filter("nsc-filter-exact", Tier::Exact, "seed 000's filter evaluated exactly (CORE::Expr, square roots and all)",
+  filter("nsc-filter-exact", Tier::Exact, "seed 000's filter evaluated exactly (intervals, then CORE::Expr: square roots and all)",
          nsc_batch<3, F>, nullptr, nsc_explain<3, F>, nullptr);
   filter("nsc-filter-corrected", Tier::Float, "seed 000's filter with fcv's corrections (see float/nsc_filter_algorithm.hpp), double",
          nsc_batch<0, C>, nsc_pass<3, C>, nsc_explain<0, C>, nsc_explain<3, C>);
-  filter("nsc-filter-corrected-exact", Tier::Exact, "fcv's corrected filter evaluated exactly (CORE::Expr)",
+  filter("nsc-filter-corrected-exact", Tier::Exact, "fcv's corrected filter evaluated exactly (intervals, then CORE::Expr)",
          nsc_batch<3, C>, nullptr, nsc_explain<3, C>, nullptr);
   Method s = spatial("socp-float", Tier::Float,
                      "seed 000 §7.1, Han, Trinkle & Li 2000 as a float SOCP (cvxpy + Clarabel, default tolerances)",

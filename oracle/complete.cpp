@@ -599,7 +599,7 @@ bool marginal_stage(const CompleteOracle& o, const std::vector<std::uint32_t>& i
 
 }  // namespace
 
-Certificate CompleteOracle::decide(const std::vector<std::uint32_t>& idx) const {
+Certificate CompleteOracle::decide(const std::vector<std::uint32_t>& idx, int max_bits) const {
   for (auto i : idx)
     if (i >= q_.size()) throw std::out_of_range("complete: contact index out of range");
   if (idx.empty()) throw std::invalid_argument("complete: a grasp needs at least one contact");
@@ -659,12 +659,16 @@ Certificate CompleteOracle::decide(const std::vector<std::uint32_t>& idx) const 
   Vec<double> d53;
   if (barrier_stage<double>(*this, idx, G, c, &d53, &degenerate)) return c.stage = "barrier/53", c;
   if (marginal_stage<double>(*this, idx, d53, 1e-7, c)) return c;
-  Vec<Mp113> d113;
-  if (barrier_stage<Mp113>(*this, idx, G, c, &d113, &degenerate)) return c.stage = "barrier/113", c;
-  if (marginal_stage<Mp113>(*this, idx, d113, Mp113(1e-15), c)) return c;
-  Vec<Mp256> d256;
-  if (barrier_stage<Mp256>(*this, idx, G, c, &d256, &degenerate)) return c.stage = "barrier/256", c;
-  if (marginal_stage<Mp256>(*this, idx, d256, Mp256(1e-30), c)) return c;
+  if (max_bits >= 113) {
+    Vec<Mp113> d113;
+    if (barrier_stage<Mp113>(*this, idx, G, c, &d113, &degenerate)) return c.stage = "barrier/113", c;
+    if (marginal_stage<Mp113>(*this, idx, d113, Mp113(1e-15), c)) return c;
+  }
+  if (max_bits >= 256) {
+    Vec<Mp256> d256;
+    if (barrier_stage<Mp256>(*this, idx, G, c, &d256, &degenerate)) return c.stage = "barrier/256", c;
+    if (marginal_stage<Mp256>(*this, idx, d256, Mp256(1e-30), c)) return c;
+  }
   // Degenerate normalisation: Σ c_i·y_i is a combination of the rows of G, i.e. Gᵀv = c for some v; then −v is a
   // strict not-FC direction (u_i = −n_i).
   if (degenerate) {

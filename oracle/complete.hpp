@@ -57,7 +57,9 @@ struct Certificate {
 class CompleteOracle {
  public:
   explicit CompleteOracle(const ContactSet& cs);  // throws std::invalid_argument unless dim 3 and mu ≥ 0 finite
-  Certificate decide(const std::vector<std::uint32_t>& idx) const;
+  // max_bits: the last barrier precision tried (53, 113 or 256; each with its marginal projection). A lower cap only
+  // leaves more grasps undecided (the fuzz target caps at 53: the MPFR stages cost seconds under the sanitizers).
+  Certificate decide(const std::vector<std::uint32_t>& idx, int max_bits = 256) const;
   Verdict verdict(const Quad& q) const { return decide({q[0], q[1], q[2], q[3]}).verdict; }
   // The exact check of a certificate (what scripts/check_certificates.py re-does independently, with sympy).
   bool valid(const std::vector<std::uint32_t>& idx, const Certificate& c) const;

@@ -777,3 +777,63 @@ TEST(NscFilter, LatticeAndOtherFrictionsCorrectedIsSound) {
     EXPECT_EQ(not_ideal, 0);
   }
 }
+
+TEST(NscFilter, IntervalFilteredExactEqualsCoreAlone) {
+  // nsc_filter_exact runs the template in CGAL::Interval_nt first and falls back to CORE::Expr when a sign is
+  // uncertain. A certain interval sign is the exact sign, so outcome and branch must equal the CORE-only run's on
+  // every input (the tie count need not: a conjunction of strict signs stops at the first non-positive term the stage
+  // knows cheaply, and the two stages know different terms first; the mismatches are printed): corpus grasps (generic), the 1/8-lattice cube (exact ties everywhere: the interval stage
+  // must give up, or be right) and grasps with repeated contacts and normals. Both variants, and the C7-only knob.
+  std::vector<ContactSet> sets;
+  for (const char* obj : {"tetrahedron", "cube", "polyhedron-18", "l-prism", "sphere", "cylinder"})
+    sets.push_back(read_contacts_file(std::string(FCV_SOURCE_DIR) + "/corpus/3d/" + obj + ".contacts"));
+  {
+    SplitMix64 r(777);
+    std::vector<std::array<double, 6>> c;
+    for (int k = 0; k < 40; ++k) {
+      const int face = static_cast<int>(r.below(6)), ax = face / 2;
+      const double side = face % 2 ? 0.5 : -0.5;
+      std::array<double, 6> row{};
+      for (int d = 0; d < 3; ++d) row[d] = (static_cast<int>(r.below(5)) - 2) / 4.0;
+      row[ax] = side;
+      row[3 + ax] = -side * 2;
+      c.push_back(row);
+      if (k % 5 == 4) c.push_back(c[r.below(c.size())]);  // a repeated contact
+    }
+    sets.push_back(make_set(c, kMu));
+    sets.back().object = "lattice-cube";
+  }
+  long total = 0, core = 0, lattice_core = 0, lattice_total = 0, tie_mismatch = 0;
+  for (const ContactSet& cs : sets) {
+    SplitMix64 rng(2026);
+    const bool lattice = cs.object == "lattice-cube";
+    long obj_core = 0, obj_total = 0;
+    for (int g = 0; g < (lattice ? 300 : 150); ++g) {
+      const Quad q = random_quad(rng, static_cast<std::uint32_t>(cs.size()));
+      for (int v = 0; v < 3; ++v) {
+        const NscVariant var = v == 1 ? NscVariant::Corrected : NscVariant::Faithful;
+        const bool c7 = v == 2;
+        int tf = -1, tc = -1;
+        bool used = false;
+        const NscOutcome a = nsc_filter_exact(cs, q, var, &tf, c7, &used);
+        const NscOutcome b = nsc_filter_exact_core(cs, q, var, &tc, c7);
+        EXPECT_EQ(key(a), key(b)) << cs.object << " " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << " v" << v;
+        tie_mismatch += (tf > 0) != (tc > 0);
+        ++total;
+        core += used;
+        ++obj_total;
+        obj_core += used;
+        if (lattice) {
+          ++lattice_total;
+          lattice_core += used;
+        }
+      }
+    }
+    std::printf("[nsc] interval filter on %-14s %ld of %ld evaluations went to CORE\n", cs.object.c_str(), obj_core,
+                obj_total);
+  }
+  std::printf("[nsc] interval filter: %ld of %ld exact evaluations needed CORE (lattice cube: %ld of %ld); "
+              "tie indicator differs on %ld\n",
+              core, total, lattice_core, lattice_total, tie_mismatch);
+  EXPECT_GT(lattice_core, 0);  // the fallback path itself is exercised
+}
