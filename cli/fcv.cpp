@@ -3,7 +3,7 @@
 //   fcv enumerate FILE --method NAME --out OUT [--quiet]
 //   fcv classify FILE --method NAME --quads QFILE [--out OUT]
 //   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]
-//   fcv fuzz [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]
+//   fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]
 //   fcv shrink FILE --method NAME [--out DIR]
 //   fcv methods
 // Bad input: one line `fcv: FILE:LINE: what is wrong`, exit status 2. Usage errors: `fcv: ...`, exit status 2.
@@ -41,7 +41,7 @@ const char* kUsage =
     "  fcv enumerate FILE --method NAME --out OUT [--quiet]\n"
     "  fcv classify FILE --method NAME --quads QFILE [--out OUT]\n"
     "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]\n"
-    "  fcv fuzz [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]\n"
+    "  fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]\n"
     "  fcv shrink FILE --method NAME [--out DIR]\n"
     "  fcv methods\n";
 
@@ -304,10 +304,14 @@ int cmd_report(int argc, char** argv) {
 }
 
 int cmd_fuzz(int argc, char** argv) {
-  Args a = parse_args(argc, argv, 2, {"--seconds", "--count", "--seed", "--json", "--methods", "--reproducers"},
-                      {"--quiet"});
+  Args a = parse_args(argc, argv, 2,
+                      {"--seconds", "--count", "--seed", "--json", "--methods", "--reproducers", "--dim"}, {"--quiet"});
   if (!a.positional.empty()) throw UsageError("fuzz takes no positional arguments");
   fuzz::FuzzOptions fo;
+  std::uint64_t dim = 2;
+  a.whole("--dim", dim);
+  if (dim != 2 && dim != 3) throw UsageError("--dim is 2 (planar frictionless) or 3 (spatial frictional)");
+  fo.dim = static_cast<int>(dim);
   std::uint64_t secs = 0;
   a.whole("--seconds", secs);
   a.whole("--count", fo.count);
@@ -318,6 +322,9 @@ int cmd_fuzz(int argc, char** argv) {
   for (const auto& m : fo.methods) {
     const Method& mm = method_or_usage(m);
     if (mm.tier != Tier::Float) throw UsageError("fuzz compares float methods with the oracle; '" + m + "' is not one");
+    if (mm.spatial() != (dim == 3))
+      throw UsageError("method '" + m + "' takes " + (mm.spatial() ? "spatial" : "planar") + " contacts; use --dim " +
+                       (mm.spatial() ? "3" : "2"));
   }
   fuzz::FuzzResult r;
   try {
@@ -340,9 +347,12 @@ int cmd_fuzz(int argc, char** argv) {
         if (m.reproducers.empty()) continue;
         ContactSet s;
         s.object = c.name;
+        s.dim = m.reproducers[0].dim;
+        s.mu = m.reproducers[0].mu;
         s.contacts = m.reproducers[0].contacts;
         write_contacts_file(dir + "/" + m.name + "--" + c.name + ".contacts", s,
-                            "fcv fuzz reproducer: " + m.name + " disagrees with exact on 0 1 2 3 (class " + c.name + ")");
+                            "fcv fuzz reproducer: " + m.name + " disagrees with " + (s.dim == 3 ? "complete" : "exact") +
+                                " on 0 1 2 3 (class " + c.name + ")");
       }
   }
   return 0;

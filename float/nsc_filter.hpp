@@ -41,9 +41,11 @@ NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v);
 // used_core (optional): set to whether the interval stage was uncertain and CORE::Expr decided.
 NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521 = false,
                             bool* used_core = nullptr);
-// For tests: the CORE::Expr stage alone (no interval filter in front).
+// For tests: the CORE::Expr stage alone (no interval filter in front); and CORE::Expr on the normals as given (the
+// exact stages scale each normal by a power of two first, which changes no exact sign; see nsc_filter_exact.cpp).
 NscOutcome nsc_filter_exact_core(const ContactSet& cs, const Quad& q, NscVariant v, int* ties = nullptr,
                                  bool fix_521 = false);
+NscOutcome nsc_filter_exact_unscaled_core(const ContactSet& cs, const Quad& q, NscVariant v);
 NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, int bits, int* ties);
 
 // For tests: the ideal necessary condition of §3.1, decided exactly (CORE::Expr) without the paper's machinery:

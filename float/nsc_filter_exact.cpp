@@ -10,6 +10,8 @@
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "float/nsc_filter.hpp"
@@ -65,23 +67,77 @@ struct Sign<Ti> {
 };
 }  // namespace nsc
 
+namespace {
+// The four contacts with each normal scaled by a power of two so that its largest component lies in [1, 2), and the
+// four positions by one common power of two likewise — each when that scaling is exact for every component (none
+// pushed into the subnormal range); otherwise left as they are. Every sign the algorithm computes is invariant under
+// a positive scaling of a normal (the cones depend only on its direction; the raw normal enters homogeneously:
+// n1 × n2, C4's τ±, |n|²) and under a common positive scaling of the positions (every torque, dot and cross product
+// is homogeneous in them; φ, û are ratios), so the exact evaluation's decisions are unchanged (tests/test_nsc_filter.cpp: NormalScalingLeavesExactDecisionsUnchanged). It keeps the exact stages in
+// range: CORE::Expr aborts the process ("BigFloat error: possible zero divisor") when it divides by the norm of a
+// normal of magnitude 2^35 that is nearly parallel to another (found by fcv fuzz --dim 3), and the interval stage
+// would overflow on normals of magnitude 2^600.
+ContactSet scaled_four(const ContactSet& cs, const Quad& q) {
+  ContactSet f;
+  f.dim = 3;
+  f.mu = cs.mu;
+  f.object = cs.object;
+  for (auto i : q) {
+    Contact c = cs.contacts[i];
+    double m = 0;
+    for (double x : c.n) m = std::max(m, std::fabs(x));
+    if (m > 0 && std::isfinite(m)) {
+      const int k = std::ilogb(m);
+      bool exact = true;
+      std::array<double, 3> s{};
+      for (int d = 0; d < 3; ++d) {
+        s[d] = std::ldexp(c.n[d], -k);
+        exact = exact && std::ldexp(s[d], k) == c.n[d];
+      }
+      if (exact) c.n = s;
+    }
+    f.contacts.push_back(c);
+  }
+  // the positions by one common power of two (every sign is homogeneous in the positions), when exact for all
+  double m = 0;
+  for (const auto& c : f.contacts)
+    for (double x : c.p) m = std::max(m, std::fabs(x));
+  if (m > 0 && std::isfinite(m)) {
+    const int k = std::ilogb(m);
+    bool exact = true;
+    for (const auto& c : f.contacts)
+      for (double x : c.p) exact = exact && std::ldexp(std::ldexp(x, -k), k) == x;
+    if (exact)
+      for (auto& c : f.contacts)
+        for (double& x : c.p) x = std::ldexp(x, -k);
+  }
+  return f;
+}
+const Quad kFirstFour{0, 1, 2, 3};
+}  // namespace
+
 NscOutcome nsc_filter_exact_core(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521) {
-  return nsc::nsc_filter<CORE::Expr>(cs, q, v, ties, fix_521);
+  return nsc::nsc_filter<CORE::Expr>(scaled_four(cs, q), kFirstFour, v, ties, fix_521);
+}
+
+NscOutcome nsc_filter_exact_unscaled_core(const ContactSet& cs, const Quad& q, NscVariant v) {
+  return nsc::nsc_filter<CORE::Expr>(cs, q, v, nullptr, false);
 }
 
 NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521,
                             bool* used_core) {
+  const ContactSet four = scaled_four(cs, q);
   {
     CGAL::Protect_FPU_rounding<true> guard;  // round toward +∞ for the interval bounds; restored on every exit
     try {
-      const NscOutcome o = nsc::nsc_filter<nsc::Ti>(cs, q, v, ties, fix_521);
+      const NscOutcome o = nsc::nsc_filter<nsc::Ti>(four, kFirstFour, v, ties, fix_521);
       if (used_core) *used_core = false;
       return o;
     } catch (const nsc::UncertainSign&) {
     }
   }
   if (used_core) *used_core = true;
-  return nsc_filter_exact_core(cs, q, v, ties, fix_521);
+  return nsc::nsc_filter<CORE::Expr>(four, kFirstFour, v, ties, fix_521);
 }
 
 NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v) {

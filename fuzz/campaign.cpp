@@ -3,12 +3,17 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 
 #include "fuzz/generators.hpp"
+#include "fuzz/generators3d.hpp"
 #include "harness/compare.hpp"
+#include "harness/compare3d.hpp"
+#include "harness/spatial.hpp"
 #include "harness/registry.hpp"
 #include "model/contacts_io.hpp"
 #include "model/sample.hpp"
+#include "oracle/complete.hpp"
 
 namespace fcv::fuzz {
 
@@ -27,20 +32,115 @@ class SplitWords : public WordSource {
 double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 }  // namespace
 
-std::vector<std::string> default_fuzz_methods() {
+std::vector<std::string> default_fuzz_methods(int dim) {
   std::vector<std::string> out;
   for (const auto& m : registry())
-    if (m.tier == Tier::Float && m.input == "planar-frictionless-4" && m.is_available()) out.push_back(m.name);
+    if (m.tier == Tier::Float && m.is_available() &&
+        (dim == 3 ? m.spatial() : m.input == "planar-frictionless-4"))
+      out.push_back(m.name);
   return out;
 }
+
+namespace {
+// One batch of sets of one spatial class, concatenated (μ per set: the sets go through compare_spatial one μ at a
+// time, so a batch is split by μ).
+void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t batch,
+                   const std::vector<std::string>& methods, const FuzzOptions& opt, ClassTally& tally) {
+  SplitWords words(seed);
+  std::map<double, std::pair<ContactSet, std::vector<Quad>>> by_mu;
+  for (std::uint64_t b = 0; b < batch; ++b) {
+    const ContactSet s = gc.make(words);
+    auto& [all, quads] = by_mu[s.mu];
+    all.object = gc.name;
+    all.dim = 3;
+    all.mu = s.mu;
+    const auto off = static_cast<std::uint32_t>(all.contacts.size());
+    const auto n = static_cast<std::uint32_t>(s.size());
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = i + 1; j < n; ++j)
+        for (std::uint32_t k = j + 1; k < n; ++k)
+          for (std::uint32_t l = k + 1; l < n; ++l) quads.push_back(Quad{off + i, off + j, off + k, off + l});
+    all.contacts.insert(all.contacts.end(), s.contacts.begin(), s.contacts.end());
+  }
+  tally.sets += batch;
+  const std::vector<std::string>& all_methods = methods;
+  for (auto& [mu, sq] : by_mu) {
+    const ContactSet& cs = sq.first;
+    SpatialOptions so;
+    so.progress = false;
+    so.quads = &sq.second;
+    so.max_examples = opt.reproducers;
+    so.oracle_max_bits = 53;
+    so.filters_exactly_everywhere = false;
+    so.attribute_filters = false;  // the faithful filter's many faults would each cost a CORE::Expr evaluation
+    const SpatialCompareResult r = compare_spatial(cs, all_methods, so);
+    std::vector<std::uint8_t> st;  // the oracle's verdicts again (cheap beside the peers), for the reproducers
+    orc::complete_status_batch(cs, sq.second, st, nullptr, 53);
+    std::map<Quad, bool> truth;
+    for (std::size_t i = 0; i < sq.second.size(); ++i)
+      if (st[i] != 2) truth[sq.second[i]] = st[i] == 1;
+    tally.queries += r.queries;
+    tally.fc += r.oracle_fc;
+    tally.undecided += r.oracle_undecided;
+    auto four = [&](const Quad& q) {
+      ContactSet f;
+      f.object = "fuzz-bug";
+      f.dim = 3;
+      f.mu = cs.mu;
+      for (auto i : q) f.contacts.push_back(cs.contacts[i]);
+      return f;
+    };
+    for (const auto& m : r.methods) {
+      if (m.method->tier != Tier::Float) continue;
+      for (auto& mt : tally.methods) {
+        if (mt.name != m.method->name) continue;
+        if (!m.filter) mt.false_positive += m.false_positive;
+        mt.false_negative += m.false_negative;
+        mt.hull_failed += m.failed;
+        for (const auto& q : m.examples) {
+          if (mt.reproducers.size() >= opt.reproducers) break;
+          Reproducer rep;
+          for (auto i : q) rep.contacts.push_back(cs.contacts[i]);
+          rep.dim = 3;
+          rep.mu = cs.mu;
+          rep.exact = truth.at(q);
+          rep.said = !rep.exact;
+          mt.reproducers.push_back(rep);
+        }
+      }
+    }
+    // the corrected filter, exactly, on the FC grasps its double code rejects
+    const Method* corr = find_method("nsc-filter-corrected");
+    std::vector<Quad> fcq;
+    for (std::size_t i = 0; i < sq.second.size(); ++i)
+      if (st[i] == 1) fcq.push_back(sq.second[i]);
+    std::vector<std::uint8_t> cst;
+    corr->status_batch(cs, fcq, cst);
+    for (std::size_t i = 0; i < fcq.size(); ++i)
+      if (cst[i] != 1 && !corr->exact_eval(cs, fcq[i]))
+        throw FuzzBug("nsc-filter-corrected evaluated exactly (sound by construction) rejects a grasp complete "
+                      "certifies FC, class " + tally.name + ":\n" + format_contacts(four(fcq[i])));
+    // the inner approximation against the oracle, on every eighth grasp certified not FC
+    std::size_t seen = 0;
+    for (std::size_t i = 0; i < sq.second.size(); ++i) {
+      if (st[i] != 0 || seen++ % 8 != 0) continue;
+      const Quad& q = sq.second[i];
+      if (linearized_fc(cs, {q[0], q[1], q[2], q[3]}, 8, true))
+        throw FuzzBug("the inscribed 8-edge pyramid (256 bits, exact LP) says FC where complete certifies not FC, "
+                      "class " + tally.name + ":\n" + format_contacts(four(q)));
+    }
+  }
+}
+}  // namespace
 
 FuzzResult run_fuzz(const FuzzOptions& opt) {
   FuzzResult res;
   res.seed = opt.seed;
-  const auto methods = opt.methods.empty() ? default_fuzz_methods() : opt.methods;
+  res.dim = opt.dim;
+  const auto methods = opt.methods.empty() ? default_fuzz_methods(opt.dim) : opt.methods;
   std::vector<std::string> all = methods;
   all.insert(all.end(), kExactTiers.begin(), kExactTiers.end());
-  const auto& classes = generator_classes();
+  const auto& classes = opt.dim == 3 ? spatial_generator_classes() : generator_classes();
   for (const auto& c : classes) {
     ClassTally t;
     t.name = c.name;
@@ -57,6 +157,12 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
       ClassTally& tally = res.classes[ci];
       if (tally.sets >= target_sets) continue;
       done = false;
+      if (opt.dim == 3) {
+        spatial_batch(classes[ci], opt.seed * 0x9e3779b97f4a7c15ULL + round * 131 + ci,
+                      std::min<std::uint64_t>(16, target_sets - tally.sets), methods, opt, tally);
+        if (opt.seconds > 0 && now_s() - t0 >= opt.seconds) break;
+        continue;
+      }
       // a batch of sets, concatenated into one contact set; the quadruples stay within each set
       SplitWords words(opt.seed * 0x9e3779b97f4a7c15ULL + round * 131 + ci);
       ContactSet all_sets;
@@ -126,6 +232,7 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
 void fuzz_json(Json& j, const FuzzResult& r, bool with_timing) {
   j.begin_object();
   j.field("seed", r.seed);
+  j.field("dim", static_cast<std::uint64_t>(r.dim));
   if (with_timing) j.field("seconds", r.seconds);
   j.key("classes");
   j.begin_array();
@@ -136,13 +243,15 @@ void fuzz_json(Json& j, const FuzzResult& r, bool with_timing) {
     j.field("sets", c.sets);
     j.field("queries", c.queries);
     j.field("fc", c.fc);
+    if (r.dim == 3) j.field("undecided", c.undecided);
     j.key("methods");
     j.begin_array();
     for (const auto& m : c.methods) {
       j.begin_object();
       j.field("name", m.name);
       j.field("faults", m.faults());
-      j.field("fault_ratio", c.queries ? double(m.faults()) / double(c.queries) : 0.0);
+      const std::uint64_t decided = c.queries - c.undecided;
+      j.field("fault_ratio", decided ? double(m.faults()) / double(decided) : 0.0);
       j.field("false_positive", m.false_positive);
       j.field("false_negative", m.false_negative);
       j.field("hull_failed", m.hull_failed);
@@ -154,10 +263,14 @@ void fuzz_json(Json& j, const FuzzResult& r, bool with_timing) {
         j.begin_array();
         for (const auto& k : rep.contacts) {
           j.begin_array();
-          for (double x : {k.p[0], k.p[1], k.n[0], k.n[1]}) j.value(hexfloat(x));
+          if (rep.dim == 3)
+            for (double x : {k.p[0], k.p[1], k.p[2], k.n[0], k.n[1], k.n[2]}) j.value(hexfloat(x));
+          else
+            for (double x : {k.p[0], k.p[1], k.n[0], k.n[1]}) j.value(hexfloat(x));
           j.end_array();
         }
         j.end_array();
+        if (rep.dim == 3) j.field("mu", hexfloat(rep.mu));
         j.field("exact", rep.exact ? "fc" : "not-fc");
         j.field("said", rep.said ? "fc" : "not-fc");
         j.end_object();
@@ -181,6 +294,10 @@ std::string fuzz_table(const FuzzResult& r) {
   if (r.classes.empty()) return s;
   std::snprintf(b, sizeof b, "%-20s %9s %9s", "class", "queries", "FC");
   s += b;
+  if (r.dim == 3) {
+    std::snprintf(b, sizeof b, " %9s", "undecided");
+    s += b;
+  }
   for (const auto& m : r.classes[0].methods) {
     std::snprintf(b, sizeof b, " %15s", m.name.c_str());
     s += b;
@@ -190,8 +307,13 @@ std::string fuzz_table(const FuzzResult& r) {
     std::snprintf(b, sizeof b, "%-20s %9llu %9llu", c.name.c_str(), static_cast<unsigned long long>(c.queries),
                   static_cast<unsigned long long>(c.fc));
     s += b;
+    if (r.dim == 3) {
+      std::snprintf(b, sizeof b, " %9llu", static_cast<unsigned long long>(c.undecided));
+      s += b;
+    }
     for (const auto& m : c.methods) {
-      std::snprintf(b, sizeof b, " %15.4f", c.queries ? 100.0 * double(m.faults()) / double(c.queries) : 0.0);
+      const std::uint64_t decided = c.queries - c.undecided;
+      std::snprintf(b, sizeof b, " %15.4f", decided ? 100.0 * double(m.faults()) / double(decided) : 0.0);
       s += b;
     }
     s += "\n";

@@ -3,6 +3,13 @@
 // quadruple of every set beside the exact oracle, and tallies faults per class and method with the first
 // reproducers. The exact tiers (`exact`, `exact-gmp`, `quickhull`, `findints-exact`) must agree everywhere: a
 // disagreement between two of them is a bug in fcv and stops the campaign (FuzzBug).
+// dim 3 (`fcv fuzz --dim 3`): the spatial classes of fuzz/generators3d.hpp (4–6 contacts, μ from their list), every
+// spatial float method beside `complete`, capped at double precision (its barrier in double and the marginal
+// projection; a grasp it cannot certify there is `undecided`, counted per class and judged by no one). Exact against
+// exact, a FuzzBug: `nsc-filter-corrected` evaluated exactly (a necessary condition, sound by construction) rejecting
+// a grasp `complete` certifies FC (checked on the corrected double filter's faults, where the exact evaluation
+// attributes them; a grasp the double code passes is not re-evaluated), and, on every eighth grasp certified not FC, the inscribed 8-edge pyramid at 256 bits
+// decided by the exact LP (an inner approximation) saying FC. A filter's fault is a soundness violation only (FN).
 #pragma once
 #include <cstdint>
 #include <stdexcept>
@@ -21,11 +28,14 @@ struct FuzzOptions {
   std::vector<std::string> methods;  // empty: every available planar float method
   bool progress = true;
   std::size_t reproducers = 3;
+  int dim = 2;  // 2: planar frictionless classes; 3: spatial frictional classes
 };
 
 struct Reproducer {
   std::vector<Contact> contacts;  // the four contacts of the quadruple, in order
   bool exact = false, said = false;
+  int dim = 2;
+  double mu = 0;
 };
 
 struct MethodTally {
@@ -38,11 +48,13 @@ struct MethodTally {
 struct ClassTally {
   std::string name, what;
   std::uint64_t sets = 0, queries = 0, fc = 0;
+  std::uint64_t undecided = 0;  // dim 3: grasps `complete` (capped at double) left undecided; not judged
   std::vector<MethodTally> methods;
 };
 
 struct FuzzResult {
   std::uint64_t seed = 0;
+  int dim = 2;
   double seconds = 0;
   std::vector<ClassTally> classes;
 };
@@ -51,7 +63,7 @@ struct FuzzBug : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-std::vector<std::string> default_fuzz_methods();
+std::vector<std::string> default_fuzz_methods(int dim = 2);
 FuzzResult run_fuzz(const FuzzOptions& opt);
 void fuzz_json(Json& j, const FuzzResult& r, bool with_timing = true);
 std::string fuzz_table(const FuzzResult& r);

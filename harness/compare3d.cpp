@@ -87,7 +87,10 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
   }
   if (cs.size() < 4) throw std::invalid_argument("a spatial compare needs at least 4 contacts");
   std::vector<Quad> qs;
-  if (opt.sample) {
+  if (opt.quads) {
+    qs = *opt.quads;
+    r.sampled = true;
+  } else if (opt.sample) {
     qs = sample_quads(static_cast<std::uint32_t>(cs.size()), opt.sample, opt.seed);
     r.sampled = true;
     r.seed = opt.seed;
@@ -127,7 +130,7 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
       const std::size_t i1 = std::min(qs.size(), i0 + kChunk);
       chunk.assign(qs.begin() + static_cast<std::ptrdiff_t>(i0), qs.begin() + static_cast<std::ptrdiff_t>(i1));
       if (r.oracle->name == "complete") {
-        orc::complete_status_batch(cs, chunk, st, &cv);
+        orc::complete_status_batch(cs, chunk, st, &cv, opt.oracle_max_bits);
         for (std::size_t i = 0; i < chunk.size(); ++i) {
           ++r.stages[cv[i].stage];
           if (certs) write_certificate(out, first, chunk[i], cv[i]);
@@ -156,8 +159,8 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
     std::vector<std::uint8_t> said;
     if (m == r.oracle) said = truth, mr.seconds = r.oracle_seconds;
     else said = statuses(*m, cs, qs, opt.progress, &mr.seconds);
-    mr.attributed = m->tier == Tier::Float;
     const bool filter = m->contract == Contract::Necessary;
+    mr.attributed = m->tier == Tier::Float && (!filter || opt.attribute_filters);
     std::vector<std::size_t> faults;
     for (std::size_t i = 0; i < qs.size(); ++i) {
       const bool fc = said[i] == 1;
@@ -182,7 +185,7 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
       faults.push_back(i);
     }
     mr.filter = filter;
-    if (filter && m->exact_eval) {
+    if (filter && m->exact_eval && opt.filters_exactly_everywhere) {
       // the same algorithm evaluated exactly, on every query
       mr.evaluated_exactly = true;
       ProgressPrinter pp(m->name + " (evaluated exactly)", opt.progress);

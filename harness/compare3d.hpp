@@ -25,6 +25,13 @@ struct SpatialOptions {
   std::uint64_t seed = 1;
   std::string certificates;  // write the oracle's certificates here (JSON, DESIGN.md §5); "" none
   std::size_t max_examples = 5;
+  const std::vector<Quad>* quads = nullptr;  // when set: exactly these quadruples (fcv fuzz), sample ignored
+  int oracle_max_bits = 256;                 // complete's last barrier precision (decide(idx, max_bits))
+  // Filters with an exact evaluation: evaluate it on every query (float_vs_exact, the exact evaluation's own
+  // soundness count and specificity); false: only on the filter's faults, for their attribution (fcv fuzz: on exactly
+  // degenerate input CORE::Expr proves zeros for seconds per grasp).
+  bool filters_exactly_everywhere = true;
+  bool attribute_filters = true;  // false: a filter's faults are not re-evaluated exactly (fn_rounding/_algorithmic 0)
 };
 
 struct SpatialMethodResult {

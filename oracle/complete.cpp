@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <boost/multiprecision/eigen.hpp>
 #include <boost/multiprecision/mpfr.hpp>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -599,10 +600,65 @@ bool marginal_stage(const CompleteOracle& o, const std::vector<std::uint32_t>& i
 
 }  // namespace
 
+namespace {
+// Badly scaled grasps (coordinates far from 1: the fuzzer's exponents class) overflow or underflow the double barrier.
+// FC is invariant under scaling a normal by a positive factor (its cone is the same set) and all positions by a
+// common one (p → s p: the same forces balance; a direction (a, b) becomes (a, b / s)), so such a grasp is decided on
+// a copy scaled by powers of two (exact, or not done), and the certificate mapped back and re-checked on the input.
+bool badly_scaled(double m) { return m > 0 && (m < 0x1p-30 || m > 0x1p30); }
+int scale_exponent(const std::vector<double>& xs) {  // k with max |x| · 2^-k in [1, 2) when exact for all, else 0
+  double m = 0;
+  for (double x : xs) m = std::max(m, std::fabs(x));
+  if (!(m > 0) || !std::isfinite(m)) return 0;
+  const int k = std::ilogb(m);
+  for (double x : xs)
+    if (std::ldexp(std::ldexp(x, -k), k) != x) return 0;
+  return k;
+}
+}  // namespace
+
 Certificate CompleteOracle::decide(const std::vector<std::uint32_t>& idx, int max_bits) const {
   for (auto i : idx)
     if (i >= q_.size()) throw std::out_of_range("complete: contact index out of range");
   if (idx.empty()) throw std::invalid_argument("complete: a grasp needs at least one contact");
+  {
+    std::vector<double> ps;
+    bool bad = false;
+    for (auto i : idx) {
+      const Contact& k = cs_.contacts[i];
+      ps.insert(ps.end(), k.p.begin(), k.p.end());
+      bad = bad || badly_scaled(std::max({std::fabs(k.n[0]), std::fabs(k.n[1]), std::fabs(k.n[2])}));
+    }
+    double mp = 0;
+    for (double x : ps) mp = std::max(mp, std::fabs(x));
+    bad = bad || badly_scaled(mp);
+    if (bad) {
+      ContactSet sc;
+      sc.dim = 3;
+      sc.mu = cs_.mu;
+      const int kp = scale_exponent(ps);
+      bool changed = kp != 0;
+      for (auto i : idx) {
+        Contact k = cs_.contacts[i];
+        const int kn = scale_exponent({k.n[0], k.n[1], k.n[2]});
+        changed = changed || kn != 0;
+        for (int d = 0; d < 3; ++d) k.p[d] = std::ldexp(k.p[d], -kp), k.n[d] = std::ldexp(k.n[d], -kn);
+        sc.contacts.push_back(k);
+      }
+      if (changed) {
+        std::vector<std::uint32_t> all(idx.size());
+        for (std::uint32_t j = 0; j < all.size(); ++j) all[j] = j;
+        Certificate c = CompleteOracle(sc).decide(all, max_bits);  // well scaled now: no further rescaling
+        if (c.verdict == Verdict::NotFC) {
+          const mpq_class s = kp >= 0 ? mpq_class(1) / (mpz_class(1) << static_cast<unsigned>(kp))
+                                      : mpq_class(mpz_class(1) << static_cast<unsigned>(-kp));
+          for (int d = 3; d < 6; ++d) c.direction[static_cast<std::size_t>(d)] *= s;
+        }
+        if (c.verdict == Verdict::Undecided || valid(idx, c)) return c;
+        // a mapped certificate that fails on the input would be a bug of the mapping: decide unscaled instead
+      }
+    }
+  }
   Certificate c;
   const bool ray = sgn(mu_) == 0;
   // 1. rank.
@@ -696,7 +752,7 @@ Certificate CompleteOracle::decide(const std::vector<std::uint32_t>& idx, int ma
 }
 
 void complete_status_batch(const ContactSet& cs, const std::vector<Quad>& quads, std::vector<std::uint8_t>& status,
-                           std::vector<Certificate>* certs) {
+                           std::vector<Certificate>* certs, int max_bits) {
   const CompleteOracle o(cs);
   status.assign(quads.size(), 0);
   if (certs) certs->assign(quads.size(), Certificate{});
@@ -704,7 +760,7 @@ void complete_status_batch(const ContactSet& cs, const std::vector<Quad>& quads,
   auto work = [&](std::size_t t) {
     for (std::size_t i = t; i < quads.size(); i += threads) {
       const auto& q = quads[i];
-      Certificate c = o.decide({q[0], q[1], q[2], q[3]});
+      Certificate c = o.decide({q[0], q[1], q[2], q[3]}, max_bits);
       status[i] = static_cast<std::uint8_t>(c.verdict);
       if (certs) (*certs)[i] = std::move(c);
     }

@@ -81,8 +81,8 @@ class CompleteOracle {
 };
 
 // Registry adaptor: a verdict per quadruple (0 not FC, 1 FC, 2 undecided), one oracle for the batch; with certs,
-// the certificates too (same order).
+// the certificates too (same order); max_bits as for decide().
 void complete_status_batch(const ContactSet& cs, const std::vector<Quad>& quads, std::vector<std::uint8_t>& status,
-                           std::vector<Certificate>* certs = nullptr);
+                           std::vector<Certificate>* certs = nullptr, int max_bits = 256);
 
 }  // namespace fcv::orc

@@ -23,7 +23,8 @@ Decision rule, per grasp of k ≥ 2 contacts (G is the 6×3k grasp matrix with b
     status 1 (FC)      Clarabel status `optimal`, t* > 0, numpy.linalg.matrix_rank(G) == 6, and μ > 0;
     status 0 (not FC)  status `optimal` with t* ≤ 0 or rank(G) < 6 or μ = 0, or status `infeasible` (a certificate
                        that no normalised equilibrium inside the cones exists);
-    status 2 (failed)  any other outcome: `optimal_inaccurate`, `infeasible_inaccurate`, `unbounded*`, `user_limit`,
+    status 2 (failed)  a parameter value that is not finite (cvxpy refuses it: |n| or p overflowed in float), or
+                       any other outcome: `optimal_inaccurate`, `infeasible_inaccurate`, `unbounded*`, `user_limit`,
                        or cvxpy's SolverError (Clarabel NumericalError / InsufficientProgress). Inaccurate answers
                        are not trusted either way; the harness answers "not FC" and counts these apart.
 The solver status is looked at first, so a rank-deficient grasp on which the solver failed is still reported 2.
@@ -200,11 +201,14 @@ class Program:
 
 def decide(prog, idx, mu, normal, cross, proj, top):
     """Status 0/1/2 and Clarabel's solve time for the grasp idx (see the module docstring for the rule)."""
-    prog.mu.value = mu
-    for j, c in enumerate(idx):
-        prog.normal[j].value = normal[c]
-        prog.cross[j].value = cross[c]
-        prog.proj[j].value = proj[c]
+    try:
+        prog.mu.value = mu
+        for j, c in enumerate(idx):
+            prog.normal[j].value = normal[c]
+            prog.cross[j].value = cross[c]
+            prog.proj[j].value = proj[c]
+    except ValueError:  # a non-finite value (|n| or p × overflowed in float): cvxpy refuses it; the peer failed
+        return 2, 0.0
     t0 = time.perf_counter()
     try:
         with warnings.catch_warnings():

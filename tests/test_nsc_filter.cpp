@@ -837,3 +837,44 @@ TEST(NscFilter, IntervalFilteredExactEqualsCoreAlone) {
               core, total, lattice_core, lattice_total, tie_mismatch);
   EXPECT_GT(lattice_core, 0);  // the fallback path itself is exercised
 }
+
+TEST(NscFilter, NormalScalingLeavesExactDecisionsUnchanged) {
+  // The exact stages scale each normal by a power of two (nsc_filter_exact.cpp). In exact arithmetic that changes no
+  // decision: CORE::Expr on the contacts as given, and on each normal multiplied by an independent random power of two
+  // in [2^-40, 2^40] and all positions by one more, must give the outcome and branch of nsc_filter_exact, on corpus
+  // grasps and both variants.
+  SplitMix64 rng(31337);
+  long checked = 0;
+  for (const char* obj : {"tetrahedron", "cube", "polyhedron-18", "sphere"}) {
+    const ContactSet cs = read_contacts_file(std::string(FCV_SOURCE_DIR) + "/corpus/3d/" + obj + ".contacts");
+    for (int g = 0; g < 40; ++g) {
+      const Quad q = random_quad(rng, static_cast<std::uint32_t>(cs.size()));
+      ContactSet sc = cs;
+      const int kp = static_cast<int>(rng.below(81)) - 40;
+      for (auto i : q) {
+        const int k = static_cast<int>(rng.below(81)) - 40;
+        for (double& x : sc.contacts[i].n) x = std::ldexp(x, k);
+        for (double& x : sc.contacts[i].p) x = std::ldexp(x, kp);
+      }
+      for (NscVariant v : {NscVariant::Faithful, NscVariant::Corrected}) {
+        const std::string ref = key(nsc_filter_exact(cs, q, v));
+        EXPECT_EQ(key(nsc_filter_exact_unscaled_core(cs, q, v)), ref) << obj << " " << q[0] << " " << q[1];
+        EXPECT_EQ(key(nsc_filter_exact_unscaled_core(sc, q, v)), ref) << obj << " scaled " << q[0] << " " << q[1];
+        EXPECT_EQ(key(nsc_filter_exact(sc, q, v)), ref) << obj << " scaled, filtered";
+        ++checked;
+      }
+    }
+  }
+  // The fuzz find: normals of magnitude 2^35, nearly parallel (a mirrored pair), on which CORE::Expr on the raw
+  // normals exits the process; the scaled evaluation decides it.
+  const ContactSet bad = make_set({{-0.75, -0.125, 0.375, 0.125, -0.75, -1},
+                                   {0.75, -0.25, -0.875, 0x1.6fb99261c6f51p+35, 1, -0.875},
+                                   {0.75, 0.25, -0.875, 0x1.6fb99261c6f51p+35, -1, -0.875},
+                                   {0.75, -0.125, 0.375, -0.125, -0.75, -1}},
+                                  0x1.7d13110c6ad38p-2);
+  for (NscVariant v : {NscVariant::Faithful, NscVariant::Corrected}) {
+    const NscOutcome o = nsc_filter_exact(bad, Quad{0, 1, 2, 3}, v);
+    std::printf("[nsc] fuzz find, %s: %s\n", v == NscVariant::Corrected ? "corrected" : "faithful", key(o).c_str());
+  }
+  std::printf("[nsc] normal scaling: %ld exact evaluations compared\n", checked);
+}
