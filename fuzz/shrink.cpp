@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "harness/compare.hpp"
+#include "harness/compare3d.hpp"
 #include "model/contacts_io.hpp"
 
 namespace fcv::fuzz {
@@ -54,7 +55,94 @@ double* coord(ContactSet& s, int idx) {
 }
 }  // namespace
 
+namespace {
+// ---- spatial: `complete` is the judge; candidates are tried in batches (one call of the method and one of the
+// oracle per coordinate and pass, which matters for socp-float's Python process) ----
+struct Judged {
+  std::uint8_t truth, said;  // 0 / 1 / 2 (undecided; failed)
+};
+bool spatial_fault(const Method& m, std::uint8_t truth, std::uint8_t said) {
+  if (truth == 2) return false;  // undecided: no disagreement to keep
+  const bool t = truth == 1, fc = said == 1;
+  return m.contract == Contract::Necessary ? t && !fc : m.contract == Contract::Sufficient ? !t && fc : fc != t;
+}
+std::vector<Judged> judge_batch(const std::vector<ContactSet>& fours, const Method& m) {
+  ContactSet all;
+  all.dim = 3;
+  all.mu = fours.at(0).mu;
+  all.object = "shrink";
+  std::vector<Quad> qs;
+  for (const auto& f : fours) {
+    const auto off = static_cast<std::uint32_t>(all.contacts.size());
+    qs.push_back(Quad{off, off + 1, off + 2, off + 3});
+    all.contacts.insert(all.contacts.end(), f.contacts.begin(), f.contacts.end());
+  }
+  std::vector<std::uint8_t> t, s;
+  find_method("complete")->status_batch(all, qs, t);
+  m.status_batch(all, qs, s);
+  std::vector<Judged> out;
+  for (std::size_t i = 0; i < qs.size(); ++i) out.push_back(Judged{t[i], s[i]});
+  return out;
+}
+bool valid_spatial(const ContactSet& f) {
+  for (const auto& c : f.contacts) {
+    if (c.n[0] == 0 && c.n[1] == 0 && c.n[2] == 0) return false;
+    for (int d = 0; d < 3; ++d)
+      if (!std::isfinite(c.p[d]) || !std::isfinite(c.n[d])) return false;
+  }
+  return true;
+}
+double* coord3(ContactSet& s, int idx) {
+  Contact& c = s.contacts[static_cast<std::size_t>(idx / 6)];
+  const int k = idx % 6;
+  return k < 3 ? &c.p[static_cast<std::size_t>(k)] : &c.n[static_cast<std::size_t>(k - 3)];
+}
+
+ShrinkResult shrink_spatial(const ContactSet& cs, const Method& m) {
+  SpatialOptions so;
+  so.progress = false;
+  so.max_examples = 1;
+  so.filters_exactly_everywhere = false;
+  so.attribute_filters = false;
+  const SpatialCompareResult r = compare_spatial(cs, {m.name}, so);
+  if (r.methods[0].examples.empty())
+    throw std::invalid_argument("method '" + m.name + "' agrees with complete on every quadruple of " + cs.file);
+  ShrinkResult out;
+  out.set.object = cs.object + "-" + m.name + "-shrunk";
+  out.set.dim = 3;
+  out.set.mu = cs.mu;
+  for (auto i : r.methods[0].examples[0]) out.set.contacts.push_back(cs.contacts[i]);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int idx = 0; idx < 24; ++idx) {
+      const double old = *coord3(out.set, idx);
+      std::vector<ContactSet> cands;
+      for (double cand : simpler(old)) {
+        if (!std::isfinite(cand) || cost(cand) >= cost(old)) continue;
+        ContactSet c = out.set;
+        *coord3(c, idx) = cand;
+        if (valid_spatial(c)) cands.push_back(std::move(c));
+      }
+      if (cands.empty()) continue;
+      const auto j = judge_batch(cands, m);
+      for (std::size_t k = 0; k < cands.size(); ++k)
+        if (spatial_fault(m, j[k].truth, j[k].said)) {
+          out.set = cands[k];
+          changed = true;
+          ++out.accepted_steps;
+          break;
+        }
+    }
+  }
+  const Judged f = judge_batch({out.set}, m).at(0);
+  out.exact = f.truth == 1;
+  out.said = f.said == 1;
+  return out;
+}
+}  // namespace
+
 ShrinkResult shrink(const ContactSet& cs, const Method& m) {
+  if (cs.dim == 3) return shrink_spatial(cs, m);
   // 1. the fewest contacts: the first disagreeing quadruple
   CompareOptions co;
   co.progress = false;
@@ -97,8 +185,9 @@ std::string write_regression(const ShrinkResult& r, const Method& m, const std::
   const std::string path = dir + "/" + name;
   ContactSet s = r.set;
   s.object = m.name + "-regression";
-  const std::string comment = "fcv regression, written by fcv shrink: method " + m.name +
-                              " disagrees with the exact oracle on quadruple 0 1 2 3.\n" +
+  const std::string comment = "fcv regression, written by fcv shrink: method " + m.name + " disagrees with the " +
+                              (r.set.dim == 3 ? "certified oracle complete" : "exact oracle") +
+                              " on quadruple 0 1 2 3.\n" +
                               "expected-exact: " + (r.exact ? "fc" : "not-fc") + "\n" + "method: " + m.name + "\n" +
                               "method-verdict-when-shrunk: " + (r.said ? "fc" : "not-fc");
   write_contacts_file(path, s, comment);

@@ -2,6 +2,9 @@
 // minimal one that still disagrees, delta-debugging style: first the fewest contacts (the disagreeing quadruple's
 // four), then the simplest numbers (each coordinate replaced, while the disagreement persists, by 0, ±1, a power of
 // two, or its value rounded to fewer mantissa bits), repeated until nothing changes.
+// Spatial sets (dim 3): the judge is `complete` (a grasp it leaves undecided is no disagreement), μ is kept, the 24
+// coordinates are simplified the same way, each coordinate's candidates judged in one batch; a filter (necessary
+// condition) disagrees only by rejecting an FC grasp.
 #pragma once
 #include <string>
 
@@ -12,7 +15,7 @@ namespace fcv::fuzz {
 
 struct ShrinkResult {
   ContactSet set;  // four contacts; the disagreement is on quadruple 0 1 2 3
-  bool exact = false, said = false;
+  bool exact = false, said = false;  // the oracle's verdict (exact, or complete for dim 3) and the method's
   int accepted_steps = 0;
 };
 

@@ -228,6 +228,10 @@ def decide(prog, idx, mu, normal, cross, proj, top):
 
 
 def main(argv):
+    # The peer computes in float as it is: overflow and 0/0 on extreme inputs are its answers (a non-finite parameter
+    # is then a failure, status 2), not something to print on every call.
+    warnings.simplefilter('ignore', RuntimeWarning)
+    np.seterr(all='ignore')
     if len(argv) != 4:
         raise InputError('usage: peer_socp.py CONTACTS QUADS OUT')
     mu, points, normals = read_contacts(argv[1])

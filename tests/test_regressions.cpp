@@ -10,6 +10,7 @@
 
 #include "harness/registry.hpp"
 #include "model/contacts_io.hpp"
+#include "oracle/complete.hpp"
 
 using namespace fcv;
 
@@ -21,6 +22,7 @@ TEST(Regressions, ExactVerdictsHold) {
   std::sort(files.begin(), files.end());
   ASSERT_GT(files.size(), 0u) << "no regression files in " << dir;
   const Quad q{0, 1, 2, 3};
+  int spatial = 0;
   for (const auto& f : files) {
     std::ifstream in(f);
     std::stringstream ss;
@@ -31,6 +33,31 @@ TEST(Regressions, ExactVerdictsHold) {
     const bool expected = text.compare(at + 16, 2, "fc") == 0;
     const ContactSet cs = parse_contacts(text, f);
     ASSERT_EQ(cs.size(), 4u) << f;
+    if (cs.dim == 3) {
+      // spatial: the certified oracle must give the recorded verdict (at full precision, certificate checked), and
+      // the corrected filter evaluated exactly, a necessary condition, must pass it when it is FC
+      const orc::CompleteOracle oracle(cs);
+      const orc::Certificate c = oracle.decide({0, 1, 2, 3});
+      ASSERT_NE(c.verdict, orc::Verdict::Undecided) << f;
+      EXPECT_TRUE(oracle.valid({0, 1, 2, 3}, c)) << f;
+      EXPECT_EQ(c.verdict == orc::Verdict::FC, expected) << f << " / complete";
+      if (expected) {
+        std::vector<std::uint8_t> st;
+        find_method("nsc-filter-corrected-exact")->status_batch(cs, {q}, st);
+        EXPECT_EQ(st.at(0), 1) << f << " / nsc-filter-corrected-exact rejects an FC grasp";
+      }
+      std::string floats;
+      for (const auto& m : registry())
+        if (m.tier == Tier::Float && m.spatial() && m.is_available()) {
+          std::vector<std::uint8_t> st;
+          m.status_batch(cs, {q}, st);
+          floats += " " + m.name + "=" + (st.at(0) == 1 ? "fc" : st.at(0) == 2 ? "failed" : "not-fc");
+        }
+      std::printf("  %s: complete %s;%s\n", std::filesystem::path(f).filename().c_str(), expected ? "fc" : "not-fc",
+                  floats.c_str());
+      ++spatial;
+      continue;
+    }
     for (const char* name : {"exact", "exact-gmp", "quickhull", "lp", "findints-exact"})
       EXPECT_EQ(find_method(name)->decide(cs, q), expected) << f << " / " << name;
     std::string floats;
@@ -40,4 +67,5 @@ TEST(Regressions, ExactVerdictsHold) {
     std::printf("  %s: exact %s;%s\n", std::filesystem::path(f).filename().c_str(), expected ? "fc" : "not-fc",
                 floats.c_str());
   }
+  std::printf("  %d spatial regression file(s)\n", spatial);
 }
