@@ -2,7 +2,7 @@
 //   fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--quiet]
 //   fcv enumerate FILE --method NAME --out OUT [--quiet]
 //   fcv classify FILE --method NAME --quads QFILE [--out OUT]
-//   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]
+//   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--fuzz-count-3d K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]
 //   fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]
 //   fcv shrink FILE --method NAME [--out DIR]
 //   fcv methods
@@ -40,7 +40,7 @@ const char* kUsage =
     "  fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--quiet]\n"
     "  fcv enumerate FILE --method NAME --out OUT [--quiet]\n"
     "  fcv classify FILE --method NAME --quads QFILE [--out OUT]\n"
-    "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]\n"
+    "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--fuzz-count-3d K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]\n"
     "  fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]\n"
     "  fcv shrink FILE --method NAME [--out DIR]\n"
     "  fcv methods\n";
@@ -256,7 +256,8 @@ int cmd_classify(int argc, char** argv) {
 
 int cmd_report(int argc, char** argv) {
   Args a = parse_args(argc, argv, 2,
-                      {"--corpus", "--out", "--sample", "--peer-sample", "--fuzz-count", "--table1-n", "--spatial-sample"},
+                      {"--corpus", "--out", "--sample", "--peer-sample", "--fuzz-count", "--fuzz-count-3d", "--table1-n",
+                       "--spatial-sample"},
                       {"--no-timing", "--quiet", "--full"});
   if (!a.positional.empty()) throw UsageError("report takes no positional arguments");
   ReportOptions ro;
@@ -266,6 +267,7 @@ int cmd_report(int argc, char** argv) {
   a.whole("--sample", ro.oracle_sample);
   a.whole("--peer-sample", ro.peer_sample);
   a.whole("--fuzz-count", ro.fuzz_count);
+  a.whole("--fuzz-count-3d", ro.fuzz_count_3d);
   if (a.flag("--full")) ro.table1_n = 100;
   a.whole("--table1-n", ro.table1_n);
   a.whole("--spatial-sample", ro.spatial_sample);

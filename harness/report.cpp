@@ -259,6 +259,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
           "asserted.\n\n| file | exact | float methods that disagree |\n|---|---|---|\n";
     for (const auto& [name, text] : embedded_regressions()) {
       const ContactSet cs = parse_contacts(text, name);
+      if (cs.dim == 3) continue;  // the spatial ones: below
       const Quad q{0, 1, 2, 3};
       const bool e = find_method("exact")->decide(cs, q);
       std::string wrong;
@@ -270,6 +271,60 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
           wrong += "`";
         }
       md += "| " + name + " | " + (e ? "FC" : "not FC") + " | " + (wrong.empty() ? "none" : wrong) + " |\n";
+    }
+  }
+  fuzz::FuzzResult fz3;
+  const bool fuzz3 = opt.fuzz_count_3d && !objects3d.empty();
+  if (fuzz3) {
+    fuzz::FuzzOptions fo;
+    fo.count = opt.fuzz_count_3d;
+    fo.seed = 2026;
+    fo.dim = 3;
+    fo.progress = false;
+    if (opt.progress)
+      std::fprintf(stderr, "fcv report: spatial fuzzing, %u sets per degeneracy class\n", opt.fuzz_count_3d);
+    fz3 = fuzz::run_fuzz(fo);
+    md += "\n## Fuzzing, spatial: fault ratio per degeneracy class\n\n";
+    md += "`fcv fuzz --dim 3` (seed 2026, " + num(opt.fuzz_count_3d) + " contact sets of 4–6 contacts per class, μ "
+          "from the decoders' list, every quadruple of every set). The judge is `complete` capped at double "
+          "precision (its double barrier and marginal projection, certificates checked exactly); the grasps it "
+          "leaves undecided there are counted and judged by no one. Fault ratio (%) = faults / decided grasps; a "
+          "filter's faults are its soundness violations only. Exact against exact (a disagreement would have stopped "
+          "the report): the corrected filter evaluated exactly passed every grasp certified FC that its double code "
+          "rejected, and the 8-edge pyramid at 256 bits (exact LP) said FC on none of every eighth grasp certified "
+          "not FC.\n\n";
+    md += "| class | grasps | FC | undecided |";
+    std::string rule = "|---|---:|---:|---:|";
+    for (const auto& m : fz3.classes[0].methods) md += " `" + m.name + "` |", rule += "---:|";
+    md += "\n" + rule + "\n";
+    for (const auto& c : fz3.classes) {
+      md += "| " + c.name + " | " + num(c.queries) + " | " + num(c.fc) + " | " + num(c.undecided) + " |";
+      for (const auto& m : c.methods) md += " " + pct(m.faults(), c.queries - c.undecided) + " |";
+      md += "\n";
+    }
+    md += "\n### Shrunk spatial reproducers (corpus/regressions/, checked by ctest)\n\n"
+          "`fcv shrink` with `complete` as the judge. ctest asserts the verdict of `complete` (full precision, "
+          "certificate checked) and that the corrected filter evaluated exactly passes the FC ones.\n\n"
+          "| file | complete | float methods that disagree (failed = answered not FC) |\n|---|---|---|\n";
+    for (const auto& [name, text] : embedded_regressions()) {
+      const ContactSet cs = parse_contacts(text, name);
+      if (cs.dim != 3) continue;
+      const Quad q{0, 1, 2, 3};
+      std::vector<std::uint8_t> t;
+      find_method("complete")->status_batch(cs, {q}, t);
+      std::string wrong;
+      for (const auto& m : registry()) {
+        if (m.tier != Tier::Float || !m.spatial() || !m.is_available()) continue;
+        std::vector<std::uint8_t> st;
+        m.status_batch(cs, {q}, st);
+        const bool fc = st.at(0) == 1;
+        const bool fault = m.contract == Contract::Necessary ? t.at(0) == 1 && !fc : (t.at(0) == 1) != fc;
+        if (!fault || t.at(0) == 2) continue;
+        if (!wrong.empty()) wrong += ", ";
+        wrong += "`" + m.name + "`" + (st.at(0) == 2 ? " (failed)" : "");
+      }
+      md += "| " + name + " | " + (t.at(0) == 1 ? "FC" : t.at(0) == 0 ? "not FC" : "undecided") + " | " +
+            (wrong.empty() ? "none" : wrong) + " |\n";
     }
   }
   md += "\n## Oracle cross-check\n\n";
@@ -343,6 +398,10 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
   if (opt.fuzz_count) {
     j.key("fuzz");
     fuzz::fuzz_json(j, fz, opt.timing);
+  }
+  if (fuzz3) {
+    j.key("fuzz_spatial");
+    fuzz::fuzz_json(j, fz3, opt.timing);
   }
   if (!objects3d.empty()) {
     j.key("spatial");

@@ -17,6 +17,7 @@ struct ReportOptions {
   unsigned oracle_sample = 20000;  // quadruples per object on which quickhull and exact-gmp re-check exact
   unsigned peer_sample = 20000;    // quadruples per object for the hull-based peers (0: no peer table)
   unsigned fuzz_count = 256;       // contact sets per degeneracy class in the fuzzing section (0: none)
+  unsigned fuzz_count_3d = 16;     // the same for the spatial classes (with 3D objects; 0: none)
   unsigned table1_n = 30;          // 3D: contacts per object for seed 000's Table 1 (--full: 100, the paper's)
   unsigned spatial_sample = 1000;  // 3D: grasps per object for the complete-vs-linearized table (0: none)
 };

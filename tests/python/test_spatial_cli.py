@@ -88,7 +88,7 @@ def test_report_3d_sections_are_deterministic(fcv, tmp_path):
     for k in range(2):
         o = tmp_path / ('out%d' % k)
         r = run(fcv, 'report', '--corpus', corpus, '--out', o, '--no-timing', '--table1-n', '14',
-                '--spatial-sample', '40', '--fuzz-count', '2', '--quiet')
+                '--spatial-sample', '40', '--fuzz-count', '2', '--fuzz-count-3d', '2', '--quiet')
         assert r.returncode == 0, r.stderr
         outs.append(o)
     for name in ('report.md', 'report.json'):
@@ -108,6 +108,9 @@ def test_report_3d_sections_are_deterministic(fcv, tmp_path):
         # the pipeline keeps every FC grasp the filter passes
         assert t['fc_kept_by_pipeline'] == t['compare']['oracle_fc'] - rows['nsc-filter']['soundness_violations']
     assert len(d['spatial']['linearized']) == 2
+    assert 'Fuzzing, spatial: fault ratio per degeneracy class' in md
+    assert 'Shrunk spatial reproducers' in md
+    assert d['fuzz_spatial']['dim'] == 3 and len(d['fuzz_spatial']['classes']) == 7
 
 
 def test_compare_filters_prints_soundness_and_specificity(fcv, tmp_path):
@@ -125,3 +128,41 @@ def test_compare_filters_prints_soundness_and_specificity(fcv, tmp_path):
     assert rows['nsc-filter-corrected']['soundness_violations'] == 0
     # the exact tier row and the faithful filter's exact evaluation are the same computation
     assert rows['nsc-filter-exact']['soundness_violations'] == rows['nsc-filter']['exact_evaluation']['soundness_violations']
+
+
+def test_fuzz_spatial_campaign(fcv, tmp_path):
+    """fcv fuzz --dim 3: every spatial float method per class, undecided counted, reproducers with six numbers and mu,
+    the same bytes twice; use errors exit 2 with one `fcv:` line (then the usage)."""
+    outs = []
+    for k in range(2):
+        out = tmp_path / ('f%d.json' % k)
+        reps = tmp_path / ('reps%d' % k)
+        r = run(fcv, 'fuzz', '--dim', '3', '--count', '3', '--seed', '11', '--json', out, '--reproducers', reps,
+                '--quiet')
+        assert r.returncode == 0, r.stderr
+        assert 'undecided' in r.stdout.splitlines()[1]
+        outs.append(out)
+    a = json.loads(outs[0].read_text())
+    b = json.loads(outs[1].read_text())
+    a.pop('seconds'), b.pop('seconds')
+    assert a == b
+    assert a['dim'] == 3
+    names = [c['name'] for c in a['classes']]
+    assert names == ['nudged-exact', 'concurrent', 'parallel-faces', 'mirrored-repeated', 'opposite-normals',
+                     'exponents', 'rational-rotation']
+    methods = {m['name'] for m in a['classes'][0]['methods']}
+    assert {'linearized-4', 'linearized-8', 'linearized-16', 'qhull6-8', 'nsc-filter', 'nsc-filter-corrected'} <= methods
+    for c in a['classes']:
+        assert c['sets'] == 3 and 0 <= c['undecided'] <= c['queries']
+        for m in c['methods']:
+            assert m['faults'] == m['false_positive'] + m['false_negative']
+            for rep in m['reproducers']:
+                assert len(rep['contacts']) == 4 and all(len(k) == 6 for k in rep['contacts'])
+                assert 'mu' in rep
+            if m['name'].startswith('nsc-filter'):
+                assert m['false_positive'] == 0  # a filter's faults are soundness violations only
+    for f in (tmp_path / 'reps0').glob('*.contacts'):
+        assert '\ndim 3\n' in f.read_text()
+    for bad in (['--dim', '4'], ['--dim', '3', '--methods', 'naive'], ['--dim', '2', '--methods', 'nsc-filter']):
+        r = run(fcv, 'fuzz', '--count', '1', *bad)
+        assert r.returncode == 2 and r.stderr.startswith('fcv: ')  # one line, then the usage
