@@ -42,6 +42,17 @@ std::vector<std::string> default_fuzz_methods(int dim) {
 }
 
 namespace {
+// Appends set s to the batch `all` and every quadruple of s (indices into `all`) to quads.
+void append_set(ContactSet& all, std::vector<Quad>& quads, const ContactSet& s) {
+  const auto off = static_cast<std::uint32_t>(all.contacts.size());
+  const auto n = static_cast<std::uint32_t>(s.size());
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j)
+      for (std::uint32_t k = j + 1; k < n; ++k)
+        for (std::uint32_t l = k + 1; l < n; ++l) quads.push_back(Quad{off + i, off + j, off + k, off + l});
+  all.contacts.insert(all.contacts.end(), s.contacts.begin(), s.contacts.end());
+}
+
 // One batch of sets of one spatial class, concatenated (μ per set: the sets go through compare_spatial one μ at a
 // time, so a batch is split by μ).
 void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t batch,
@@ -54,13 +65,7 @@ void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t b
     all.object = gc.name;
     all.dim = 3;
     all.mu = s.mu;
-    const auto off = static_cast<std::uint32_t>(all.contacts.size());
-    const auto n = static_cast<std::uint32_t>(s.size());
-    for (std::uint32_t i = 0; i < n; ++i)
-      for (std::uint32_t j = i + 1; j < n; ++j)
-        for (std::uint32_t k = j + 1; k < n; ++k)
-          for (std::uint32_t l = k + 1; l < n; ++l) quads.push_back(Quad{off + i, off + j, off + k, off + l});
-    all.contacts.insert(all.contacts.end(), s.contacts.begin(), s.contacts.end());
+    append_set(all, quads, s);
   }
   tally.sets += batch;
   const std::vector<std::string>& all_methods = methods;
@@ -171,13 +176,7 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
       const std::uint64_t batch = std::min(per_round, target_sets - tally.sets);
       for (std::uint64_t b = 0; b < batch; ++b) {
         const ContactSet s = classes[ci].make(words);
-        const auto off = static_cast<std::uint32_t>(all_sets.contacts.size());
-        const auto n = static_cast<std::uint32_t>(s.size());
-        for (std::uint32_t i = 0; i < n; ++i)
-          for (std::uint32_t j = i + 1; j < n; ++j)
-            for (std::uint32_t k = j + 1; k < n; ++k)
-              for (std::uint32_t l = k + 1; l < n; ++l) quads.push_back(Quad{off + i, off + j, off + k, off + l});
-        all_sets.contacts.insert(all_sets.contacts.end(), s.contacts.begin(), s.contacts.end());
+        append_set(all_sets, quads, s);
       }
       CompareOptions co;
       co.progress = false;
