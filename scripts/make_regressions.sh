@@ -14,11 +14,12 @@ for m in $(./build/fcv methods | awk '$2 == "float" && $4 ~ /^planar/ {print $1}
 done
 ./build/fcv fuzz --dim 3 --count 16 --seed "$seed" --reproducers "$tmp/3d" --quiet > /dev/null
 for m in $(./build/fcv methods | awk '$2 == "float" && $4 ~ /^spatial/ {print $1}'); do
-  f=""
+  # the first class whose reproducer still disagrees on its own (socp-float's verdict on a grasp can differ when the
+  # grasp is solved alone rather than within the campaign's batch; such a reproducer is skipped)
   for c in nudged-exact concurrent parallel-faces mirrored-repeated opposite-normals exponents rational-rotation; do
-    [ -f "$tmp/3d/$m--$c.contacts" ] && { f="$tmp/3d/$m--$c.contacts"; break; }
+    f="$tmp/3d/$m--$c.contacts"
+    [ -f "$f" ] || continue
+    if ./build/fcv shrink "$f" --method "$m" --out corpus/regressions 2>/dev/null; then break; fi
   done
-  [ -n "$f" ] || continue
-  ./build/fcv shrink "$f" --method "$m" --out corpus/regressions
 done
 rm -rf "$tmp"
