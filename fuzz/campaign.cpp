@@ -80,7 +80,8 @@ void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t b
     so.attribute_filters = false;  // the faithful filter's many faults would each cost a CORE::Expr evaluation
     const SpatialCompareResult r = compare_spatial(cs, all_methods, so);
     std::vector<std::uint8_t> st;  // the oracle's verdicts again (cheap beside the peers), for the reproducers
-    orc::complete_status_batch(cs, sq.second, st, nullptr, 53);
+    std::vector<orc::Certificate> certs;
+    orc::complete_status_batch(cs, sq.second, st, &certs, 53);
     std::map<Quad, bool> truth;
     for (std::size_t i = 0; i < sq.second.size(); ++i)
       if (st[i] != 2) truth[sq.second[i]] = st[i] == 1;
@@ -125,10 +126,11 @@ void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t b
       if (cst[i] != 1 && !corr->exact_eval(cs, fcq[i]))
         throw FuzzBug("nsc-filter-corrected evaluated exactly (sound by construction) rejects a grasp complete "
                       "certifies FC, class " + tally.name + ":\n" + format_contacts(four(fcq[i])));
-    // the inner approximation against the oracle, on every eighth grasp certified not FC
+    // the inner approximation against the oracle, on every eighth grasp certified not FC (strictly)
     std::size_t seen = 0;
     for (std::size_t i = 0; i < sq.second.size(); ++i) {
-      if (st[i] != 0 || seen++ % 8 != 0) continue;
+      // strict certificates only: on a marginal grasp the 256-bit edges may stick out of the cones by 1e-77
+      if (st[i] != 0 || certs[i].stage == "marginal" || seen++ % 8 != 0) continue;
       const Quad& q = sq.second[i];
       if (linearized_fc(cs, {q[0], q[1], q[2], q[3]}, 8, true))
         throw FuzzBug("the inscribed 8-edge pyramid (256 bits, exact LP) says FC where complete certifies not FC, "

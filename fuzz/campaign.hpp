@@ -8,8 +8,9 @@
 // projection; a grasp it cannot certify there is `undecided`, counted per class and judged by no one). Exact against
 // exact, a FuzzBug: `nsc-filter-corrected` evaluated exactly (a necessary condition, sound by construction) rejecting
 // a grasp `complete` certifies FC (checked on the corrected double filter's faults, where the exact evaluation
-// attributes them; a grasp the double code passes is not re-evaluated), and, on every eighth grasp certified not FC, the inscribed 8-edge pyramid at 256 bits
-// decided by the exact LP (an inner approximation) saying FC. A filter's fault is a soundness violation only (FN).
+// attributes them; a grasp the double code passes is not re-evaluated), and, on every eighth grasp certified not FC
+// with a strict certificate, the inscribed 8-edge pyramid at 256 bits decided by the exact LP (an inner
+// approximation) saying FC (not on marginal grasps: there the 256-bit edges can stick out of the cones by 1e-77). A filter's fault is a soundness violation only (FN).
 #pragma once
 #include <cstdint>
 #include <stdexcept>

@@ -292,7 +292,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
           "filter's faults are its soundness violations only. Exact against exact (a disagreement would have stopped "
           "the report): the corrected filter evaluated exactly passed every grasp certified FC that its double code "
           "rejected, and the 8-edge pyramid at 256 bits (exact LP) said FC on none of every eighth grasp certified "
-          "not FC.\n\n";
+          "not FC by a strict (not marginal) certificate.\n\n";
     md += "| class | grasps | FC | undecided |";
     std::string rule = "|---|---:|---:|---:|";
     for (const auto& m : fz3.classes[0].methods) md += " `" + m.name + "` |", rule += "---:|";

@@ -234,3 +234,27 @@ TEST(Complete, ExtremeExponentsNeitherCrashNorLie) {
     EXPECT_TRUE(o.valid(all(b.cs), c));
   }
 }
+
+TEST(Complete, BadlyScaledMarginalGraspFoundByTheFuzzer) {
+  // fuzz_spatial_differential, class mirrored-repeated, μ = 1, coordinates near 2^45: complete (which decides badly
+  // scaled grasps on a power-of-two rescaled copy, certificate mapped back) certifies not FC by the marginal
+  // projection; its certificate must hold on the input itself. The 8-edge pyramid built at 256 bits and decided by
+  // the exact LP is then not a safe inner approximation (its rounded edges may stick out of the cones by 1e-77, and
+  // a marginal grasp has u_i = 0 on whole cones), which is why the fuzz targets compare it only with strict
+  // certificates; its answer here is recorded, not asserted.
+  const double a = 0x1.2c2c2c2c2c2c2p+45, b = 0x1.2c2c2c2c2c2ffp+45;
+  ContactSet cs;
+  cs.dim = 3;
+  cs.mu = 1;
+  cs.object = "fuzz-marginal";
+  cs.contacts = {Contact{{-a, -a, -a}, {-a, -a, -a}}, Contact{{-a, -a, -b}, {-1, -1, 0}},
+                 Contact{{-a, -a, b}, {-1, -1, -0.0}}, Contact{{a, -a, -b}, {1, -1, 0}},
+                 Contact{{a, -a, -b}, {1, -1, 0}}};
+  const orc::CompleteOracle o(cs);
+  const std::vector<std::uint32_t> idx{0, 1, 2, 4};
+  const orc::Certificate c = o.decide(idx);
+  EXPECT_EQ(c.verdict, Verdict::NotFC);
+  EXPECT_TRUE(o.valid(idx, c));
+  std::printf("[complete] fuzz marginal grasp: %s (stage %s); 8-edge pyramid at 256 bits + exact LP: %s\n",
+              orc::verdict_name(c.verdict), c.stage.c_str(), linearized_fc(cs, idx, 8, true) ? "FC" : "not FC");
+}
