@@ -368,8 +368,9 @@ int cmd_shrink(int argc, char** argv) {
   run_method_check(m, cs);
   const fuzz::ShrinkResult r = fuzz::shrink(cs, m);
   const std::string path = fuzz::write_regression(r, m, a.opt("--out", "corpus/regressions"));
-  std::printf("%s: %s says %s, exact says %s (%d simplifications)\n", path.c_str(), m.name.c_str(),
-              r.said ? "fc" : "not-fc", r.exact ? "fc" : "not-fc", r.accepted_steps);
+  std::printf("%s: %s says %s, %s says %s (%d simplifications)\n", path.c_str(), m.name.c_str(),
+              r.said ? "fc" : "not-fc", cs.dim == 3 ? "complete" : "exact", r.exact ? "fc" : "not-fc",
+              r.accepted_steps);
   return 0;
 }
 
