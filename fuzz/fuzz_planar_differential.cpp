@@ -12,18 +12,9 @@
 #include <string>
 
 #include "fuzz/generators.hpp"
+#include "fuzz/record_file.hpp"
 #include "harness/registry.hpp"
 #include "model/contacts_io.hpp"
-
-namespace {
-std::FILE* record_file() {
-  static std::FILE* f = [] {
-    const char* path = std::getenv("FCV_FUZZ_RECORD");
-    return path && *path ? std::fopen(path, "a") : nullptr;
-  }();
-  return f;
-}
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace fcv;
@@ -50,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           for (const auto& m : registry()) {
             if (m.tier != Tier::Float || m.spatial() || m.status_batch || !m.is_available()) continue;
             if (m.decide(cs, q) == truth) continue;
-            if (std::FILE* f = record_file()) {
+            if (std::FILE* f = fuzz::record_file()) {
               std::fprintf(f, "%s %s exact=%d said=%d", cls.c_str(), m.name.c_str(), truth ? 1 : 0, truth ? 0 : 1);
               for (auto x : q) {
                 const Contact& c = cs.contacts[x];

@@ -31,19 +31,13 @@
 #include <vector>
 
 #include "fuzz/generators3d.hpp"
+#include "fuzz/record_file.hpp"
 #include "harness/registry.hpp"
 #include "harness/spatial.hpp"
 #include "model/contacts_io.hpp"
 #include "oracle/complete.hpp"
 
 namespace {
-std::FILE* record_file() {
-  static std::FILE* f = [] {
-    const char* path = std::getenv("FCV_FUZZ_RECORD");
-    return path && *path ? std::fopen(path, "a") : nullptr;
-  }();
-  return f;
-}
 
 [[noreturn]] void bug(const char* what, const fcv::ContactSet& cs, const fcv::Quad& q, const fcv::orc::Certificate& c) {
   std::fprintf(stderr, "fcv fuzz: %s (complete: %s, stage %s) on quadruple %u %u %u %u of\n%s", what,
@@ -109,7 +103,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                        : m->contract == Contract::Necessary ? truth && !said_fc
                                                             : !truth && said_fc;
     if (!fault) continue;
-    if (std::FILE* f = record_file()) {
+    if (std::FILE* f = fuzz::record_file()) {
       std::fprintf(f, "%s %s complete=%s said=%d mu=%a", cls.c_str(), m->name.c_str(), truth ? "fc" : "not-fc",
                    static_cast<int>(st[0]), cs.mu);
       for (auto x : q) {
