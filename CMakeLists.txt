@@ -28,7 +28,7 @@ target_link_libraries(fcv_model PUBLIC ${GMPXX_LIB} ${GMP_LIB})
 
 # float/: faithful float implementations, one file per method.
 add_library(fcv_float STATIC float/naive.cpp float/naive_corrected.cpp float/naive_ld.cpp float/naive_fma.cpp
-            float/findints.cpp float/findints_corrected.cpp float/qd.cpp float/qhull_peer.cpp float/qhull_graspit.cpp
+            float/findints.cpp float/findints_corrected.cpp float/angle.cpp float/qd.cpp float/qhull_peer.cpp float/qhull_graspit.cpp
             float/qhull_openrave.cpp float/qhull_simox.cpp float/qhull6_8.cpp float/nsc_filter.cpp float/nsc_filter_mpfr.cpp float/nsc_filter_exact.cpp)
 find_library(QHULL_R_LIB qhull_r REQUIRED)
 find_library(MPFR_LIB mpfr REQUIRED)

@@ -4,6 +4,9 @@
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Mpzf.h>
 
+#include <array>
+#include <cmath>
+
 namespace fcv::ex {
 
 namespace {
@@ -39,7 +42,70 @@ inline int orientation_interval(const PlanarWrenchExpr& a, const PlanarWrenchExp
   return 2;
 }
 
+// Exact sign of f.x·g.y − f.y·g.x for doubles, or 2 when a product is not finite or too small for its rounding
+// error to be a double. Rounding to nearest is monotone, so distinct rounded products order the exact ones; equal
+// rounded products are ordered by their exact errors (fma).
+int sign_cross2(double fx, double fy, double gx, double gy) {
+  const double p1 = fx * gy, p2 = fy * gx;
+  const double tiny = 0x1p-969;
+  auto ok = [&](double p) { return std::isfinite(p) && (p == 0 || std::fabs(p) >= tiny); };
+  if (!ok(p1) || !ok(p2)) return 2;
+  if (p1 != p2) return p1 > p2 ? 1 : -1;
+  const double e1 = std::fma(fx, gy, -p1), e2 = std::fma(fy, gx, -p2);
+  return e1 > e2 ? 1 : e1 < e2 ? -1 : 0;
+}
+
+// Sign of x − y from enclosures of x and y; 2 when they overlap (and are not one and the same point).
+int sign_difference(const std::array<double, 2>& x, const std::array<double, 2>& y) {
+  if (x[1] < y[0]) return -1;
+  if (x[0] > y[1]) return 1;
+  if (x[0] == x[1] && y[0] == y[1] && x[0] == y[0]) return 0;
+  return 2;
+}
+
+// det(w_i, w_j, w_k) when two of the three force parts are equal (2 when none are, or a sign is undecided):
+// with f_i = f_j, subtracting row j from row i leaves (0, 0, τ_i − τ_j), so det = (τ_i − τ_j)·(f_j × f_k); the
+// other two pairs by cyclic permutation. tau holds enclosures of the torques (about any one point).
+int equal_force_sign(const std::vector<PlanarWrenchExpr>& w, const std::vector<std::array<double, 2>>& tau,
+                     std::uint32_t i, std::uint32_t j, std::uint32_t k) {
+  auto same = [&](std::uint32_t x, std::uint32_t y) { return w[x].fx == w[y].fx && w[x].fy == w[y].fy; };
+  auto rule = [&](std::uint32_t x, std::uint32_t y, std::uint32_t z) {  // f_x = f_y: (τ_x − τ_y)·(f_y × f_z)
+    const int c = sign_cross2(w[y].fx, w[y].fy, w[z].fx, w[z].fy);
+    if (c == 0) return 0;
+    const int d = sign_difference(tau[x], tau[y]);
+    if (c == 2 || d == 2) return 2;
+    return c * d;
+  };
+  if (same(i, j)) return rule(i, j, k);
+  if (same(j, k)) return rule(j, k, i);
+  if (same(i, k)) return rule(k, i, j);
+  return 2;
+}
+
 }  // namespace
+
+std::array<double, 2> torque_enclosure(const PlanarWrenchExpr& w, double ox, double oy) {
+  M t = torque_mpzf(w);
+  if (ox != 0 || oy != 0) t = t - M(ox) * M(w.fy) + M(oy) * M(w.fx);
+  const auto iv = t.to_interval();
+  return {iv.first, iv.second};
+}
+
+std::array<double, 2> least_squares_centre(const std::vector<PlanarWrenchExpr>& w) {
+  // minimise Σ (τ_i − o × f_i)², o × f = o_x f_y − o_y f_x, in double: any o gives the same signs
+  double s_yy = 0, s_xx = 0, s_xy = 0, r_x = 0, r_y = 0;
+  for (const auto& e : w) {
+    const double t = e.a * e.b - e.c * e.d;
+    s_yy += e.fy * e.fy, s_xx += e.fx * e.fx, s_xy += e.fx * e.fy;
+    r_x += e.fy * t, r_y -= e.fx * t;
+  }
+  // normal equations [s_yy −s_xy; −s_xy s_xx] (o_x, o_y) = (r_x, r_y)
+  const double det = s_yy * s_xx - s_xy * s_xy;
+  const double ox = (r_x * s_xx + s_xy * r_y) / det, oy = (s_yy * r_y + s_xy * r_x) / det;
+  if (!(std::fabs(det) > 1e-12 * (s_xx + s_yy) * (s_xx + s_yy)) || !std::isfinite(ox) || !std::isfinite(oy))
+    return {0.0, 0.0};
+  return {ox, oy};
+}
 
 int orientation(const PlanarWrenchExpr& a, const PlanarWrenchExpr& b, const PlanarWrenchExpr& c, SignStats* stats) {
   int s;
@@ -62,31 +128,52 @@ SignTable::SignTable(const std::vector<PlanarWrenchExpr>& w) : n_(static_cast<st
   }
   s_.assign(binom(n_, 3), 0);
   std::vector<std::uint64_t> undecided;
+  // Orientation signs do not change when every torque is taken about another point o (the torque column minus
+  // o_x·f_y plus o_y·f_x: a column operation). About the least-squares centre of the lines of action the torques
+  // of a circle's contacts are tiny, and their tight enclosures let the interval filter decide nearly every
+  // triple, which about the origin it cannot (the wrenches lie close to one plane).
+  const auto o = least_squares_centre(w);
+  std::vector<std::array<double, 2>> tau(n_);
+  for (std::uint32_t i = 0; i < n_; ++i) tau[i] = torque_enclosure(w[i], o[0], o[1]);
   {
     CGAL::Protect_FPU_rounding<true> guard;
+    std::vector<I> ti;
+    for (const auto& t : tau) ti.push_back(I(t[0], t[1]));
     std::uint64_t r = 0;
     for (std::uint32_t k = 2; k < n_; ++k)
-      for (std::uint32_t j = 1; j < k; ++j)
+      for (std::uint32_t j = 1; j < k; ++j) {
+        // the minors of rows j, k do not depend on i
+        const I bx(w[j].fx), by(w[j].fy), cx(w[k].fx), cy(w[k].fy);
+        const I m0 = by * ti[k] - ti[j] * cy, m1 = bx * ti[k] - ti[j] * cx, m2 = bx * cy - by * cx;
         for (std::uint32_t i = 0; i < j; ++i, ++r) {
-          const int s = orientation_interval(w[i], w[j], w[k]);
-          if (s == 2) undecided.push_back(r);
+          const I d = I(w[i].fx) * m0 - I(w[i].fy) * m1 + ti[i] * m2;
+          const int s = d.inf() > 0 ? 1 : d.sup() < 0 ? -1 : (d.inf() == 0 && d.sup() == 0) ? 0 : 2;
           s_[r] = static_cast<std::int8_t>(s);
+          if (s == 2) undecided.push_back(r);
         }
+      }
+  }
+  // Two equal force parts (contacts on one side of a polygon): det(w_i, w_j, w_k) = (τ_i − τ_j)·(f_j × f_k) after
+  // subtracting row j from row i; both factors are signed exactly and cheaply (sign_cross2, sign_difference).
+  {
+    std::vector<std::uint64_t> rest;
+    for (std::uint64_t r : undecided) {
+      const auto [i, j, k] = unrank3(r);
+      const int s = equal_force_sign(w, tau, i, j, k);
+      if (s == 2) rest.push_back(r);
+      else s_[r] = static_cast<std::int8_t>(s), ++stats_.equal_forces;
+    }
+    undecided.swap(rest);
   }
   stats_.signs = s_.size();
-  stats_.fallbacks = undecided.size();
+  stats_.fallbacks = undecided.size();  // after the equal-force rule: the Mpzf evaluations
   // Exact fallback with the default rounding mode restored; recover (i, j, k) from the colex rank. Each wrench's
   // exact torque is computed once.
   std::vector<M> torque;
   if (!undecided.empty())
     for (const auto& e : w) torque.push_back(torque_mpzf(e));
   for (std::uint64_t r : undecided) {
-    std::uint32_t k = 2;
-    while (c3_[k + 1] <= r) ++k;
-    std::uint64_t rest = r - c3_[k];
-    std::uint32_t j = 1;
-    while (c2_[j + 1] <= rest) ++j;
-    const std::uint32_t i = static_cast<std::uint32_t>(rest - c2_[j]);
+    const auto [i, j, k] = unrank3(r);
     const M d = det3<M>(M(w[i].fx), M(w[i].fy), torque[i], M(w[j].fx), M(w[j].fy), torque[j], M(w[k].fx),
                         M(w[k].fy), torque[k]);
     s_[r] = static_cast<std::int8_t>(CGAL::sign(d));

@@ -10,6 +10,8 @@
 //      inputs are doubles, so +, −, × are exact).
 // No decimal strings, no square roots, no division. Shares no code with the plain path (planar_fc_gmp).
 #pragma once
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -21,12 +23,19 @@ namespace fcv::ex {
 
 struct SignStats {
   std::uint64_t signs = 0;      // orientation signs computed
-  std::uint64_t fallbacks = 0;  // of which the interval filter could not decide (exact Mpzf evaluation)
+  std::uint64_t fallbacks = 0;  // of which neither the interval filter nor the equal-force rule could decide (Mpzf)
+  std::uint64_t equal_forces = 0;  // decided by the equal-force rule (SignTable only)
 };
 
 // Exact sign of det(rows a, b, c) of three planar wrenches.
 int orientation(const PlanarWrenchExpr& a, const PlanarWrenchExpr& b, const PlanarWrenchExpr& c,
                 SignStats* stats = nullptr);
+
+// The tightest interval [lo, hi] of doubles around the exact torque about o, a·b − c·d − o_x f_y + o_y f_x
+// (evaluated exactly, then rounded outwards), so tiny torques are still told from zero.
+std::array<double, 2> torque_enclosure(const PlanarWrenchExpr& w, double ox = 0, double oy = 0);
+// The point o minimising the sum of squared torques about o (in double; used only to make torques small).
+std::array<double, 2> least_squares_centre(const std::vector<PlanarWrenchExpr>& w);
 
 // Four wrenches positively span R³, decided from their four orientation signs.
 inline bool fc_from_signs(int s123, int s023, int s013, int s012) {
@@ -50,6 +59,15 @@ class SignTable {
   void run_all(BitVec& out, const Progress& progress) const;
 
  private:
+  struct Triple {
+    std::uint32_t i, j, k;
+  };
+  Triple unrank3(std::uint64_t r) const {  // (i, j, k) of colex rank r
+    const auto k = static_cast<std::uint32_t>(std::upper_bound(c3_.begin(), c3_.end(), r) - c3_.begin() - 1);
+    const std::uint64_t rest = r - c3_[k];
+    const auto j = static_cast<std::uint32_t>(std::upper_bound(c2_.begin(), c2_.end(), rest) - c2_.begin() - 1);
+    return {static_cast<std::uint32_t>(rest - c2_[j]), j, k};
+  }
   std::uint32_t n_;
   std::vector<std::uint64_t> c2_, c3_;
   std::vector<std::int8_t> s_;

@@ -26,7 +26,8 @@
 //  * "the alpha and beta angles of the zero dual point are equal": by the definitions above β = π − α for a
 //    direction; we compute both by definition, so eqs. 4.2/4.3 become the one-dimensional interval β_p < α < π − α_p
 //    searched by binary search on the α-sorted list.
-//  * Angles are computed as atan2(|d_x|, ∓d_y) (the angle between two vectors, in [0, π]).
+//  * Angles are computed as atan2(|d_x|, ∓d_y) (the angle between two vectors, in [0, π]), with fcv's own atan2
+//    for double (float/angle.hpp: the same bits on every machine, at most 2 ulp from the true angle).
 //
 // Included (not compiled on its own) by each float variant's translation unit inside an unnamed namespace, like
 // naive_algorithm.hpp; a template on the scalar.
@@ -71,8 +72,8 @@ struct DualItem {
 template <class T, bool Corrected, class Sink>
 void findints(const std::vector<FV3<T>>& w, std::uint32_t a, std::uint32_t b, Sink& sink,
               std::vector<DualItem<T>> (&buckets)[6], fcv::RangeTree2D<DualItem<T>>& tree) {
-  using std::atan2;
   using std::fabs;
+  auto atan2 = [](const T& y, const T& x) { return fcv::flt::angle_atan2<T>(y, x); };
   const T pi = atan2(T(0), T(-1));
   const FV3<T> tx = fnormalized(fcross(w[a], w[b]));
   const FV3<T> tz = fnormalized(FV3<T>{fnormalized(w[a]).x + fnormalized(w[b]).x,

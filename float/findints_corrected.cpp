@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "float/angle.hpp"
 #include "float/planar_float_method.hpp"
 #include "model/range_tree_2d.hpp"
 

@@ -1,10 +1,15 @@
 // tests/test_agreement.cpp — the exact paths and the quickhull oracle agree:
 //  * on all C(40,4) quadruples of every corpus object (every 5th contact of its 200), batch runs compared bit for bit;
 //  * on 10^5 random quadruples from four generators (corpus objects, small-integer grids rich in exact
-//    degeneracies, random doubles, near-concurrent circles), single-quadruple decisions compared one by one.
+//    degeneracies, random doubles, near-concurrent circles), single-quadruple decisions compared one by one;
+//  * the fast path's sign table against rational determinants on every triple.
 #include <gtest/gtest.h>
 
+#include <gmpxx.h>
+
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "exact/planar_fc_gmp.hpp"
 #include "exact/planar_fc_memo.hpp"
@@ -117,5 +122,65 @@ TEST(Agreement, TableAndSinglePathsAgreeOnSmallSets) {
             const Quad q{i, j, k, l};
             ASSERT_EQ(t.get(quad_rank(q)), ex::planar_fc_exact(cs, q));
           }
+  }
+}
+
+// Every sign of the fast path's table (interval filter about the least-squares centre, the equal-force rule, Mpzf)
+// equals the sign of the determinant computed here in mpq_class from the contact doubles, on every triple: every
+// 2nd contact of each corpus object, and sets built for the rules — contacts sharing normals (one side of a
+// polygon, mirrored sides), a circle far from the origin, and extreme exponents where the rules must step aside.
+TEST(Agreement, SignTableEqualsRationalDeterminants) {
+  auto check = [](const ContactSet& cs, const std::string& name) {
+    const auto w = exact_wrench_exprs(cs);
+    const ex::SignTable table(w);
+    std::vector<std::array<mpq_class, 3>> q;
+    for (const auto& e : w)
+      q.push_back({mpq_class(e.fx), mpq_class(e.fy), mpq_class(e.a) * mpq_class(e.b) - mpq_class(e.c) * mpq_class(e.d)});
+    const std::uint32_t n = static_cast<std::uint32_t>(w.size());
+    std::uint64_t zeros = 0;
+    for (std::uint32_t k = 2; k < n; ++k)
+      for (std::uint32_t j = 1; j < k; ++j) {
+        const mpq_class m0 = q[j][1] * q[k][2] - q[j][2] * q[k][1], m1 = q[j][0] * q[k][2] - q[j][2] * q[k][0],
+                        m2 = q[j][0] * q[k][1] - q[j][1] * q[k][0];
+        for (std::uint32_t i = 0; i < j; ++i) {
+          const int want = sgn(mpq_class(q[i][0] * m0 - q[i][1] * m1 + q[i][2] * m2));
+          zeros += want == 0;
+          ASSERT_EQ(table.sign(i, j, k), want) << name << ": triple " << i << " " << j << " " << k;
+        }
+      }
+    std::printf("  %-28s %u contacts: all %llu signs right (%llu zero; %llu by the equal-force rule, %llu Mpzf)\n",
+                name.c_str(), n, static_cast<unsigned long long>(table.stats().signs),
+                static_cast<unsigned long long>(zeros), static_cast<unsigned long long>(table.stats().equal_forces),
+                static_cast<unsigned long long>(table.stats().fallbacks));
+  };
+  for (const auto& obj : embedded_objects()) {
+    ContactSet s = obj;
+    s.contacts.clear();
+    for (std::size_t i = 0; i < obj.size(); i += 2) s.contacts.push_back(obj.contacts[i]);
+    check(s, obj.object);
+  }
+  SplitMix64 rng(4242);
+  for (int variant = 0; variant < 4; ++variant) {
+    ContactSet cs;
+    // scales: ordinary, and torques near the ends of the double range (their enclosures and products still exact)
+    const double scale = variant == 1 ? 0x1p+600 : variant == 2 ? 0x1p-540 : variant == 3 ? 0x1p-30 : 1.0;
+    const double side_n[4][2] = {{0.6, 0.8}, {-0.6, -0.8}, {0.8, -0.6}, {1.0 / 3.0, std::sqrt(8.0) / 3.0}};
+    for (int k = 0; k < 24; ++k) {
+      Contact c;
+      const auto& nn = side_n[rng.below(4)];
+      const double t = rng.below(3) ? std::ldexp(static_cast<double>(rng.below(9)), -3) : rng.unit();
+      c.n = {nn[0], nn[1], 0};
+      c.p = {scale * (nn[1] * t + nn[0]), scale * (-nn[0] * t + nn[1]), 0};  // on the side's line
+      cs.contacts.push_back(c);
+      if (rng.below(5) == 0) cs.contacts.push_back(c);  // a repeated contact
+    }
+    for (int k = 0; k < 12; ++k) {  // a circle of radius 3/4 about (5, −3), scaled
+      const double a = 6.283185307179586 * rng.unit();
+      Contact c;
+      c.n = {-std::cos(a), -std::sin(a), 0};
+      c.p = {scale * (5 + 0.75 * std::cos(a)), scale * (-3 + 0.75 * std::sin(a)), 0};
+      cs.contacts.push_back(c);
+    }
+    check(cs, "sides+circle scale 2^" + std::to_string(std::ilogb(scale)));
   }
 }
