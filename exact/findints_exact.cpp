@@ -41,6 +41,7 @@ class Engine {
         const I g = wi[i][0] * wi[j][0] + wi[i][1] * wi[j][1] + wi[i][2] * wi[j][2];
         gram_[static_cast<std::size_t>(i) * n_ + j] = {g.inf(), g.sup()};
       }
+    build_cube();
   }
 
   template <class Sink>
@@ -52,6 +53,35 @@ class Engine {
   }
 
  private:
+  // The signs every anchor asks for, det(w_x, w_p, w_q) with x < p, q, laid out per apex x as a dense
+  // (n−x−1)² block (both orders of p, q): an anchor's look-ups then stay inside two blocks of at most n² bytes
+  // instead of scattering over the whole table. n³/3 bytes; skipped (plain table look-ups) above kMaxCube.
+  static constexpr std::uint32_t kMaxCube = 600;
+  void build_cube() {
+    if (n_ > kMaxCube || n_ < 3) return;
+    cube_off_.resize(n_);
+    std::uint64_t off = 0;
+    for (std::uint32_t x = 0; x < n_; ++x) {
+      cube_off_[x] = off;
+      off += static_cast<std::uint64_t>(n_ - x - 1) * (n_ - x - 1);
+    }
+    cube_.assign(off, 0);
+    for (std::uint32_t x = 0; x + 2 < n_; ++x) {
+      const std::uint32_t m = n_ - x - 1;
+      std::int8_t* blk = cube_.data() + cube_off_[x];
+      for (std::uint32_t q = x + 2; q < n_; ++q)
+        for (std::uint32_t p = x + 1; p < q; ++p) {
+          const std::int8_t sg = static_cast<std::int8_t>(table_.sign(x, p, q));
+          blk[(p - x - 1) * m + (q - x - 1)] = sg;
+          blk[(q - x - 1) * m + (p - x - 1)] = static_cast<std::int8_t>(-sg);
+        }
+    }
+  }
+  // sign det(w_x, w_p, w_q), x < p, q, p ≠ q
+  [[gnu::always_inline]] int det_apex(std::uint32_t x, std::uint32_t p, std::uint32_t q) const {
+    if (cube_.empty()) return det(x, p, q);
+    return cube_[cube_off_[x] + static_cast<std::uint64_t>(p - x - 1) * (n_ - x - 1) + (q - x - 1)];
+  }
   // sign det(w_i, w_j, w_k) for distinct indices in any order
   int det(std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
     int s = 1;
@@ -115,7 +145,9 @@ class Engine {
       buckets_[bucket].push_back(Item{q, rep});
     }
     // orientation of dual points (apex = anchor a or b, represented by +Tw), P, Q
-    auto orient = [&](std::uint32_t apex, const Item& p, const Item& q) { return p.rep * q.rep * det(apex, p.idx, q.idx); };
+    auto orient = [&](std::uint32_t apex, const Item& p, const Item& q) {
+      return p.rep * q.rep * det_apex(apex, p.idx, q.idx);
+    };
     auto emit = [&](std::uint32_t k, std::uint32_t l) {
       if (k < l) sink(a, b, k, l);
       else sink(a, b, l, k);
@@ -166,6 +198,8 @@ class Engine {
   std::vector<PlanarWrenchExpr> w_;
   SignTable table_;
   std::uint32_t n_;
+  std::vector<std::uint64_t> cube_off_;
+  std::vector<std::int8_t> cube_;
   std::vector<std::array<M, 3>> exact_;
   std::vector<std::array<double, 2>> gram_;
   std::vector<Item> buckets_[6];

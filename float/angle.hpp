@@ -17,6 +17,9 @@
 // at most 2 ulp (the measured maximum is printed there); the table entries are checked to be correctly rounded.
 #pragma once
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace fcv::flt {
 
@@ -46,6 +49,49 @@ inline double fatan2(double y, double x) {
   static constexpr double kSign[4] = {1.0, -1.0, -1.0, 1.0};
   const double r = angle_detail::kOctants.hi[oct][k] + (angle_detail::kOctants.lo[oct][k] + kSign[oct] * p);
   return std::copysign(r, y);
+}
+
+// Two angles at once, bit for bit fatan2(y0, x0) and fatan2(y1, x1): the same operations in the same order in the
+// two lanes of an SSE2 register (IEEE operations round lane by lane as they do one at a time), so one chain of
+// divisions and products serves both. Any lane with a zero, infinite or NaN argument sends both to fatan2.
+inline void fatan2_pair(double y0, double x0, double y1, double x1, double& r0, double& r1) {
+#if defined(__SSE2__)
+  const __m128d sign = _mm_set1_pd(-0.0);
+  const __m128d y = _mm_set_pd(y1, y0), x = _mm_set_pd(x1, x0);
+  const __m128d ay = _mm_andnot_pd(sign, y), ax = _mm_andnot_pd(sign, x);
+  const __m128d zero = _mm_setzero_pd(), inf = _mm_set1_pd(HUGE_VAL);
+  const __m128d ok = _mm_and_pd(_mm_and_pd(_mm_cmpgt_pd(ay, zero), _mm_cmpgt_pd(ax, zero)),
+                                _mm_and_pd(_mm_cmplt_pd(ay, inf), _mm_cmplt_pd(ax, inf)));
+  if (_mm_movemask_pd(ok) != 3) {
+    r0 = fatan2(y0, x0);
+    r1 = fatan2(y1, x1);
+    return;
+  }
+  const int swap = _mm_movemask_pd(_mm_cmpgt_pd(ay, ax)), neg = _mm_movemask_pd(_mm_cmplt_pd(x, zero));
+  const __m128d t = _mm_div_pd(_mm_min_pd(ay, ax), _mm_max_pd(ay, ax));
+  const __m128i k = _mm_cvttpd_epi32(_mm_mul_pd(t, _mm_set1_pd(32.0)));
+  const __m128d c = _mm_mul_pd(_mm_cvtepi32_pd(k), _mm_set1_pd(1.0 / 32.0));
+  const __m128d u = _mm_div_pd(_mm_sub_pd(t, c), _mm_add_pd(_mm_set1_pd(1.0), _mm_mul_pd(t, c)));
+  const __m128d u2 = _mm_mul_pd(u, u);
+  __m128d h = _mm_add_pd(_mm_set1_pd(1.0 / 9.0), _mm_mul_pd(u2, _mm_set1_pd(-1.0 / 11.0)));
+  h = _mm_add_pd(_mm_set1_pd(-1.0 / 7.0), _mm_mul_pd(u2, h));
+  h = _mm_add_pd(_mm_set1_pd(1.0 / 5.0), _mm_mul_pd(u2, h));
+  h = _mm_add_pd(_mm_set1_pd(-1.0 / 3.0), _mm_mul_pd(u2, h));
+  const __m128d p = _mm_add_pd(u, _mm_mul_pd(_mm_mul_pd(u, u2), h));
+  const int k0 = _mm_cvtsi128_si32(k), k1 = _mm_cvtsi128_si32(_mm_shuffle_epi32(k, 1));
+  const int o0 = 2 * (neg & 1) + (swap & 1), o1 = 2 * (neg >> 1) + (swap >> 1);
+  static constexpr double kSign[4] = {1.0, -1.0, -1.0, 1.0};
+  const auto& tab = angle_detail::kOctants;
+  const __m128d hi = _mm_set_pd(tab.hi[o1][k1], tab.hi[o0][k0]), lo = _mm_set_pd(tab.lo[o1][k1], tab.lo[o0][k0]);
+  const __m128d sg = _mm_set_pd(kSign[o1], kSign[o0]);
+  const __m128d r = _mm_add_pd(hi, _mm_add_pd(lo, _mm_mul_pd(sg, p)));
+  const __m128d out = _mm_or_pd(_mm_andnot_pd(sign, r), _mm_and_pd(sign, y));
+  r0 = _mm_cvtsd_f64(out);
+  r1 = _mm_cvtsd_f64(_mm_unpackhi_pd(out, out));
+#else
+  r0 = fatan2(y0, x0);
+  r1 = fatan2(y1, x1);
+#endif
 }
 
 // The angle function of a float method templated on the scalar: fcv's own for double, std::atan2 otherwise.

@@ -2,6 +2,7 @@
 // -ffp-contract=off. Contract: decides FC (enumerates all FC quadruples). See findints_algorithm.hpp for the
 // algorithm and our reading of the chapter.
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "float/angle.hpp"

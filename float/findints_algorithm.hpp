@@ -66,12 +66,14 @@ template <class T>
 struct DualItem {
   T alpha, beta;
   std::uint32_t idx;
+  std::int32_t bucket;
 };
 
 // Every quadruple FINDINTS reports goes to sink(i, j, k, l) with i < j < k < l; anchors come in lexicographic order.
 template <class T, bool Corrected, class Sink>
 void findints(const std::vector<FV3<T>>& w, std::uint32_t a, std::uint32_t b, Sink& sink,
-              std::vector<DualItem<T>> (&buckets)[6], fcv::RangeTree2D<DualItem<T>>& tree) {
+              std::vector<DualItem<T>>& scratch, std::vector<DualItem<T>> (&buckets)[6],
+              fcv::RangeTree2D<DualItem<T>>& tree) {
   using std::fabs;
   auto atan2 = [](const T& y, const T& x) { return fcv::flt::angle_atan2<T>(y, x); };
   const T pi = atan2(T(0), T(-1));
@@ -83,38 +85,35 @@ void findints(const std::vector<FV3<T>>& w, std::uint32_t a, std::uint32_t b, Si
   auto rotate = [&](const FV3<T>& v) { return FV3<T>{fdot(tx, v), fdot(ty, v), fdot(tz, v)}; };
   const FV3<T> va = rotate(w[a]), vb = rotate(w[b]);
   const T ax = va.x / va.z, ay = va.y / va.z, bx = vb.x / vb.z, by = vb.y / vb.z;
-  // buckets: 0 L−, 1 R−, 2 L+, 3 R+, 4 L0, 5 R0
-  for (auto& bk : buckets) bk.clear();
+  // Two passes with the same arithmetic as one: first every point's dual point and angles (no data-dependent
+  // branch, so the angle computations of many points overlap in the processor), then the flags and sides.
   const std::uint32_t n = static_cast<std::uint32_t>(w.size());
+  scratch.resize(n);
   for (std::uint32_t q = b + 1; q < n; ++q) {
     const FV3<T> v = rotate(w[q]);
-    T dx, dy;  // the dual point, or the direction of a zero dual point
-    int flag;
-    if (v.z > 0 || v.z < 0) {
-      dx = v.x / v.z;
-      dy = v.y / v.z;
-      flag = v.z > 0 ? 1 : -1;
-    } else if (v.z == 0) {
-      dx = Corrected ? T(-v.x) : v.x;
-      dy = Corrected ? T(-v.y) : v.y;
-      flag = 0;
-    } else {
-      continue;  // NaN (degenerate anchor: parallel or antiparallel w_a, w_b): nothing to compare
-    }
-    if (!(dx < 0) && !(dx > 0)) continue;  // on the f'_y axis (or NaN): neglected
-    const bool left = dx < 0;
-    DualItem<T> it;
+    const bool dual = v.z > 0 || v.z < 0;  // otherwise a zero dual point (v.z == 0) or NaN
+    // the dual point, or the direction of a zero dual point, whose angles are taken from the origin
+    const T dx = dual ? T(v.x / v.z) : Corrected ? T(-v.x) : v.x;
+    const T dy = dual ? T(v.y / v.z) : Corrected ? T(-v.y) : v.y;
+    const T oax = dual ? ax : T(0), oay = dual ? ay : T(0), obx = dual ? bx : T(0), oby = dual ? by : T(0);
+    DualItem<T>& it = scratch[q];
     it.idx = q;
-    if (flag == 0) {
-      it.alpha = atan2(fabs(dx), -dy);
-      it.beta = atan2(fabs(dx), dy);
+    if constexpr (std::is_same_v<T, double>) {
+      fcv::flt::fatan2_pair(fabs(dx - oax), -(dy - oay), fabs(dx - obx), dy - oby, it.alpha, it.beta);
     } else {
-      it.alpha = atan2(fabs(dx - ax), -(dy - ay));
-      it.beta = atan2(fabs(dx - bx), dy - by);
+      it.alpha = atan2(fabs(dx - oax), -(dy - oay));
+      it.beta = atan2(fabs(dx - obx), dy - oby);
     }
-    const int bucket = flag < 0 ? (left ? 0 : 1) : flag > 0 ? (left ? 2 : 3) : (left ? 4 : 5);
-    buckets[bucket].push_back(it);
+    // buckets: 0 L−, 1 R−, 2 L+, 3 R+, 4 L0, 5 R0; −1: NaN (degenerate anchor: parallel or antiparallel w_a, w_b)
+    // or on the f'_y axis (neglected)
+    const bool left = dx < 0;
+    const int flag = v.z > 0 ? 1 : v.z < 0 ? -1 : 0;
+    it.bucket = !(v.z == v.z) || (!(dx < 0) && !(dx > 0)) ? -1
+                : flag < 0 ? (left ? 0 : 1) : flag > 0 ? (left ? 2 : 3) : (left ? 4 : 5);
   }
+  for (auto& bk : buckets) bk.clear();
+  for (std::uint32_t q = b + 1; q < n; ++q)
+    if (scratch[q].bucket >= 0) buckets[scratch[q].bucket].push_back(scratch[q]);
   auto less_a = [](const DualItem<T>& x, const DualItem<T>& y) { return x.alpha < y.alpha; };
   auto less_b = [](const DualItem<T>& x, const DualItem<T>& y) { return x.beta < y.beta; };
   auto emit = [&](std::uint32_t k, std::uint32_t l) {
@@ -163,10 +162,10 @@ void algorithm1(const fcv::ContactSet& cs, Sink& sink, const fcv::Progress& prog
   std::vector<FV3<T>> w;
   for (const auto& c : cs.contacts) w.push_back(findints_wrench<T>(c));
   const std::uint32_t n = static_cast<std::uint32_t>(w.size());
-  std::vector<DualItem<T>> buckets[6];
+  std::vector<DualItem<T>> scratch, buckets[6];
   fcv::RangeTree2D<DualItem<T>> tree;
   for (std::uint32_t i = 0; i < n; ++i) {
-    for (std::uint32_t j = i + 1; j + 2 < n; ++j) findints<T, Corrected>(w, i, j, sink, buckets, tree);
+    for (std::uint32_t j = i + 1; j + 2 < n; ++j) findints<T, Corrected>(w, i, j, sink, scratch, buckets, tree);
     progress(fcv::quad_count(n) - fcv::quad_count(n - i - 1), fcv::quad_count(n));
   }
 }

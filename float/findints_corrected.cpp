@@ -2,6 +2,7 @@
 // -ffp-contract=off. Contract: decides FC (enumerates all FC quadruples). See findints_algorithm.hpp for the
 // algorithm and our reading of the chapter; this variant takes a zero dual point's ray along −(v_x, v_y), the direction the negative fan actually runs (the faithful reading takes +(v_x, v_y)).
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "float/angle.hpp"

@@ -1,12 +1,13 @@
 // tests/test_angle.cpp — fcv's own atan2 (float/angle.hpp) against MPFR's correctly rounded atan2: every octant
 // constant is correctly rounded (hi) with its remainder (lo); on 10⁶ arguments spread over all octants, over
 // exponents and near the reduction's breakpoints, the error is at most 2 ulp (the maximum is printed);
-// zeros, infinities and NaN give std::atan2's results.
+// zeros, infinities and NaN give std::atan2's results; the two-lane version equals two single calls bit for bit.
 #include <gtest/gtest.h>
 #include <mpfr.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 #include "float/angle.hpp"
@@ -86,6 +87,25 @@ TEST(Angle, WithinTwoUlpOfCorrectlyRounded) {
   std::printf("fatan2: max error %.3f ulp at atan2(%a, %a); %d of %d results not correctly rounded\n", worst, wy, wx,
               over_half, count);
   EXPECT_LE(worst, 2.0) << "at atan2(" << wy << ", " << wx << ")";
+}
+
+TEST(Angle, PairEqualsTwoSingleCallsBitForBit) {
+  fcv::SplitMix64 rng(7);
+  const double special[] = {0.0, -0.0, 1.0, -1.0, 0x1p-1074, HUGE_VAL, -HUGE_VAL, std::numeric_limits<double>::quiet_NaN()};
+  auto arg = [&]() {
+    const unsigned kind = rng.below(8);
+    if (kind == 0) return special[rng.below(8)];
+    if (kind == 1) return std::ldexp(rng.unit(), static_cast<int>(rng.below(200)) - 100) * (rng.below(2) ? 1 : -1);
+    return rng.unit() * 2 - 1;
+  };
+  for (int i = 0; i < 1000000; ++i) {
+    const double y0 = arg(), x0 = arg(), y1 = arg(), x1 = arg();
+    double r0, r1;
+    fcv::flt::fatan2_pair(y0, x0, y1, x1, r0, r1);
+    const double s0 = fatan2(y0, x0), s1 = fatan2(y1, x1);
+    ASSERT_TRUE(std::memcmp(&r0, &s0, 8) == 0 || (std::isnan(r0) && std::isnan(s0))) << y0 << " " << x0;
+    ASSERT_TRUE(std::memcmp(&r1, &s1, 8) == 0 || (std::isnan(r1) && std::isnan(s1))) << y1 << " " << x1;
+  }
 }
 
 TEST(Angle, SpecialArgumentsAsStdAtan2) {

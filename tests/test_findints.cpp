@@ -45,29 +45,38 @@ std::string first_difference(const BitVec& a, const BitVec& b) {
 }
 }  // namespace
 
+// Both layouts: the full tree (leaf_limit 0) and the default (bit-parallel leaf up to 64 items, the full tree above).
 TEST(RangeTree, MatchesBruteForceOnOpenBoxes) {
   SplitMix64 rng(17);
   struct P {
     double a, b;
     int id;
   };
-  for (int it = 0; it < 400; ++it) {
-    const int m = static_cast<int>(rng.below(70));
-    std::vector<P> pts;
-    for (int i = 0; i < m; ++i)  // coarse grid: many ties on both keys and on box edges
-      pts.push_back({static_cast<double>(rng.below(9)), static_cast<double>(rng.below(9)), i});
-    RangeTree2D<P> t;
-    t.build(pts, [](const P& x, const P& y) { return x.a < y.a; }, [](const P& x, const P& y) { return x.b < y.b; });
-    for (int qn = 0; qn < 20; ++qn) {
-      double a0 = rng.below(10) - 0.5 * rng.below(2), a1 = rng.below(10), b0 = rng.below(10), b1 = rng.below(10);
-      std::multiset<int> got, want;
-      t.query([&](const P& x) { return x.a > a0; }, [&](const P& x) { return x.a < a1; },
-              [&](const P& x) { return x.b > b0; }, [&](const P& x) { return x.b < b1; },
-              [&](const P& x) { got.insert(x.id); });
-      for (const auto& p : pts)
-        if (p.a > a0 && p.a < a1 && p.b > b0 && p.b < b1) want.insert(p.id);
-      ASSERT_EQ(got, want) << "iteration " << it;
+  for (std::size_t leaf_limit : {std::size_t{0}, std::size_t{64}}) {
+    int leaf_builds = 0, tree_builds = 0;
+    for (int it = 0; it < 600; ++it) {
+      const int m = static_cast<int>(it % 3 == 0 ? rng.below(140) : rng.below(70));
+      std::vector<P> pts;
+      for (int i = 0; i < m; ++i)  // coarse grid: many ties on both keys and on box edges
+        pts.push_back({static_cast<double>(rng.below(9)), static_cast<double>(rng.below(9)), i});
+      RangeTree2D<P> t(leaf_limit);
+      t.build(pts, [](const P& x, const P& y) { return x.a < y.a; }, [](const P& x, const P& y) { return x.b < y.b; });
+      (m > 0 && static_cast<std::size_t>(m) <= leaf_limit ? leaf_builds : tree_builds)++;
+      for (int qn = 0; qn < 20; ++qn) {
+        double a0 = rng.below(10) - 0.5 * rng.below(2), a1 = rng.below(10), b0 = rng.below(10), b1 = rng.below(10);
+        std::multiset<int> got, want;
+        t.query([&](const P& x) { return x.a > a0; }, [&](const P& x) { return x.a < a1; },
+                [&](const P& x) { return x.b > b0; }, [&](const P& x) { return x.b < b1; },
+                [&](const P& x) { got.insert(x.id); });
+        for (const auto& p : pts)
+          if (p.a > a0 && p.a < a1 && p.b > b0 && p.b < b1) want.insert(p.id);
+        ASSERT_EQ(got, want) << "leaf limit " << leaf_limit << ", iteration " << it;
+      }
     }
+    if (leaf_limit > 0) {
+      EXPECT_GT(leaf_builds, 100);
+    }
+    EXPECT_GT(tree_builds, 100);
   }
 }
 
