@@ -10,8 +10,9 @@
 //  * α and β order, and every query bound (eqs. 4.2–4.5): an angle at A (or B) compares as the orientation of
 //    three dual points, which is sign det(T·W) = sign det(W) times the flags of the representatives (det T = +1;
 //    a negative dual point is represented by −Tw, whose v_z is positive; a zero dual point is a point at infinity).
-// Orientation signs come from exact/planar_fc_memo's SignTable (interval filter, Mpzf fallback); the flags use
-// the same two-stage scheme. No trigonometry, no normalisation, no division.
+// Orientation signs come from exact/planar_fc_memo's SignTable (interval filter, Mpzf fallback), copied into one
+// dense block per apex so that an anchor's look-ups stay local; the flags use the same two-stage scheme. No
+// trigonometry, no normalisation, no division.
 //
 // Two readings share this engine: corrected (a zero dual point's ray runs along −(v_x, v_y), as SPAN⁻ does) is
 // `findints-exact`; faithful (the chapter's "in the direction of the zero dual point", +(v_x, v_y)) is the exact

@@ -5,9 +5,16 @@
 // Every cofactor is the orientation sign of a triple of wrenches, so the decision of a quadruple only needs the
 // signs of its four triples. SignTable computes sign det(w_i, w_j, w_k) once for every triple i<j<k (O(n³) exact
 // signs), and classifying all C(n,4) quadruples is then O(n⁴) table look-ups. Each sign is exact:
-//   1. interval filter (CGAL::Interval_nt, directed rounding) on the torque a·b − c·d and the determinant;
-//   2. when the interval contains 0, an exact re-evaluation with CGAL::Mpzf (multiprecision dyadic floats: the
-//      inputs are doubles, so +, −, × are exact).
+//   1. interval filter (CGAL::Interval_nt, directed rounding) on the determinant, with every torque taken about
+//      the least-squares centre o of the lines of action and enclosed tightly (computed exactly, then rounded
+//      outwards). Taking torques about o is a column operation, so no sign changes; a circle's contacts, whose
+//      wrenches lie close to one plane, then have tiny torques and the filter decides 99.9 % of their triples
+//      (about the origin it decided 15 %);
+//   2. the equal-force rule: when two contacts share a normal (one side of a polygon) the determinant is
+//      (τ_i − τ_j)·(f_j × f_k), whose two signs are exact from the enclosures and an error-free 2×2 product;
+//   3. otherwise an exact re-evaluation with CGAL::Mpzf (multiprecision dyadic floats: the inputs are doubles,
+//      so +, −, × are exact).
+// tests/test_agreement.cpp checks every sign of the table against rational determinants.
 // No decimal strings, no square roots, no division. Shares no code with the plain path (planar_fc_gmp).
 #pragma once
 #include <algorithm>
