@@ -148,9 +148,8 @@ class Engine {
     auto orient = [&](std::uint32_t apex, const Item& p, const Item& q) {
       return p.rep * q.rep * det_apex(apex, p.idx, q.idx);
     };
-    auto emit = [&](std::uint32_t k, std::uint32_t l) {
-      if (k < l) sink(a, b, k, l);
-      else sink(a, b, l, k);
+    auto emit = [&](std::uint32_t k, std::uint32_t l) {  // min/max, not a branch: the order is data
+      sink(a, b, std::min(k, l), std::max(k, l));
     };
     // α increases counter-clockwise on the right of the axis, clockwise on the left; β the other way round
     auto less_alpha = [&](bool right) {

@@ -116,9 +116,8 @@ void findints(const std::vector<FV3<T>>& w, std::uint32_t a, std::uint32_t b, Si
     if (scratch[q].bucket >= 0) buckets[scratch[q].bucket].push_back(scratch[q]);
   auto less_a = [](const DualItem<T>& x, const DualItem<T>& y) { return x.alpha < y.alpha; };
   auto less_b = [](const DualItem<T>& x, const DualItem<T>& y) { return x.beta < y.beta; };
-  auto emit = [&](std::uint32_t k, std::uint32_t l) {
-    if (k < l) sink(a, b, k, l);
-    else sink(a, b, l, k);
+  auto emit = [&](std::uint32_t k, std::uint32_t l) {  // min/max, not a branch: the order is data
+    sink(a, b, std::min(k, l), std::max(k, l));
   };
   const auto& vl_neg = buckets[0];
   const auto& vr_neg = buckets[1];
