@@ -5,6 +5,7 @@
 #include <CGAL/Mpzf.h>
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include "exact/planar_fc_memo.hpp"
@@ -26,7 +27,7 @@ struct Item {
 class Engine {
  public:
   Engine(const ContactSet& cs, bool faithful)
-      : faithful_(faithful), w_(exact_wrench_exprs(cs)), table_(w_), n_(static_cast<std::uint32_t>(w_.size())) {
+      : faithful_(faithful), w_(exact_wrench_exprs(cs)), n_(static_cast<std::uint32_t>(w_.size())) {
     for (const auto& e : w_) {
       exact_.push_back({M(e.fx), M(e.fy), M(e.a) * M(e.b) - M(e.c) * M(e.d)});
     }
@@ -54,11 +55,16 @@ class Engine {
 
  private:
   // The signs every anchor asks for, det(w_x, w_p, w_q) with x < p, q, laid out per apex x as a dense
-  // (n−x−1)² block (both orders of p, q): an anchor's look-ups then stay inside two blocks of at most n² bytes
-  // instead of scattering over the whole table. n³/3 bytes; skipped (plain table look-ups) above kMaxCube.
+  // (n−x−1)² block (both orders of p, q), computed in that order (w_q · (w_x × w_p), one cross product per row):
+  // an anchor's look-ups then stay inside two blocks of at most n² bytes. n³/3 bytes; above kMaxCube contacts the
+  // colex SignTable (n³/6 bytes) is used instead.
   static constexpr std::uint32_t kMaxCube = 600;
   void build_cube() {
-    if (n_ > kMaxCube || n_ < 3) return;
+    if (n_ > kMaxCube) {
+      table_.emplace(w_);
+      return;
+    }
+    if (n_ < 3) return;
     cube_off_.resize(n_);
     std::uint64_t off = 0;
     for (std::uint32_t x = 0; x < n_; ++x) {
@@ -66,15 +72,32 @@ class Engine {
       off += static_cast<std::uint64_t>(n_ - x - 1) * (n_ - x - 1);
     }
     cube_.assign(off, 0);
-    for (std::uint32_t x = 0; x + 2 < n_; ++x) {
-      const std::uint32_t m = n_ - x - 1;
-      std::int8_t* blk = cube_.data() + cube_off_[x];
-      for (std::uint32_t q = x + 2; q < n_; ++q)
-        for (std::uint32_t p = x + 1; p < q; ++p) {
-          const std::int8_t sg = static_cast<std::int8_t>(table_.sign(x, p, q));
-          blk[(p - x - 1) * m + (q - x - 1)] = sg;
-          blk[(q - x - 1) * m + (p - x - 1)] = static_cast<std::int8_t>(-sg);
+    const Orientations orient(w_);
+    std::vector<std::array<std::uint32_t, 3>> undecided;  // (x, p, q)
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      for (std::uint32_t x = 0; x + 2 < n_; ++x) {
+        const std::uint32_t m = n_ - x - 1;
+        std::int8_t* blk = cube_.data() + cube_off_[x];
+        for (std::uint32_t p = x + 1; p + 1 < n_; ++p) {
+          const Orientations::Cross c = orient.cross(x, p);  // det(w_x, w_p, w_q) = w_q · (w_x × w_p)
+          std::int8_t* row = blk + static_cast<std::uint64_t>(p - x - 1) * m;
+          for (std::uint32_t q = p + 1; q < n_; ++q) {
+            const int sg = orient.filtered_sign(c, q);
+            if (sg == 2) undecided.push_back({x, p, q});
+            row[q - x - 1] = static_cast<std::int8_t>(sg);
+            blk[static_cast<std::uint64_t>(q - x - 1) * m + (p - x - 1)] = static_cast<std::int8_t>(-sg);
+          }
         }
+      }
+    }
+    SignStats stats;
+    for (const auto& [x, p, q] : undecided) {
+      const std::uint32_t m = n_ - x - 1;
+      const int sg = orient.exact_sign(x, p, q, stats);
+      std::int8_t* blk = cube_.data() + cube_off_[x];
+      blk[static_cast<std::uint64_t>(p - x - 1) * m + (q - x - 1)] = static_cast<std::int8_t>(sg);
+      blk[static_cast<std::uint64_t>(q - x - 1) * m + (p - x - 1)] = static_cast<std::int8_t>(-sg);
     }
   }
   // sign det(w_x, w_p, w_q), x < p, q, p ≠ q
@@ -88,7 +111,7 @@ class Engine {
     if (i > j) std::swap(i, j), s = -s;
     if (j > k) std::swap(j, k), s = -s;
     if (i > j) std::swap(i, j), s = -s;
-    return s * table_.sign(i, j, k);
+    return s * table_->sign(i, j, k);
   }
   I gram_i(std::uint32_t i, std::uint32_t j) const {
     const auto& g = gram_[static_cast<std::size_t>(i) * n_ + j];
@@ -128,7 +151,7 @@ class Engine {
       CGAL::Protect_FPU_rounding<true> guard;
       const I norm_a = CGAL::sqrt(gram_i(a, a)), norm_b = CGAL::sqrt(gram_i(b, b));
       for (std::uint32_t q = b + 1; q < n_; ++q) {
-        if (table_.sign(a, b, q) == 0) { flags_[q] = 3; continue; }  // on the f'_y axis (or degenerate anchor)
+        if (det_apex(a, b, q) == 0) { flags_[q] = 3; continue; }  // on the f'_y axis (or degenerate anchor)
         const int f = flag_filtered(a, b, q, norm_a, norm_b);
         flags_[q] = static_cast<std::int8_t>(f);
         if (f == 2) undecided_.push_back(q);
@@ -139,7 +162,7 @@ class Engine {
       const int f = flags_[q];
       if (f == 3) continue;
       const std::int8_t rep = f > 0 ? 1 : f < 0 ? -1 : (faithful_ ? 1 : -1);
-      const int side = table_.sign(a, b, q) * rep;  // sign of f'_x of the represented point
+      const int side = det_apex(a, b, q) * rep;  // sign of f'_x of the represented point
       const bool left = side < 0;
       const int bucket = f < 0 ? (left ? 0 : 1) : f > 0 ? (left ? 2 : 3) : (left ? 4 : 5);
       buckets_[bucket].push_back(Item{q, rep});
@@ -195,8 +218,8 @@ class Engine {
 
   bool faithful_;
   std::vector<PlanarWrenchExpr> w_;
-  SignTable table_;
   std::uint32_t n_;
+  std::optional<SignTable> table_;  // only above kMaxCube contacts
   std::vector<std::uint64_t> cube_off_;
   std::vector<std::int8_t> cube_;
   std::vector<std::array<M, 3>> exact_;

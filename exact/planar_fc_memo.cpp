@@ -119,6 +119,41 @@ int orientation(const PlanarWrenchExpr& a, const PlanarWrenchExpr& b, const Plan
   return orientation_mpzf(a, b, c);
 }
 
+Orientations::Orientations(const std::vector<PlanarWrenchExpr>& w) : w_(w) {
+  // Orientation signs do not change when every torque is taken about another point o (the torque column minus
+  // o_x·f_y plus o_y·f_x: a column operation). About the least-squares centre of the lines of action the torques
+  // of a circle's contacts are tiny, and their tight enclosures let the interval filter decide nearly every
+  // triple, which about the origin it cannot (the wrenches lie close to one plane).
+  const auto o = least_squares_centre(w);
+  tau_.resize(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) tau_[i] = torque_enclosure(w[i], o[0], o[1]);
+}
+
+Orientations::Cross Orientations::cross(std::uint32_t j, std::uint32_t k) const {
+  const I bx(w_[j].fx), by(w_[j].fy), bt(tau_[j][0], tau_[j][1]);
+  const I cx(w_[k].fx), cy(w_[k].fy), ct(tau_[k][0], tau_[k][1]);
+  const I x = by * ct - bt * cy, y = bt * cx - bx * ct, z = bx * cy - by * cx;
+  return {{x.inf(), y.inf(), z.inf()}, {x.sup(), y.sup(), z.sup()}};
+}
+
+int Orientations::filtered_sign(const Cross& c, std::uint32_t i) const {
+  const I d = I(w_[i].fx) * I(c.lo[0], c.hi[0]) + I(w_[i].fy) * I(c.lo[1], c.hi[1]) +
+              I(tau_[i][0], tau_[i][1]) * I(c.lo[2], c.hi[2]);
+  return d.inf() > 0 ? 1 : d.sup() < 0 ? -1 : (d.inf() == 0 && d.sup() == 0) ? 0 : 2;
+}
+
+int Orientations::exact_sign(std::uint32_t i, std::uint32_t j, std::uint32_t k, SignStats& stats) const {
+  // two equal force parts (contacts on one side of a polygon): det(w_i, w_j, w_k) = (τ_i − τ_j)·(f_j × f_k) after
+  // subtracting row j from row i; both factors are signed exactly and cheaply (sign_cross2, sign_difference)
+  const int s = equal_force_sign(w_, tau_, i, j, k);
+  if (s != 2) {
+    ++stats.equal_forces;
+    return s;
+  }
+  ++stats.fallbacks;
+  return orientation_mpzf(w_[i], w_[j], w_[k]);
+}
+
 SignTable::SignTable(const std::vector<PlanarWrenchExpr>& w) : n_(static_cast<std::uint32_t>(w.size())) {
   c2_.resize(n_ + 1);
   c3_.resize(n_ + 1);
@@ -127,56 +162,25 @@ SignTable::SignTable(const std::vector<PlanarWrenchExpr>& w) : n_(static_cast<st
     c3_[i] = binom(i, 3);
   }
   s_.assign(binom(n_, 3), 0);
+  const Orientations orient(w);
   std::vector<std::uint64_t> undecided;
-  // Orientation signs do not change when every torque is taken about another point o (the torque column minus
-  // o_x·f_y plus o_y·f_x: a column operation). About the least-squares centre of the lines of action the torques
-  // of a circle's contacts are tiny, and their tight enclosures let the interval filter decide nearly every
-  // triple, which about the origin it cannot (the wrenches lie close to one plane).
-  const auto o = least_squares_centre(w);
-  std::vector<std::array<double, 2>> tau(n_);
-  for (std::uint32_t i = 0; i < n_; ++i) tau[i] = torque_enclosure(w[i], o[0], o[1]);
   {
     CGAL::Protect_FPU_rounding<true> guard;
-    std::vector<I> ti;
-    for (const auto& t : tau) ti.push_back(I(t[0], t[1]));
     std::uint64_t r = 0;
     for (std::uint32_t k = 2; k < n_; ++k)
       for (std::uint32_t j = 1; j < k; ++j) {
-        // the minors of rows j, k do not depend on i
-        const I bx(w[j].fx), by(w[j].fy), cx(w[k].fx), cy(w[k].fy);
-        const I m0 = by * ti[k] - ti[j] * cy, m1 = bx * ti[k] - ti[j] * cx, m2 = bx * cy - by * cx;
+        const Orientations::Cross c = orient.cross(j, k);  // det(w_i, w_j, w_k) = w_i · (w_j × w_k)
         for (std::uint32_t i = 0; i < j; ++i, ++r) {
-          const I d = I(w[i].fx) * m0 - I(w[i].fy) * m1 + ti[i] * m2;
-          const int s = d.inf() > 0 ? 1 : d.sup() < 0 ? -1 : (d.inf() == 0 && d.sup() == 0) ? 0 : 2;
+          const int s = orient.filtered_sign(c, i);
           s_[r] = static_cast<std::int8_t>(s);
           if (s == 2) undecided.push_back(r);
         }
       }
   }
-  // Two equal force parts (contacts on one side of a polygon): det(w_i, w_j, w_k) = (τ_i − τ_j)·(f_j × f_k) after
-  // subtracting row j from row i; both factors are signed exactly and cheaply (sign_cross2, sign_difference).
-  {
-    std::vector<std::uint64_t> rest;
-    for (std::uint64_t r : undecided) {
-      const auto [i, j, k] = unrank3(r);
-      const int s = equal_force_sign(w, tau, i, j, k);
-      if (s == 2) rest.push_back(r);
-      else s_[r] = static_cast<std::int8_t>(s), ++stats_.equal_forces;
-    }
-    undecided.swap(rest);
-  }
   stats_.signs = s_.size();
-  stats_.fallbacks = undecided.size();  // after the equal-force rule: the Mpzf evaluations
-  // Exact fallback with the default rounding mode restored; recover (i, j, k) from the colex rank. Each wrench's
-  // exact torque is computed once.
-  std::vector<M> torque;
-  if (!undecided.empty())
-    for (const auto& e : w) torque.push_back(torque_mpzf(e));
   for (std::uint64_t r : undecided) {
     const auto [i, j, k] = unrank3(r);
-    const M d = det3<M>(M(w[i].fx), M(w[i].fy), torque[i], M(w[j].fx), M(w[j].fy), torque[j], M(w[k].fx),
-                        M(w[k].fy), torque[k]);
-    s_[r] = static_cast<std::int8_t>(CGAL::sign(d));
+    s_[r] = static_cast<std::int8_t>(orient.exact_sign(i, j, k, stats_));
   }
 }
 

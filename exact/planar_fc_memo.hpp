@@ -49,6 +49,26 @@ inline bool fc_from_signs(int s123, int s023, int s013, int s012) {
   return s123 != 0 && s023 == -s123 && s013 == s123 && s012 == -s123;
 }
 
+// The orientation predicate sign det(w_i, w_j, w_k) in its stages, for callers that lay the signs out
+// themselves (SignTable; findints-exact's per-apex blocks): torques about the least-squares centre, enclosed;
+// cross(j, k) and filtered_sign(c, i) are the interval filter (the caller holds CGAL::Protect_FPU_rounding<true>),
+// filtered_sign returns 2 when the interval contains 0 without being 0; exact_sign (default rounding) decides such
+// a triple by the equal-force rule or Mpzf. The wrenches must outlive the object.
+class Orientations {
+ public:
+  explicit Orientations(const std::vector<PlanarWrenchExpr>& w);
+  struct Cross {  // an interval enclosure of w_j × w_k
+    double lo[3], hi[3];
+  };
+  Cross cross(std::uint32_t j, std::uint32_t k) const;
+  int filtered_sign(const Cross& c, std::uint32_t i) const;  // sign of w_i · c, or 2
+  int exact_sign(std::uint32_t i, std::uint32_t j, std::uint32_t k, SignStats& stats) const;
+
+ private:
+  const std::vector<PlanarWrenchExpr>& w_;
+  std::vector<std::array<double, 2>> tau_;  // torque enclosures about the centre
+};
+
 class SignTable {
  public:
   explicit SignTable(const std::vector<PlanarWrenchExpr>& w);

@@ -11,6 +11,7 @@
 #include "harness/embedded_corpus.hpp"
 #include "harness/json.hpp"
 #include "harness/report3d.hpp"
+#include "harness/report_text.hpp"
 #include "model/contacts_io.hpp"
 #include "model/sample.hpp"
 
@@ -47,20 +48,9 @@ const std::vector<std::string> kMethods = {"exact",     "findints",        "find
 const std::vector<std::string> kPeers = {"naive",          "qd",          "qhull-graspit",
                                          "qhull-openrave", "qhull-simox", "scipy-hull"};
 
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
-std::string num(std::uint64_t x) {  // 1234567 -> 1,234,567
-  std::string s = std::to_string(x), o;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (i && (s.size() - i) % 3 == 0) o += ',';
-    o += s[i];
-  }
-  return o;
-}
-std::string pct(std::uint64_t a, std::uint64_t q) { return q ? fmt("%.5f", 100.0 * double(a) / double(q)) : "-"; }
+using report_text::fmt;
+using report_text::num;
+std::string pct(std::uint64_t a, std::uint64_t q) { return report_text::pct(a, q, "%.5f"); }
 std::string cell(const char* s) { return *s ? s : " "; }
 
 struct ObjectRun {

@@ -9,6 +9,7 @@
 #include "harness/compare.hpp"
 #include "harness/compare3d.hpp"
 #include "harness/registry.hpp"
+#include "harness/report_text.hpp"
 #include "model/sample.hpp"
 #include "oracle/complete.hpp"
 
@@ -18,20 +19,9 @@ namespace {
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
-std::string num(std::uint64_t x) {
-  std::string s = std::to_string(x), o;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (i && (s.size() - i) % 3 == 0) o += ',';
-    o += s[i];
-  }
-  return o;
-}
-std::string pct(std::uint64_t a, std::uint64_t q) { return q ? fmt("%.4f", 100.0 * double(a) / double(q)) : "-"; }
+using report_text::fmt;
+using report_text::num;
+std::string pct(std::uint64_t a, std::uint64_t q) { return report_text::pct(a, q, "%.4f"); }
 
 // Seed 000, Table 1 as published (Pentium 4 3.0 GHz; Han et al.'s LMI test through maxdet; 100 contacts, all
 // C(100,4) = 3,921,225 grasps per object). The paper's objects (a)–(f) of its Fig. 13 are not named in the text,
