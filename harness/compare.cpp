@@ -254,26 +254,30 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
   return r;
 }
 
-void compare_json(Json& j, const CompareResult& r, bool with_timing) {
-  j.begin_object();
+void compare_json_head(Json& j, const CompareHead& h) {
   j.key("input");
   j.begin_object();
-  j.field("file", r.file);
-  j.field("object", r.object);
-  j.field("dim", r.dim);
-  j.field("n", r.n);
-  j.field("mu", r.mu);
+  j.field("file", h.file);
+  j.field("object", h.object);
+  j.field("dim", h.dim);
+  j.field("n", h.n);
+  j.field("mu", h.mu);
   j.end_object();
-  j.field("queries", r.queries);
-  if (r.sampled) {
+  j.field("queries", h.queries);
+  if (h.sampled) {
     j.key("sample");
     j.begin_object();
-    j.field("count", r.queries);
-    j.field("seed", r.seed);
+    j.field("count", h.queries);
+    j.field("seed", h.seed);
     j.end_object();
   }
-  j.field("oracle", r.oracle->name);
-  j.field("oracle_fc", r.oracle_fc);
+  j.field("oracle", h.oracle->name);
+  j.field("oracle_fc", h.oracle_fc);
+}
+
+void compare_json(Json& j, const CompareResult& r, bool with_timing) {
+  j.begin_object();
+  compare_json_head(j, {r.file, r.object, r.dim, r.n, r.mu, r.queries, r.sampled, r.seed, r.oracle, r.oracle_fc});
   if (with_timing) j.field("oracle_seconds", r.oracle_seconds);
   j.key("methods");
   j.begin_array();

@@ -70,6 +70,21 @@ std::uint64_t run_method_check(const Method& m, const ContactSet& cs, bool all_q
 BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* seconds = nullptr);
 
 void compare_json(Json& j, const CompareResult& r, bool with_timing = true);
+// The fields every compare document opens with, in the contract's order (input, queries, sample, oracle,
+// oracle_fc); the 2D and 3D documents both write them through this.
+struct CompareHead {
+  const std::string& file;
+  const std::string& object;
+  int dim;
+  std::uint64_t n;
+  double mu;
+  std::uint64_t queries;
+  bool sampled;
+  std::uint64_t seed;
+  const Method* oracle;
+  std::uint64_t oracle_fc;
+};
+void compare_json_head(Json& j, const CompareHead& h);
 std::string compare_table(const CompareResult& r);
 
 // Colex rank → quadruple.

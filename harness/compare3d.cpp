@@ -232,24 +232,7 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
 
 void compare_spatial_json(Json& j, const SpatialCompareResult& r, bool with_timing) {
   j.begin_object();
-  j.key("input");
-  j.begin_object();
-  j.field("file", r.file);
-  j.field("object", r.object);
-  j.field("dim", 3);
-  j.field("n", r.n);
-  j.field("mu", r.mu);
-  j.end_object();
-  j.field("queries", r.queries);
-  if (r.sampled) {
-    j.key("sample");
-    j.begin_object();
-    j.field("count", r.queries);
-    j.field("seed", r.seed);
-    j.end_object();
-  }
-  j.field("oracle", r.oracle->name);
-  j.field("oracle_fc", r.oracle_fc);
+  compare_json_head(j, {r.file, r.object, 3, r.n, r.mu, r.queries, r.sampled, r.seed, r.oracle, r.oracle_fc});
   j.field("oracle_not_fc", r.oracle_not_fc);
   j.field("oracle_undecided", r.oracle_undecided);
   if (with_timing) j.field("oracle_seconds", r.oracle_seconds);
