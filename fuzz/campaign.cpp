@@ -13,7 +13,6 @@
 #include "harness/registry.hpp"
 #include "model/contacts_io.hpp"
 #include "model/sample.hpp"
-#include "oracle/complete.hpp"
 
 namespace fcv::fuzz {
 
@@ -78,10 +77,9 @@ void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t b
     so.oracle_max_bits = 53;
     so.filters_exactly_everywhere = false;
     so.attribute_filters = false;  // the faithful filter's many faults would each cost a CORE::Expr evaluation
+    so.keep_oracle = true;         // complete's verdicts and certificate stages, for the reproducers and checks
     const SpatialCompareResult r = compare_spatial(cs, all_methods, so);
-    std::vector<std::uint8_t> st;  // the oracle's verdicts again (cheap beside the peers), for the reproducers
-    std::vector<orc::Certificate> certs;
-    orc::complete_status_batch(cs, sq.second, st, &certs, 53);
+    const std::vector<std::uint8_t>& st = r.oracle_status;
     std::map<Quad, bool> truth;
     for (std::size_t i = 0; i < sq.second.size(); ++i)
       if (st[i] != 2) truth[sq.second[i]] = st[i] == 1;
@@ -130,7 +128,7 @@ void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t b
     std::size_t seen = 0;
     for (std::size_t i = 0; i < sq.second.size(); ++i) {
       // strict certificates only: on a marginal grasp the 256-bit edges may stick out of the cones by 1e-77
-      if (st[i] != 0 || certs[i].stage == "marginal" || seen++ % 8 != 0) continue;
+      if (st[i] != 0 || r.oracle_stage[i] == "marginal" || seen++ % 8 != 0) continue;
       const Quad& q = sq.second[i];
       if (linearized_fc(cs, {q[0], q[1], q[2], q[3]}, 8, true))
         throw FuzzBug("the inscribed 8-edge pyramid (256 bits, exact LP) says FC where complete certifies not FC, "

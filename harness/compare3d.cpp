@@ -134,6 +134,7 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
         for (std::size_t i = 0; i < chunk.size(); ++i) {
           ++r.stages[cv[i].stage];
           if (certs) write_certificate(out, first, chunk[i], cv[i]);
+          if (opt.keep_oracle) r.oracle_stage.push_back(cv[i].stage);
         }
       } else {
         r.oracle->status_batch(cs, chunk, st);
@@ -147,6 +148,7 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
       if (!out) throw std::runtime_error("cannot write " + opt.certificates);
     }
   }
+  if (opt.keep_oracle) r.oracle_status = truth;
   for (auto t : truth) {
     if (t == 1) ++r.oracle_fc;
     else if (t == 0) ++r.oracle_not_fc;

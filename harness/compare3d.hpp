@@ -32,6 +32,7 @@ struct SpatialOptions {
   // degenerate input CORE::Expr proves zeros for seconds per grasp).
   bool filters_exactly_everywhere = true;
   bool attribute_filters = true;  // false: a filter's faults are not re-evaluated exactly (fn_rounding/_algorithmic 0)
+  bool keep_oracle = false;       // true: the oracle's verdict and certificate stage per query in the result
 };
 
 struct SpatialMethodResult {
@@ -67,6 +68,10 @@ struct SpatialCompareResult {
   double oracle_seconds = 0;
   std::map<std::string, std::uint64_t> stages;  // which stage of `complete` produced each certificate
   std::vector<SpatialMethodResult> methods;
+  // with SpatialOptions::keep_oracle: per query, the oracle's status (1 FC, 0 not FC, 2 undecided) and, for
+  // `complete`, its certificate's stage ("marginal": not FC with no strict certificate)
+  std::vector<std::uint8_t> oracle_status;
+  std::vector<std::string> oracle_stage;
 };
 
 // Throws std::invalid_argument for unknown/unavailable methods or input the methods do not take.
