@@ -34,15 +34,17 @@ class Engine {
     gram_.resize(static_cast<std::size_t>(n_) * n_);
     std::vector<std::array<double, 2>> tau;
     for (const auto& e : w_) tau.push_back(torque_enclosure(e));
-    CGAL::Protect_FPU_rounding<true> guard;
-    std::vector<std::array<I, 3>> wi;
-    for (std::uint32_t i = 0; i < n_; ++i) wi.push_back({I(w_[i].fx), I(w_[i].fy), I(tau[i][0], tau[i][1])});
-    for (std::uint32_t i = 0; i < n_; ++i)
-      for (std::uint32_t j = 0; j < n_; ++j) {
-        const I g = wi[i][0] * wi[j][0] + wi[i][1] * wi[j][1] + wi[i][2] * wi[j][2];
-        gram_[static_cast<std::size_t>(i) * n_ + j] = {g.inf(), g.sup()};
-      }
-    build_cube();
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      std::vector<std::array<I, 3>> wi;
+      for (std::uint32_t i = 0; i < n_; ++i) wi.push_back({I(w_[i].fx), I(w_[i].fy), I(tau[i][0], tau[i][1])});
+      for (std::uint32_t i = 0; i < n_; ++i)
+        for (std::uint32_t j = 0; j < n_; ++j) {
+          const I g = wi[i][0] * wi[j][0] + wi[i][1] * wi[j][1] + wi[i][2] * wi[j][2];
+          gram_[static_cast<std::size_t>(i) * n_ + j] = {g.inf(), g.sup()};
+        }
+    }
+    build_cube();  // in the default rounding mode: it sets its own for the interval stage
   }
 
   template <class Sink>

@@ -85,6 +85,10 @@ int equal_force_sign(const std::vector<PlanarWrenchExpr>& w, const std::vector<s
 }  // namespace
 
 std::array<double, 2> torque_enclosure(const PlanarWrenchExpr& w, double ox, double oy) {
+  // Mpzf::to_interval is an enclosure only when rounding to nearest: under upward rounding it returns a wrong point
+  // interval for subnormal values (findints-exact built its signs inside such a guard; the planar libFuzzer
+  // target found the wrong answer, tests/test_findints.cpp keeps the input)
+  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
   M t = torque_mpzf(w);
   if (ox != 0 || oy != 0) t = t - M(ox) * M(w.fy) + M(oy) * M(w.fx);
   const auto iv = t.to_interval();
@@ -120,6 +124,7 @@ int orientation(const PlanarWrenchExpr& a, const PlanarWrenchExpr& b, const Plan
 }
 
 Orientations::Orientations(const std::vector<PlanarWrenchExpr>& w) : w_(w) {
+  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // whatever the caller's mode
   // Orientation signs do not change when every torque is taken about another point o (the torque column minus
   // o_x·f_y plus o_y·f_x: a column operation). About the least-squares centre of the lines of action the torques
   // of a circle's contacts are tiny, and their tight enclosures let the interval filter decide nearly every

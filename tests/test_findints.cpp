@@ -1,6 +1,8 @@
 // tests/test_findints.cpp — FINDINTS: the range tree against brute force; `findints-exact` equals the set `exact`
 // accepts (set equality, not counts) on every corpus object, on 10^4 random contact sets and on hand-built
 // degenerate ones; the faithful reading's zero-dual-point gap; streaming equals the bit-vector run.
+#include <CGAL/Interval_nt.h>
+#include <gmpxx.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -187,6 +189,39 @@ TEST(FindintsExact, HandBuiltDegeneracies) {
 // §4.3.2, "The ray starts from the negative dual point and going in the direction of the zero dual point": the
 // negative fan's slice actually runs along −(v_x, v_y). Here the FC quadruple is found only through a zero dual point
 // (w_q = (0,−1,0) under the anchor's T_z = (0,0,1)); the faithful reading misses it in float and exactly.
+// Found by fuzz_planar_differential: subnormal torques (2^-1074, 2^-1073) and two nearly antiparallel anchor wrenches.
+// findints-exact once built its orientation signs under upward rounding, where CGAL::Mpzf::to_interval does not
+// enclose subnormal values, and answered "not FC". Also: torque enclosures hold in either rounding mode.
+TEST(FindintsExact, SubnormalTorquesFoundByTheFuzzer) {
+  const ContactSet cs = parse_contacts(
+      "fcv-contacts 1\nobject fuzz\ndim 2\nmu 0x0p+0\ncount 4\n"
+      "0x0p+0 -0x1p+0 0x0p+0 0x1p+0\n"
+      "0x0.0000000000001p-1022 0x1p+0 0x0p+0 -0x1p+0\n"
+      "-0x1p+0 0x0p+0 0x1p+0 0x0p+0\n"
+      "0x1p+0 0x0p+0 -0x1.0000000000003p+0 0x0.0000000000002p-1022\n",
+      "fuzz");
+  ASSERT_TRUE(ex::planar_fc_exact(cs, {0, 1, 2, 3}));
+  EXPECT_TRUE(ex::findints_exact_decide(cs, {0, 1, 2, 3}));
+  EXPECT_TRUE(exact_all(cs) == findints_exact_all(cs));
+  for (const Contact& c : cs.contacts) {
+    const PlanarWrenchExpr w = exact_wrench_expr(c);
+    const mpq_class t = mpq_class(w.a) * mpq_class(w.b) - mpq_class(w.c) * mpq_class(w.d);
+    for (const std::array<double, 2> o : {std::array<double, 2>{0, 0}, std::array<double, 2>{0.5, -0x1p-1070}}) {
+      std::array<double, 2> up;
+      {
+        CGAL::Protect_FPU_rounding<true> guard;
+        up = ex::torque_enclosure(w, o[0], o[1]);
+      }
+      const std::array<double, 2> nearest = ex::torque_enclosure(w, o[0], o[1]);
+      const mpq_class shifted = t - mpq_class(o[0]) * mpq_class(w.fy) + mpq_class(o[1]) * mpq_class(w.fx);
+      for (const auto& e : {up, nearest}) {
+        EXPECT_LE(mpq_class(e[0]), shifted);
+        EXPECT_GE(mpq_class(e[1]), shifted);
+      }
+    }
+  }
+}
+
 TEST(Findints, FaithfulReadingMissesAZeroDualPointGrasp) {
   const ContactSet cs = make_planar("zero", {wrench(1, 0, 1), wrench(-1, 0, 1), wrench(0, 1, -1), wrench(0, -1, 0)});
   const Quad q{0, 1, 2, 3};
