@@ -67,15 +67,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string cls;
   const ContactSet cs = fuzz::decode_any_spatial(words, &cls);
   const auto n = static_cast<std::uint32_t>(cs.size());
-  std::uint32_t pick = words.below(static_cast<std::uint32_t>(quad_count(n)));
+  const std::uint32_t pick = words.below(static_cast<std::uint32_t>(quad_count(n)));
   const std::uint64_t choice = words.next();
   const bool heavy = choice % 8 == 1;
-  Quad q{};
-  for (std::uint32_t i = 0; i < n; ++i)
-    for (std::uint32_t j = i + 1; j < n; ++j)
-      for (std::uint32_t k = j + 1; k < n; ++k)
-        for (std::uint32_t l = k + 1; l < n; ++l)
-          if (pick-- == 0) q = {i, j, k, l};
+  const Quad q = lex_quad(n, pick);
   const std::vector<std::uint32_t> idx{q[0], q[1], q[2], q[3]};
 
   const orc::CompleteOracle oracle(cs);

@@ -91,6 +91,17 @@ struct Progress {
   }
 };
 
+// The r-th quadruple (from 0) of n indices in lexicographic order, r < C(n, 4): how the libFuzzer targets turn an
+// input word into one quadruple of a small decoded set (a walk, O(n⁴); their sets have at most 7 contacts).
+inline Quad lex_quad(std::uint32_t n, std::uint64_t r) {
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j)
+      for (std::uint32_t k = j + 1; k < n; ++k)
+        for (std::uint32_t l = k + 1; l < n; ++l)
+          if (r-- == 0) return Quad{i, j, k, l};
+  return Quad{0, 1, 2, 3};
+}
+
 // Colex rank from precomputed binomial tables (for enumerators that report quadruples out of colex order).
 class ColexRanker {
  public:

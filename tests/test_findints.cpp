@@ -260,3 +260,15 @@ TEST(Findints, StreamingEqualsBitVector) {
     EXPECT_EQ(ctx.n, b.count());
   }
 }
+
+// lex_quad (the libFuzzer targets' word → quadruple) is the r-th quadruple in lexicographic order.
+TEST(Quad, LexQuadWalksTheQuadruplesInLexicographicOrder) {
+  for (std::uint32_t n = 4; n <= 9; ++n) {
+    std::uint64_t r = 0;
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = i + 1; j < n; ++j)
+        for (std::uint32_t k = j + 1; k < n; ++k)
+          for (std::uint32_t l = k + 1; l < n; ++l, ++r) ASSERT_EQ(lex_quad(n, r), (Quad{i, j, k, l})) << n << " " << r;
+    EXPECT_EQ(r, quad_count(n));
+  }
+}
