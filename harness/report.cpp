@@ -53,6 +53,22 @@ using report_text::num;
 std::string pct(std::uint64_t a, std::uint64_t q) { return report_text::pct(a, q, "%.5f"); }
 std::string cell(const char* s) { return *s ? s : " "; }
 
+// The class-by-method fault table of a fuzz campaign, for both dims: 2D rows carry the class's description and
+// divide by its quadruples; 3D rows carry the grasps `complete` left undecided and divide by the decided ones.
+std::string fuzz_class_table(const fuzz::FuzzResult& fz, bool spatial) {
+  std::string md = spatial ? "| class | grasps | FC | undecided |" : "| class | what | quadruples | FC |";
+  std::string rule = spatial ? "|---|---:|---:|---:|" : "|---|---|---:|---:|";
+  for (const auto& m : fz.classes[0].methods) md += " `" + m.name + "` |", rule += "---:|";
+  md += "\n" + rule + "\n";
+  for (const auto& c : fz.classes) {
+    md += "| " + c.name + (spatial ? "" : " | " + c.what) + " | " + num(c.queries) + " | " + num(c.fc) + " |";
+    if (spatial) md += " " + num(c.undecided) + " |";
+    for (const auto& m : c.methods) md += " " + pct(m.faults(), c.queries - (spatial ? c.undecided : 0)) + " |";
+    md += "\n";
+  }
+  return md;
+}
+
 struct ObjectRun {
   CompareResult cmp;
   CompareResult peers;
@@ -226,23 +242,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
     md += "A seeded `fcv fuzz` campaign (seed 2026, " + num(opt.fuzz_count) + " contact sets of 4–7 contacts per "
           "class, every quadruple of every set). Fault ratio (%) = faults / quadruples of the class, against "
           "`exact`; the exact paths (`exact-gmp`, `quickhull`, `findints-exact`) agreed with it on every one.\n\n";
-    md += "| class | what | quadruples | FC |";
-    std::string rule = "|---|---|---:|---:|";
-    for (const auto& m : fz.classes[0].methods) md += " `" + m.name + "` |", rule += "---:|";
-    md += "\n" + rule + "\n";
-    for (const auto& c : fz.classes) {
-      md += "| ";
-      md += c.name;
-      md += " | ";
-      md += c.what;
-      md += " | " + num(c.queries) + " | " + num(c.fc) + " |";
-      for (const auto& m : c.methods) {
-        md += ' ';
-        md += pct(m.faults(), c.queries);
-        md += " |";
-      }
-      md += "\n";
-    }
+    md += fuzz_class_table(fz, false);
     md += "\n### Shrunk reproducers (corpus/regressions/, checked by ctest)\n\n"
           "Each was reduced by `fcv shrink` to four contacts with the simplest numbers that still show the "
           "disagreement. The exact verdict is asserted by the tests; the float verdicts below are recorded, not "
@@ -283,15 +283,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
           "the report): the corrected filter evaluated exactly passed every grasp certified FC that its double code "
           "rejected, and the 8-edge pyramid at 256 bits (exact LP) said FC on none of every eighth grasp certified "
           "not FC by a strict (not marginal) certificate.\n\n";
-    md += "| class | grasps | FC | undecided |";
-    std::string rule = "|---|---:|---:|---:|";
-    for (const auto& m : fz3.classes[0].methods) md += " `" + m.name + "` |", rule += "---:|";
-    md += "\n" + rule + "\n";
-    for (const auto& c : fz3.classes) {
-      md += "| " + c.name + " | " + num(c.queries) + " | " + num(c.fc) + " | " + num(c.undecided) + " |";
-      for (const auto& m : c.methods) md += " " + pct(m.faults(), c.queries - c.undecided) + " |";
-      md += "\n";
-    }
+    md += fuzz_class_table(fz3, true);
     md += "\n### Shrunk spatial reproducers (corpus/regressions/, checked by ctest)\n\n"
           "`fcv shrink` with `complete` as the judge. ctest asserts the verdict of `complete` (full precision, "
           "certificate checked) and that the corrected filter evaluated exactly passes the FC ones.\n\n"
