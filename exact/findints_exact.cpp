@@ -5,10 +5,14 @@
 #include <CGAL/Mpzf.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <limits>
 #include <optional>
 #include <vector>
 
 #include "exact/planar_fc_memo.hpp"
+#include "model/box_masks.hpp"
 #include "model/range_tree_2d.hpp"
 #include "model/wrench.hpp"
 
@@ -18,11 +22,6 @@ namespace {
 
 using I = CGAL::Interval_nt<false>;
 using M = CGAL::Mpzf;
-
-struct Item {
-  std::uint32_t idx;
-  std::int8_t rep;  // +1: the point is Ω(Tw) itself; −1: represented by −Tw (negative, or corrected zero)
-};
 
 class Engine {
  public:
@@ -44,7 +43,10 @@ class Engine {
           gram_[static_cast<std::size_t>(i) * n_ + j] = {g.inf(), g.sup()};
         }
     }
-    build_cube();  // in the default rounding mode: it sets its own for the interval stage
+    build_pencils();  // in the default rounding mode: Orientations sets its own for the interval stage
+    stride_ = n_ + 8;
+    ka_.resize(7 * stride_), kb_.resize(7 * stride_), idx_.resize(7 * stride_);
+    bound_a_.resize(n_), bound_b_.resize(n_), masks_.resize(n_), flags_.resize(n_);
   }
 
   template <class Sink>
@@ -56,65 +58,94 @@ class Engine {
   }
 
  private:
-  // The signs every anchor asks for, det(w_x, w_p, w_q) with x < p, q, laid out per apex x as a dense
-  // (n−x−1)² block (both orders of p, q), computed in that order (w_q · (w_x × w_p), one cross product per row):
-  // an anchor's look-ups then stay inside two blocks of at most n² bytes. n³/3 bytes; above kMaxCube contacts the
-  // colex SignTable (n³/6 bytes) is used instead.
-  static constexpr std::uint32_t kMaxCube = 600;
-  void build_cube() {
-    if (n_ > kMaxCube) {
-      table_.emplace(w_);
-      return;
-    }
-    if (n_ < 3) return;
-    cube_off_.resize(n_);
-    std::uint64_t off = 0;
-    for (std::uint32_t x = 0; x < n_; ++x) {
-      cube_off_[x] = off;
-      off += static_cast<std::uint64_t>(n_ - x - 1) * (n_ - x - 1);
-    }
-    cube_.assign(off, 0);
+  // The pencil of each apex c: the lines span(w_c, w_x), x ≠ c, in their exact angular order about w_c.
+  // Projected along w_c, w_x becomes a plane vector g_x (orientation: sign det(w_c, w_x, w_y) is the sign of
+  // g_x × g_y); g_x = 0 when w_x ∥ w_c. With a reference line r (the first x with g_x ≠ 0), h_x = ±1 picks the
+  // representative u_x = h_x g_x in the closed upper half plane of g_r (the ray along g_r on r's line itself),
+  // and pos_x is the rank of u_x's angle in [0, π), equal angles (one line) sharing a rank. Then, exactly,
+  //     sign det(w_c, w_x, w_y) = h_x · h_y · sign(pos_y − pos_x)        (h = 0 when g = 0)
+  // (two vectors of angles ψ_x < ψ_y in [0, π) have a positive cross product). This one row of n ranks per apex
+  // replaces the n² orientation signs with apex c; it is built with O(n lg n) exact signs per apex.
+  void build_pencils() {
+    pos_.assign(static_cast<std::size_t>(n_) * n_, 0);
+    h_.assign(static_cast<std::size_t>(n_) * n_, 0);
+    groups_.assign(n_, 1);  // (an apex whose every other wrench is parallel to it has no lines: never used)
+    if (n_ < 2) return;
     const Orientations orient(w_);
-    std::vector<std::array<std::uint32_t, 3>> undecided;  // (x, p, q)
-    {
-      CGAL::Protect_FPU_rounding<true> guard;
-      for (std::uint32_t x = 0; x + 2 < n_; ++x) {
-        const std::uint32_t m = n_ - x - 1;
-        std::int8_t* blk = cube_.data() + cube_off_[x];
-        for (std::uint32_t p = x + 1; p + 1 < n_; ++p) {
-          const Orientations::Cross c = orient.cross(x, p);  // det(w_x, w_p, w_q) = w_q · (w_x × w_p)
-          std::int8_t* row = blk + static_cast<std::uint64_t>(p - x - 1) * m;
-          for (std::uint32_t q = p + 1; q < n_; ++q) {
-            const int sg = orient.filtered_sign(c, q);
-            if (sg == 2) undecided.push_back({x, p, q});
-            row[q - x - 1] = static_cast<std::int8_t>(sg);
-            blk[static_cast<std::uint64_t>(q - x - 1) * m + (p - x - 1)] = static_cast<std::int8_t>(-sg);
-          }
+    SignStats stats;
+    std::vector<Orientations::Cross> cr(n_);
+    std::vector<std::uint32_t> order;
+    std::vector<std::int8_t> online(n_);
+    for (std::uint32_t c = 0; c < n_; ++c) {
+      std::uint32_t* pos = pos_.data() + static_cast<std::size_t>(c) * n_;
+      std::int8_t* h = h_.data() + static_cast<std::size_t>(c) * n_;
+      auto parallel = [&](std::uint32_t x) {  // w_x ∥ w_c (or equal): the exact cross product is zero
+        const auto& u = exact_[c];
+        const auto& v = exact_[x];
+        return CGAL::sign(u[1] * v[2] - u[2] * v[1]) == 0 && CGAL::sign(u[2] * v[0] - u[0] * v[2]) == 0 &&
+               CGAL::sign(u[0] * v[1] - u[1] * v[0]) == 0;
+      };
+      // sign det(w_c, w_x, w_y) = sign w_y · (w_c × w_x)
+      auto det = [&](std::uint32_t x, std::uint32_t y) {
+        int sg;
+        {
+          CGAL::Protect_FPU_rounding<true> guard;
+          sg = orient.filtered_sign(cr[x], y);
+        }
+        return sg != 2 ? sg : orient.exact_sign(c, x, y, stats);
+      };
+      order.clear();
+      {
+        CGAL::Protect_FPU_rounding<true> guard;
+        for (std::uint32_t x = 0; x < n_; ++x)
+          if (x != c) cr[x] = orient.cross(c, x);
+      }
+      std::uint32_t ref = n_;
+      for (std::uint32_t x = 0; x < n_; ++x) {
+        if (x == c) continue;
+        bool zero_cross;
+        {
+          CGAL::Protect_FPU_rounding<true> guard;
+          zero_cross = cr[x].lo[0] <= 0 && cr[x].hi[0] >= 0 && cr[x].lo[1] <= 0 && cr[x].hi[1] >= 0 &&
+                       cr[x].lo[2] <= 0 && cr[x].hi[2] >= 0;
+        }
+        if (zero_cross && parallel(x)) continue;  // h = 0: no line
+        if (ref == n_) ref = x;
+        order.push_back(x);
+      }
+      if (ref == n_) continue;
+      for (std::uint32_t x : order) {
+        const int s = x == ref ? 0 : det(ref, x);
+        online[x] = s == 0;
+        if (s != 0) {
+          h[x] = static_cast<std::int8_t>(s);
+        } else {  // on the reference line: the sign of g_x · g_r = (w_c × w_x)·(w_c × w_r)
+          const auto& u = exact_[c];
+          auto cross = [&](std::uint32_t y) {
+            const auto& v = exact_[y];
+            return std::array<M, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+          };
+          const auto gx = cross(x), gr = cross(ref);
+          h[x] = static_cast<std::int8_t>(CGAL::sign(gx[0] * gr[0] + gx[1] * gr[1] + gx[2] * gr[2]));
         }
       }
+      // u_x before u_y: angle 0 (the reference line) first, then h_x h_y det(w_c, w_x, w_y) > 0
+      auto before = [&](std::uint32_t x, std::uint32_t y) {
+        if (online[x] || online[y]) return online[x] && !online[y];
+        return h[x] * h[y] * det(x, y) > 0;
+      };
+      std::sort(order.begin(), order.end(), before);
+      std::uint32_t rank = 0;
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        if (i > 0 && before(order[i - 1], order[i])) ++rank;
+        pos[order[i]] = rank;
+      }
+      groups_[c] = rank + 1;
     }
-    SignStats stats;
-    for (const auto& [x, p, q] : undecided) {
-      const std::uint32_t m = n_ - x - 1;
-      const int sg = orient.exact_sign(x, p, q, stats);
-      std::int8_t* blk = cube_.data() + cube_off_[x];
-      blk[static_cast<std::uint64_t>(p - x - 1) * m + (q - x - 1)] = static_cast<std::int8_t>(sg);
-      blk[static_cast<std::uint64_t>(q - x - 1) * m + (p - x - 1)] = static_cast<std::int8_t>(-sg);
-    }
   }
-  // sign det(w_x, w_p, w_q), x < p, q, p ≠ q
-  [[gnu::always_inline]] int det_apex(std::uint32_t x, std::uint32_t p, std::uint32_t q) const {
-    if (cube_.empty()) return det(x, p, q);
-    return cube_[cube_off_[x] + static_cast<std::uint64_t>(p - x - 1) * (n_ - x - 1) + (q - x - 1)];
-  }
-  // sign det(w_i, w_j, w_k) for distinct indices in any order
-  int det(std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
-    int s = 1;
-    if (i > j) std::swap(i, j), s = -s;
-    if (j > k) std::swap(j, k), s = -s;
-    if (i > j) std::swap(i, j), s = -s;
-    return s * table_->sign(i, j, k);
-  }
+  std::uint32_t pos(std::uint32_t c, std::uint32_t x) const { return pos_[static_cast<std::size_t>(c) * n_ + x]; }
+  int h(std::uint32_t c, std::uint32_t x) const { return h_[static_cast<std::size_t>(c) * n_ + x]; }
+
   I gram_i(std::uint32_t i, std::uint32_t j) const {
     const auto& g = gram_[static_cast<std::size_t>(i) * n_ + j];
     return I(g[0], g[1]);
@@ -145,90 +176,125 @@ class Engine {
 
   template <class Sink>
   void findints(std::uint32_t a, std::uint32_t b, Sink& sink) {
-    // 0 L−, 1 R−, 2 L+, 3 R+, 4 L0, 5 R0 (sides of the representative)
-    for (auto& bk : buckets_) bk.clear();
-    flags_.resize(n_);
+    const int hab = h(a, b);
+    if (hab == 0) return;  // w_b ∥ w_a: every point is on the f'_y axis
+    const std::uint32_t pab = pos(a, b), pba = pos(b, a), ga = groups_[a], gb = groups_[b];
     undecided_.clear();
     {
       CGAL::Protect_FPU_rounding<true> guard;
       const I norm_a = CGAL::sqrt(gram_i(a, a)), norm_b = CGAL::sqrt(gram_i(b, b));
       for (std::uint32_t q = b + 1; q < n_; ++q) {
-        if (det_apex(a, b, q) == 0) { flags_[q] = 3; continue; }  // on the f'_y axis (or degenerate anchor)
+        if (pos(a, q) == pab || h(a, q) == 0) { flags_[q] = 3; continue; }  // det(w_a, w_b, w_q) = 0: on the axis
         const int f = flag_filtered(a, b, q, norm_a, norm_b);
         flags_[q] = static_cast<std::int8_t>(f);
         if (f == 2) undecided_.push_back(q);
       }
     }
     for (std::uint32_t q : undecided_) flags_[q] = static_cast<std::int8_t>(flag_exact(a, b, q));
+    // Buckets (0 L−, 1 R−, 2 L+, 3 R+, 4 L0, 5 R0, 6 on the axis) with two integer coordinates per point, in which
+    // every comparison FINDINTS makes is a comparison of numbers. The cyclic ranks of q's lines about w_a and w_b,
+    // counted from the axis line span(w_a, w_b):
+    //   ka = (pos_a(q) − pos_a(b)) mod G_a,   kb = (pos_b(q) − pos_b(a)) mod G_b   (both in (0, G)).
+    // The orientation of dual points X, Y seen from A (a point's representative ±Tw has v_z > 0) is
+    //   O(A, X, Y) = side_X · side_Y · sign(ka_Y − ka_X), and from B: side_X · side_Y · sign(kb_Y − kb_X),
+    // side = ±1 for right/left of the axis (from det(w_a, w_b, w) = h_a(b) h_a(w) sign(pos_a(w) − pos_a(b)) and
+    // the flag). So with  A = ka, B = −kb on the right and  A = −ka, B = kb on the left, α order is A order and β
+    // order is B order on both sides, and the chapter's boxes become:
+    //   negative–negative (x ∈ V_R⁻, p ∈ V_L⁻), α_x < π − α_p, β_x < π − β_p:  A_x < −A_p, B_x < −B_p;
+    //   negative–positive (x ∈ V_S⁺, p ∈ V_S⁻), α_p < α_x, β_p < β_x:          A_x > A_p,  B_x > B_p;
+    //   negative–zero (x ∈ V⁰ of the other side), O(A,X,P), O(B,X,P) as above: A_x < −A_p, B_x < −B_p;
+    // α > 0, β > 0, α < π and β < π hold for every point off the axis.
+    std::uint32_t cnt[7] = {};
     for (std::uint32_t q = b + 1; q < n_; ++q) {
       const int f = flags_[q];
-      if (f == 3) continue;
-      const std::int8_t rep = f > 0 ? 1 : f < 0 ? -1 : (faithful_ ? 1 : -1);
-      const int side = det_apex(a, b, q) * rep;  // sign of f'_x of the represented point
-      const bool left = side < 0;
-      const int bucket = f < 0 ? (left ? 0 : 1) : f > 0 ? (left ? 2 : 3) : (left ? 4 : 5);
-      buckets_[bucket].push_back(Item{q, rep});
+      std::uint32_t bucket = 6;
+      double A = 0, B = 0;
+      if (f != 3) {
+        const std::int8_t rep = f > 0 ? 1 : f < 0 ? -1 : (faithful_ ? 1 : -1);
+        const int s = hab * h(a, q) * (pos(a, q) > pab ? 1 : -1);  // sign det(w_a, w_b, w_q)
+        const bool left = s * rep < 0;  // sign of f'_x of the represented point
+        bucket = f < 0 ? (left ? 0 : 1) : f > 0 ? (left ? 2 : 3) : (left ? 4 : 5);
+        const std::uint32_t pa = pos(a, q), pb = pos(b, q);
+        const double ka = static_cast<double>(pa > pab ? pa - pab : pa + ga - pab);
+        const double kb = static_cast<double>(pb > pba ? pb - pba : pb + gb - pba);
+        A = left ? -ka : ka, B = left ? kb : -kb;
+      }
+      const std::uint32_t at = bucket * stride_ + cnt[bucket]++;
+      ka_[at] = A, kb_[at] = B, idx_[at] = q;
     }
-    // orientation of dual points (apex = anchor a or b, represented by +Tw), P, Q
-    auto orient = [&](std::uint32_t apex, const Item& p, const Item& q) {
-      return p.rep * q.rep * det_apex(apex, p.idx, q.idx);
-    };
+    for (std::uint32_t c = 0; c < 7; ++c) {
+      m_[c] = cnt[c];
+      for (std::uint32_t x = cnt[c]; x < cnt[c] + 4; ++x)
+        ka_[c * stride_ + x] = kb_[c * stride_ + x] = std::numeric_limits<double>::quiet_NaN();
+    }
     auto emit = [&](std::uint32_t k, std::uint32_t l) {  // min/max, not a branch: the order is data
       sink(a, b, std::min(k, l), std::max(k, l));
     };
-    // α increases counter-clockwise on the right of the axis, clockwise on the left; β the other way round
-    auto less_alpha = [&](bool right) {
-      return [&, right](const Item& x, const Item& y) { return right ? orient(a, x, y) > 0 : orient(a, x, y) < 0; };
-    };
-    auto less_beta = [&](bool right) {
-      return [&, right](const Item& x, const Item& y) { return right ? orient(b, x, y) < 0 : orient(b, x, y) > 0; };
-    };
-    auto always = [](const Item&) { return true; };
-    // negative–negative: tree of V_R⁻ queried from V_L⁻: α_q < π − α_p ⇔ O(A,Q,P) < 0, β_q < π − β_p ⇔ O(B,Q,P) > 0
-    if (!buckets_[0].empty() && !buckets_[1].empty()) {
-      tree_.build(buckets_[1], less_alpha(true), less_beta(true));
-      for (const Item& p : buckets_[0])
-        tree_.query(always, [&](const Item& x) { return orient(a, x, p) < 0; }, always,
-                    [&](const Item& x) { return orient(b, x, p) > 0; }, [&](const Item& x) { emit(p.idx, x.idx); });
-    }
-    // negative–positive on each side: α_p < α_q, β_p < β_q
-    for (int side = 0; side < 2; ++side) {
-      const bool right = side == 1;
-      if (buckets_[side].empty() || buckets_[2 + side].empty()) continue;
-      tree_.build(buckets_[2 + side], less_alpha(right), less_beta(right));
-      for (const Item& p : buckets_[side]) {
-        auto a_above = [&](const Item& x) { return right ? orient(a, p, x) > 0 : orient(a, p, x) < 0; };
-        auto b_above = [&](const Item& x) { return right ? orient(b, p, x) < 0 : orient(b, p, x) > 0; };
-        tree_.query(a_above, always, b_above, always, [&](const Item& x) { emit(p.idx, x.idx); });
+    // every point of bucket tc in the box of each point of bucket qc (up to 64 points: one mask per query;
+    // above: RangeTree2D over (A, B) with the same strict comparisons)
+    auto search = [&]<bool Upper>(std::uint32_t tc, std::uint32_t qc) {
+      const std::uint32_t m = m_[tc], nq = m_[qc];
+      if (!m || !nq) return;
+      const double* ta = ka_.data() + tc * stride_;
+      const double* tb = kb_.data() + tc * stride_;
+      const std::uint32_t* ti = idx_.data() + tc * stride_;
+      const std::uint32_t* qi = idx_.data() + qc * stride_;
+      for (std::uint32_t i = 0; i < nq; ++i) {
+        const double pa = ka_[qc * stride_ + i], pb = kb_[qc * stride_ + i];
+        bound_a_[i] = Upper ? -pa : pa, bound_b_[i] = Upper ? -pb : pb;
       }
-    }
-    // negative–zero: zero points of the other side, sorted by α, binary search between the two bounds
-    for (int side = 0; side < 2; ++side) {
-      const bool p_right = side == 1;
-      auto& zero = buckets_[5 - side];
-      if (buckets_[side].empty() || zero.empty()) continue;
-      std::sort(zero.begin(), zero.end(), less_alpha(!p_right));
-      for (const Item& p : buckets_[side]) {
-        // lower bound (β_q < π − β_p, false-then-true along α), upper bound (α_q < π − α_p, true-then-false)
-        auto lower = [&](const Item& x) { return p_right ? orient(b, x, p) < 0 : orient(b, x, p) > 0; };
-        auto upper = [&](const Item& x) { return p_right ? orient(a, x, p) > 0 : orient(a, x, p) < 0; };
-        auto it = std::partition_point(zero.begin(), zero.end(), [&](const Item& x) { return !lower(x); });
-        for (; it != zero.end() && upper(*it); ++it) emit(p.idx, it->idx);
+      if (m <= 64) {
+        const std::uint64_t all = m == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << m) - 1;
+        box_masks<Upper>(ta, tb, m, all, bound_a_.data(), bound_b_.data(), nq, masks_.data());
+        for (std::uint32_t i = 0; i < nq; ++i)
+          for (std::uint64_t bits = masks_[i]; bits; bits &= bits - 1)
+            emit(qi[i], ti[static_cast<std::uint32_t>(std::countr_zero(bits))]);
+        return;
       }
-    }
+      items_.clear();
+      for (std::uint32_t x = 0; x < m; ++x) items_.push_back(Item{ta[x], tb[x], ti[x]});
+      tree_.build(items_, [](const Item& x, const Item& y) { return x.a < y.a; },
+                  [](const Item& x, const Item& y) { return x.b < y.b; });
+      auto always = [](const Item&) { return true; };
+      for (std::uint32_t i = 0; i < nq; ++i) {
+        const double ba = bound_a_[i], bb = bound_b_[i];
+        if constexpr (Upper)
+          tree_.query(always, [&](const Item& x) { return x.a < ba; }, always, [&](const Item& x) { return x.b < bb; },
+                      [&](const Item& x) { emit(qi[i], x.idx); });
+        else
+          tree_.query([&](const Item& x) { return x.a > ba; }, always, [&](const Item& x) { return x.b > bb; }, always,
+                      [&](const Item& x) { emit(qi[i], x.idx); });
+      }
+    };
+    search.template operator()<true>(1, 0);   // negative–negative: tree V_R⁻, queries V_L⁻
+    search.template operator()<false>(2, 0);  // negative–positive, left: tree V_L⁺, queries V_L⁻
+    search.template operator()<false>(3, 1);  // negative–positive, right: tree V_R⁺, queries V_R⁻
+    search.template operator()<true>(5, 0);   // negative–zero: V_R⁰ with V_L⁻
+    search.template operator()<true>(4, 1);   // negative–zero: V_L⁰ with V_R⁻
   }
+
+  struct Item {
+    double a, b;
+    std::uint32_t idx;
+  };
 
   bool faithful_;
   std::vector<PlanarWrenchExpr> w_;
   std::uint32_t n_;
-  std::optional<SignTable> table_;  // only above kMaxCube contacts
-  std::vector<std::uint64_t> cube_off_;
-  std::vector<std::int8_t> cube_;
+  std::vector<std::uint32_t> pos_;  // pos_[c·n + x]: rank of x's line in the pencil of c
+  std::vector<std::int8_t> h_;      // h_[c·n + x]: the representative's sign, 0 when w_x ∥ w_c
+  std::vector<std::uint32_t> groups_;  // number of distinct lines in each pencil
   std::vector<std::array<M, 3>> exact_;
   std::vector<std::array<double, 2>> gram_;
-  std::vector<Item> buckets_[6];
+  std::uint32_t stride_ = 0;
+  std::vector<double> ka_, kb_;  // per bucket (at bucket·stride_): the coordinates A, B; NaN after the last
+  std::vector<std::uint32_t> idx_;
+  std::uint32_t m_[7] = {};
+  std::vector<double> bound_a_, bound_b_;
+  std::vector<std::uint64_t> masks_;
   std::vector<std::int8_t> flags_;
   std::vector<std::uint32_t> undecided_;
+  std::vector<Item> items_;
   RangeTree2D<Item> tree_;
 };
 

@@ -69,102 +69,199 @@ struct DualItem {
   std::int32_t bucket;
 };
 
+// The rotation T (eq. 4.1) of the anchor (w_a, w_b) and its dual points A, B.
+template <class T>
+struct AnchorFrame {
+  FV3<T> tx, ty, tz;
+  T ax, ay, bx, by;
+};
+
+template <class T>
+AnchorFrame<T> anchor_frame(const FV3<T>& wa, const FV3<T>& wb) {
+  AnchorFrame<T> f;
+  f.tx = fnormalized(fcross(wa, wb));
+  f.tz = fnormalized(FV3<T>{fnormalized(wa).x + fnormalized(wb).x, fnormalized(wa).y + fnormalized(wb).y,
+                            fnormalized(wa).z + fnormalized(wb).z});
+  f.ty = fcross(f.tz, f.tx);
+  auto rotate = [&](const FV3<T>& v) { return FV3<T>{fdot(f.tx, v), fdot(f.ty, v), fdot(f.tz, v)}; };
+  const FV3<T> va = rotate(wa), vb = rotate(wb);
+  f.ax = va.x / va.z, f.ay = va.y / va.z, f.bx = vb.x / vb.z, f.by = vb.y / vb.z;
+  return f;
+}
+
+// One point: v = T w, its dual point (or a zero point's direction), α, β and bucket
+// (0 L−, 1 R−, 2 L+, 3 R+, 4 L0, 5 R0; −1: NaN (degenerate anchor: parallel or antiparallel w_a, w_b) or on the
+// f'_y axis, neglected). float/findints_simd.cpp does the same operations four points at a time.
+template <class T, bool Corrected>
+inline void dual_point(const AnchorFrame<T>& f, const FV3<T>& w, T& alpha, T& beta, std::int8_t& code) {
+  using std::fabs;
+  const FV3<T> v{fdot(f.tx, w), fdot(f.ty, w), fdot(f.tz, w)};
+  const bool dual = v.z > 0 || v.z < 0;  // otherwise a zero dual point (v.z == 0) or NaN
+  // the dual point, or the direction of a zero dual point, whose angles are taken from the origin
+  const T dx = dual ? T(v.x / v.z) : Corrected ? T(-v.x) : v.x;
+  const T dy = dual ? T(v.y / v.z) : Corrected ? T(-v.y) : v.y;
+  const T oax = dual ? f.ax : T(0), oay = dual ? f.ay : T(0), obx = dual ? f.bx : T(0), oby = dual ? f.by : T(0);
+  if constexpr (std::is_same_v<T, double>) {
+    fcv::flt::fatan2_pair(fabs(dx - oax), -(dy - oay), fabs(dx - obx), dy - oby, alpha, beta);
+  } else {
+    alpha = fcv::flt::angle_atan2<T>(fabs(dx - oax), -(dy - oay));
+    beta = fcv::flt::angle_atan2<T>(fabs(dx - obx), dy - oby);
+  }
+  const bool left = dx < 0;
+  const int flag = v.z > 0 ? 1 : v.z < 0 ? -1 : 0;
+  code = !(v.z == v.z) || (!(dx < 0) && !(dx > 0)) ? -1
+         : flag < 0 ? (left ? 0 : 1) : flag > 0 ? (left ? 2 : 3) : (left ? 4 : 5);
+}
+
+// The per-run storage of Algorithm 1 (reused by every anchor pair; nothing grows with the output).
+template <class T>
+struct FindintsWork {
+  std::uint32_t n = 0;
+  std::vector<FV3<T>> w;
+  std::vector<T> wx, wy, wz;             // the wrenches again as three arrays (the four-lane kernel reads these)
+  std::vector<T> alpha, beta;            // per point of the current anchor
+  std::vector<std::int8_t> code;
+  std::vector<std::uint32_t> redo;
+  // the seven buckets (0 … 5 as the codes; 6 collects the neglected points), bucket c at offset c·stride of each
+  // array: α and β (after the last point, four NaN: the four-lane kernel reads whole groups), the point's index
+  std::uint32_t stride = 0;
+  std::vector<T> ba, bb;
+  std::vector<std::uint32_t> bi;
+  std::uint32_t m[7] = {};
+  std::vector<T> bound_a, bound_b;  // one open box per query: its two bounds that depend on the query point
+  std::vector<std::uint64_t> masks;
+  std::vector<DualItem<T>> items;
+  fcv::RangeTree2D<DualItem<T>> tree;
+
+  explicit FindintsWork(const fcv::ContactSet& cs) : n(static_cast<std::uint32_t>(cs.size())) {
+    for (const auto& c : cs.contacts) w.push_back(findints_wrench<T>(c));
+    wx.assign(n + 4, T(0)), wy.assign(n + 4, T(0)), wz.assign(n + 4, T(0));
+    for (std::uint32_t i = 0; i < n; ++i) wx[i] = w[i].x, wy[i] = w[i].y, wz[i] = w[i].z;
+    alpha.resize(n + 4), beta.resize(n + 4), code.resize(n + 4), redo.resize(n + 4);
+    stride = n + 8;
+    ba.resize(7 * stride), bb.resize(7 * stride), bi.resize(7 * stride);
+    bound_a.resize(n), bound_b.resize(n), masks.resize(n);
+  }
+};
+
 // Every quadruple FINDINTS reports goes to sink(i, j, k, l) with i < j < k < l; anchors come in lexicographic order.
 template <class T, bool Corrected, class Sink>
-void findints(const std::vector<FV3<T>>& w, std::uint32_t a, std::uint32_t b, Sink& sink,
-              std::vector<DualItem<T>>& scratch, std::vector<DualItem<T>> (&buckets)[6],
-              fcv::RangeTree2D<DualItem<T>>& tree) {
-  using std::fabs;
-  auto atan2 = [](const T& y, const T& x) { return fcv::flt::angle_atan2<T>(y, x); };
-  const T pi = atan2(T(0), T(-1));
-  const FV3<T> tx = fnormalized(fcross(w[a], w[b]));
-  const FV3<T> tz = fnormalized(FV3<T>{fnormalized(w[a]).x + fnormalized(w[b]).x,
-                                       fnormalized(w[a]).y + fnormalized(w[b]).y,
-                                       fnormalized(w[a]).z + fnormalized(w[b]).z});
-  const FV3<T> ty = fcross(tz, tx);
-  auto rotate = [&](const FV3<T>& v) { return FV3<T>{fdot(tx, v), fdot(ty, v), fdot(tz, v)}; };
-  const FV3<T> va = rotate(w[a]), vb = rotate(w[b]);
-  const T ax = va.x / va.z, ay = va.y / va.z, bx = vb.x / vb.z, by = vb.y / vb.z;
-  // Two passes with the same arithmetic as one: first every point's dual point and angles (no data-dependent
-  // branch, so the angle computations of many points overlap in the processor), then the flags and sides.
-  const std::uint32_t n = static_cast<std::uint32_t>(w.size());
-  scratch.resize(n);
-  for (std::uint32_t q = b + 1; q < n; ++q) {
-    const FV3<T> v = rotate(w[q]);
-    const bool dual = v.z > 0 || v.z < 0;  // otherwise a zero dual point (v.z == 0) or NaN
-    // the dual point, or the direction of a zero dual point, whose angles are taken from the origin
-    const T dx = dual ? T(v.x / v.z) : Corrected ? T(-v.x) : v.x;
-    const T dy = dual ? T(v.y / v.z) : Corrected ? T(-v.y) : v.y;
-    const T oax = dual ? ax : T(0), oay = dual ? ay : T(0), obx = dual ? bx : T(0), oby = dual ? by : T(0);
-    DualItem<T>& it = scratch[q];
-    it.idx = q;
-    if constexpr (std::is_same_v<T, double>) {
-      fcv::flt::fatan2_pair(fabs(dx - oax), -(dy - oay), fabs(dx - obx), dy - oby, it.alpha, it.beta);
-    } else {
-      it.alpha = atan2(fabs(dx - oax), -(dy - oay));
-      it.beta = atan2(fabs(dx - obx), dy - oby);
+void findints(FindintsWork<T>& ws, std::uint32_t a, std::uint32_t b, Sink& sink) {
+  const T pi = fcv::flt::angle_atan2<T>(T(0), T(-1));
+  const AnchorFrame<T> f = anchor_frame(ws.w[a], ws.w[b]);
+  const std::uint32_t n = ws.n;
+  // every point's dual point and angles first (no data-dependent branch, so the work of many points overlaps in
+  // the processor; with AVX2, four points at a time), then the buckets
+  bool scalar = true;
+  if constexpr (std::is_same_v<T, double>) {
+    if (fcv::avx2_available()) {
+      const fcv::flt::simd::Frame sf{{f.tx.x, f.tx.y, f.tx.z}, {f.ty.x, f.ty.y, f.ty.z}, {f.tz.x, f.tz.y, f.tz.z},
+                                     f.ax, f.ay, f.bx, f.by, Corrected};
+      const std::uint32_t nredo = fcv::flt::simd::dual_angles(sf, ws.wx.data(), ws.wy.data(), ws.wz.data(), b + 1,
+                                                              n, ws.alpha.data(), ws.beta.data(), ws.code.data(),
+                                                              ws.redo.data());
+      for (std::uint32_t r = 0; r < nredo; ++r) {
+        const std::uint32_t q = ws.redo[r];
+        dual_point<T, Corrected>(f, ws.w[q], ws.alpha[q], ws.beta[q], ws.code[q]);
+      }
+      scalar = false;
     }
-    // buckets: 0 L−, 1 R−, 2 L+, 3 R+, 4 L0, 5 R0; −1: NaN (degenerate anchor: parallel or antiparallel w_a, w_b)
-    // or on the f'_y axis (neglected)
-    const bool left = dx < 0;
-    const int flag = v.z > 0 ? 1 : v.z < 0 ? -1 : 0;
-    it.bucket = !(v.z == v.z) || (!(dx < 0) && !(dx > 0)) ? -1
-                : flag < 0 ? (left ? 0 : 1) : flag > 0 ? (left ? 2 : 3) : (left ? 4 : 5);
   }
-  for (auto& bk : buckets) bk.clear();
-  for (std::uint32_t q = b + 1; q < n; ++q)
-    if (scratch[q].bucket >= 0) buckets[scratch[q].bucket].push_back(scratch[q]);
-  auto less_a = [](const DualItem<T>& x, const DualItem<T>& y) { return x.alpha < y.alpha; };
-  auto less_b = [](const DualItem<T>& x, const DualItem<T>& y) { return x.beta < y.beta; };
+  if (scalar)
+    for (std::uint32_t q = b + 1; q < n; ++q) dual_point<T, Corrected>(f, ws.w[q], ws.alpha[q], ws.beta[q], ws.code[q]);
+  {
+    std::uint32_t cnt[7] = {};
+    T* const ba = ws.ba.data();
+    T* const bb = ws.bb.data();
+    std::uint32_t* const bi = ws.bi.data();
+    for (std::uint32_t q = b + 1; q < n; ++q) {  // branch-free: the bucket is an index
+      const std::uint32_t c = ws.code[q] < 0 ? 6u : static_cast<std::uint32_t>(ws.code[q]);
+      const std::uint32_t at = c * ws.stride + cnt[c]++;
+      ba[at] = ws.alpha[q], bb[at] = ws.beta[q], bi[at] = q;
+    }
+    for (std::uint32_t c = 0; c < 7; ++c) {
+      ws.m[c] = cnt[c];
+      for (std::uint32_t x = cnt[c]; x < cnt[c] + 4; ++x)
+        ba[c * ws.stride + x] = bb[c * ws.stride + x] = std::numeric_limits<T>::quiet_NaN();
+    }
+  }
+  const T* const ba = ws.ba.data();
+  const T* const bb = ws.bb.data();
+  const std::uint32_t* const bi = ws.bi.data();
   auto emit = [&](std::uint32_t k, std::uint32_t l) {  // min/max, not a branch: the order is data
     sink(a, b, std::min(k, l), std::max(k, l));
   };
-  const auto& vl_neg = buckets[0];
-  const auto& vr_neg = buckets[1];
-  // negative–negative: tree of V_R⁻, queries from V_L⁻ (eqs. 4.2, 4.3)
-  if (!vl_neg.empty() && !vr_neg.empty()) {
-    tree.build(vr_neg, less_a, less_b);
-    for (const auto& p : vl_neg) {
-      const T ahi = pi - p.alpha, bhi = pi - p.beta;
-      tree.query([&](const DualItem<T>& x) { return x.alpha > 0; }, [&](const DualItem<T>& x) { return x.alpha < ahi; },
-                 [&](const DualItem<T>& x) { return x.beta > 0; }, [&](const DualItem<T>& x) { return x.beta < bhi; },
-                 [&](const DualItem<T>& x) { emit(p.idx, x.idx); });
+  // The 2D range search of a pairing case: every point x of bucket `tc` (the tree) in the open box of each point
+  // p of bucket `qc` (the queries). Each box has two bounds shared by all queries (`fixed`: α > 0 and β > 0, or
+  // α < π and β < π) and two from the query point (ws.bound_a, ws.bound_b: upper bounds if Upper, else lower).
+  // Up to 64 points the "tree" is a single leaf whose points are all compared with the box, four at a time with
+  // AVX2 (one 64-bit mask per query); above that it is fcv::RangeTree2D, O(lg² m + K) per query, with the same
+  // strict comparisons as predicates.
+  auto search = [&]<bool Upper>(std::uint32_t tc, std::uint32_t qc, T fixed) {
+    const std::uint32_t m = ws.m[tc], nq = ws.m[qc];
+    const T* const ta = ba + tc * ws.stride;
+    const T* const tb = bb + tc * ws.stride;
+    const std::uint32_t* const ti = bi + tc * ws.stride;
+    const std::uint32_t* const qi = bi + qc * ws.stride;
+    if (m <= 64) {
+      std::uint64_t base = 0;  // the shared bounds, once per tree
+      for (std::uint32_t x = 0; x < m; ++x)
+        base |= std::uint64_t{Upper ? (ta[x] > fixed && tb[x] > fixed) : (ta[x] < fixed && tb[x] < fixed)} << x;
+      fcv::box_masks<Upper>(ta, tb, m, base, ws.bound_a.data(), ws.bound_b.data(), nq, ws.masks.data());
+      for (std::uint32_t i = 0; i < nq; ++i)
+        for (std::uint64_t bits = ws.masks[i]; bits; bits &= bits - 1)
+          emit(qi[i], ti[static_cast<std::uint32_t>(std::countr_zero(bits))]);
+      return;
     }
+    ws.items.clear();
+    for (std::uint32_t x = 0; x < m; ++x) ws.items.push_back(DualItem<T>{ta[x], tb[x], ti[x], 0});
+    ws.tree.build(ws.items, [](const DualItem<T>& x, const DualItem<T>& y) { return x.alpha < y.alpha; },
+                  [](const DualItem<T>& x, const DualItem<T>& y) { return x.beta < y.beta; });
+    for (std::uint32_t i = 0; i < nq; ++i) {
+      const T la = Upper ? fixed : ws.bound_a[i], ha = Upper ? ws.bound_a[i] : fixed;
+      const T lb = Upper ? fixed : ws.bound_b[i], hb = Upper ? ws.bound_b[i] : fixed;
+      ws.tree.query([&](const DualItem<T>& x) { return x.alpha > la; }, [&](const DualItem<T>& x) { return x.alpha < ha; },
+                    [&](const DualItem<T>& x) { return x.beta > lb; }, [&](const DualItem<T>& x) { return x.beta < hb; },
+                    [&](const DualItem<T>& x) { emit(qi[i], x.idx); });
+    }
+  };
+  // negative–negative: tree of V_R⁻ (bucket 1), queries from V_L⁻ (bucket 0) (eqs. 4.2, 4.3):
+  // 0 < α < π − α_p, 0 < β < π − β_p
+  if (ws.m[0] && ws.m[1]) {
+    for (std::uint32_t i = 0; i < ws.m[0]; ++i) ws.bound_a[i] = pi - ba[i], ws.bound_b[i] = pi - bb[i];
+    search.template operator()<true>(1, 0, T(0));
   }
-  // negative–positive, each side: tree of V_S⁺, queries from V_S⁻ (eqs. 4.4, 4.5)
-  for (int side = 0; side < 2; ++side) {
-    const auto& neg = buckets[side];
-    const auto& pos = buckets[2 + side];
-    if (neg.empty() || pos.empty()) continue;
-    tree.build(pos, less_a, less_b);
-    for (const auto& p : neg)
-      tree.query([&](const DualItem<T>& x) { return x.alpha > p.alpha; }, [&](const DualItem<T>& x) { return x.alpha < pi; },
-                 [&](const DualItem<T>& x) { return x.beta > p.beta; }, [&](const DualItem<T>& x) { return x.beta < pi; },
-                 [&](const DualItem<T>& x) { emit(p.idx, x.idx); });
+  // negative–positive, each side: tree of V_S⁺, queries from V_S⁻ (eqs. 4.4, 4.5): α_p < α < π, β_p < β < π
+  for (std::uint32_t side = 0; side < 2; ++side) {
+    if (!ws.m[side] || !ws.m[2 + side]) continue;
+    for (std::uint32_t i = 0; i < ws.m[side]; ++i)
+      ws.bound_a[i] = ba[side * ws.stride + i], ws.bound_b[i] = bb[side * ws.stride + i];
+    search.template operator()<false>(2 + side, side, pi);
   }
   // negative–zero: sorted zero points of the other side, binary search on α in (β_p, π − α_p)
-  for (int side = 0; side < 2; ++side) {
-    const auto& neg = buckets[side];
-    auto& zero = buckets[5 - side];  // p ∈ V_L⁻ with V_R⁰, p ∈ V_R⁻ with V_L⁰
-    if (neg.empty() || zero.empty()) continue;
-    std::sort(zero.begin(), zero.end(), less_a);
-    for (const auto& p : neg) {
-      const T lo = p.beta, hi = pi - p.alpha;
+  for (std::uint32_t side = 0; side < 2; ++side) {
+    const std::uint32_t zc = 5 - side;  // p ∈ V_L⁻ with V_R⁰, p ∈ V_R⁻ with V_L⁰
+    if (!ws.m[side] || !ws.m[zc]) continue;
+    auto& zero = ws.items;
+    zero.clear();
+    for (std::uint32_t x = 0; x < ws.m[zc]; ++x)
+      zero.push_back(DualItem<T>{ba[zc * ws.stride + x], bb[zc * ws.stride + x], bi[zc * ws.stride + x], 0});
+    std::sort(zero.begin(), zero.end(), [](const DualItem<T>& x, const DualItem<T>& y) { return x.alpha < y.alpha; });
+    for (std::uint32_t i = 0; i < ws.m[side]; ++i) {
+      const std::uint32_t p = side * ws.stride + i;
+      const T lo = bb[p], hi = pi - ba[p];
       auto first = std::partition_point(zero.begin(), zero.end(), [&](const DualItem<T>& x) { return !(x.alpha > lo); });
-      for (auto it = first; it != zero.end() && it->alpha < hi; ++it) emit(p.idx, it->idx);
+      for (auto it = first; it != zero.end() && it->alpha < hi; ++it) emit(bi[p], it->idx);
     }
   }
 }
 
 template <class T, bool Corrected, class Sink>
 void algorithm1(const fcv::ContactSet& cs, Sink& sink, const fcv::Progress& progress) {
-  std::vector<FV3<T>> w;
-  for (const auto& c : cs.contacts) w.push_back(findints_wrench<T>(c));
-  const std::uint32_t n = static_cast<std::uint32_t>(w.size());
-  std::vector<DualItem<T>> scratch, buckets[6];
-  fcv::RangeTree2D<DualItem<T>> tree;
+  FindintsWork<T> ws(cs);
+  const std::uint32_t n = ws.n;
   for (std::uint32_t i = 0; i < n; ++i) {
-    for (std::uint32_t j = i + 1; j + 2 < n; ++j) findints<T, Corrected>(w, i, j, sink, scratch, buckets, tree);
+    for (std::uint32_t j = i + 1; j + 2 < n; ++j) findints<T, Corrected>(ws, i, j, sink);
     progress(fcv::quad_count(n) - fcv::quad_count(n - i - 1), fcv::quad_count(n));
   }
 }

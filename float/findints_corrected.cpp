@@ -1,11 +1,16 @@
 // float/findints_corrected.cpp — method `findints-corrected`: thesis ch. IV Algorithm 1 with FINDINTS (§4.2–§4.3), IEEE double,
 // -ffp-contract=off. Contract: decides FC (enumerates all FC quadruples). See findints_algorithm.hpp for the
 // algorithm and our reading of the chapter; this variant takes a zero dual point's ray along −(v_x, v_y), the direction the negative fan actually runs (the faithful reading takes +(v_x, v_y)).
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
 #include "float/angle.hpp"
+#include "float/findints_simd.hpp"
+#include "model/box_masks.hpp"
 #include "float/planar_float_method.hpp"
 #include "model/range_tree_2d.hpp"
 
