@@ -22,13 +22,13 @@ find_path(GMP_INCLUDE gmpxx.h REQUIRED)
 set(FCV_PYTHON "${CMAKE_SOURCE_DIR}/.venv/bin/python" CACHE FILEPATH "Python with the scripts' requirements")
 
 # model/: contacts, wrenches, file I/O, exact conversions. Depends on nothing of ours.
-add_library(fcv_model STATIC model/contacts_io.cpp model/simd.cpp model/box_masks_avx2.cpp)
+add_library(fcv_model STATIC model/contacts_io.cpp model/simd.cpp model/box_masks_avx2.cpp model/box_masks_avx512.cpp)
 target_include_directories(fcv_model PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(fcv_model PUBLIC ${GMPXX_LIB} ${GMP_LIB})
 
 # float/: faithful float implementations, one file per method.
 add_library(fcv_float STATIC float/naive.cpp float/naive_corrected.cpp float/naive_ld.cpp float/naive_fma.cpp
-            float/findints.cpp float/findints_corrected.cpp float/findints_simd.cpp float/angle.cpp float/qd.cpp float/qhull_peer.cpp float/qhull_graspit.cpp
+            float/findints.cpp float/findints_corrected.cpp float/findints_simd.cpp float/findints_simd512.cpp float/angle.cpp float/qd.cpp float/qhull_peer.cpp float/qhull_graspit.cpp
             float/qhull_openrave.cpp float/qhull_simox.cpp float/qhull6_8.cpp float/nsc_filter.cpp float/nsc_filter_mpfr.cpp float/nsc_filter_exact.cpp)
 find_library(QHULL_R_LIB qhull_r REQUIRED)
 find_library(MPFR_LIB mpfr REQUIRED)
@@ -36,6 +36,7 @@ target_link_libraries(fcv_float PUBLIC fcv_model ${QHULL_R_LIB} CGAL::CGAL ${MPF
 set_source_files_properties(float/naive_fma.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
 # The four-lane FINDINTS kernels: AVX2 instructions (chosen at run time), still no contraction and no FMA.
 set_source_files_properties(float/findints_simd.cpp model/box_masks_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+set_source_files_properties(float/findints_simd512.cpp model/box_masks_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mno-fma")
 
 # exact/: exact counterparts (never calls float/).
 add_library(fcv_exact STATIC exact/planar_fc_gmp.cpp exact/planar_fc_memo.cpp exact/findints_exact.cpp)

@@ -49,8 +49,19 @@ class Engine {
     bound_a_.resize(n_), bound_b_.resize(n_), masks_.resize(n_), flags_.resize(n_);
   }
 
+  // anchors in lexicographic order (streams), or colexicographic (bit vectors; see float/findints_algorithm.hpp)
   template <class Sink>
-  void run(Sink& sink, const Progress& progress) {
+  void run(Sink& sink, const Progress& progress, bool colex = false) {
+    if (colex) {
+      std::uint64_t done = 0;
+      for (std::uint32_t j = 1; j + 2 < n_; ++j) {
+        for (std::uint32_t i = 0; i < j; ++i) findints(i, j, sink);
+        done += std::uint64_t{j} * (std::uint64_t{n_ - j - 1} * (n_ - j - 2) / 2);
+        progress(done, quad_count(n_));
+      }
+      progress(quad_count(n_), quad_count(n_));
+      return;
+    }
     for (std::uint32_t i = 0; i < n_; ++i) {
       for (std::uint32_t j = i + 1; j + 2 < n_; ++j) findints(i, j, sink);
       progress(quad_count(n_) - quad_count(n_ - i - 1), quad_count(n_));
@@ -224,7 +235,7 @@ class Engine {
     }
     for (std::uint32_t c = 0; c < 7; ++c) {
       m_[c] = cnt[c];
-      for (std::uint32_t x = cnt[c]; x < cnt[c] + 4; ++x)
+      for (std::uint32_t x = cnt[c]; x < cnt[c] + 8; ++x)
         ka_[c * stride_ + x] = kb_[c * stride_ + x] = std::numeric_limits<double>::quiet_NaN();
     }
     auto emit = [&](std::uint32_t k, std::uint32_t l) {  // min/max, not a branch: the order is data
@@ -247,8 +258,7 @@ class Engine {
         const std::uint64_t all = m == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << m) - 1;
         box_masks<Upper>(ta, tb, m, all, bound_a_.data(), bound_b_.data(), nq, masks_.data());
         for (std::uint32_t i = 0; i < nq; ++i)
-          for (std::uint64_t bits = masks_[i]; bits; bits &= bits - 1)
-            emit(qi[i], ti[static_cast<std::uint32_t>(std::countr_zero(bits))]);
+          if (masks_[i]) emit_pairs(sink, a, b, qi[i], ti, m, masks_[i]);
         return;
       }
       items_.clear();
@@ -298,16 +308,10 @@ class Engine {
   RangeTree2D<Item> tree_;
 };
 
-struct BitSink {
-  BitVec& out;
-  ColexRanker rank;
-  void operator()(std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) { out.set(rank(i, j, k, l), true); }
-};
-
 void all(const ContactSet& cs, bool faithful, BitVec& out, const Progress& progress) {
   std::fill(out.words().begin(), out.words().end(), 0);
-  BitSink s{out, ColexRanker(static_cast<std::uint32_t>(cs.size()))};
-  Engine(cs, faithful).run(s, progress);
+  ColexBitSink s(out, static_cast<std::uint32_t>(cs.size()));
+  Engine(cs, faithful).run(s, progress, /*colex=*/true);
 }
 
 }  // namespace

@@ -12,7 +12,8 @@
 //   the octant (swap of |y|,|x|, sign of x) selects the constant S = atan c, π/2 − atan c, π − atan c or
 //   π/2 + atan c, held as a double pair hi + lo, and the sign of the series: result = S_hi + (S_lo ± atan u),
 //   then the sign of y.
-// Zeros, infinities and NaN are passed to std::atan2 (their results are exact there: 0, ±π/2, ±π, ±π/4, ±3π/4, NaN).
+// y = ±0 with finite x ≠ 0 gives ±0 or ±π (rounded) directly; the other zeros, infinities and NaN are passed to
+// std::atan2 (their results are exact there: 0, ±π/2, ±π, ±π/4, ±3π/4, NaN).
 // Accuracy: tests/test_findints.cpp compares it with MPFR's correctly rounded atan2 on 10⁶ arguments and asserts
 // at most 2 ulp (the measured maximum is printed there); the table entries are checked to be correctly rounded.
 #pragma once
@@ -31,11 +32,17 @@ struct OctantTable {
   double hi[4][33], lo[4][33];
 };
 extern const OctantTable kOctants;
+inline constexpr double kPi = 3.141592653589793;  // π rounded to nearest, 0x1.921fb54442d18p+1
 }  // namespace angle_detail
 
 inline double fatan2(double y, double x) {
   const double ay = std::fabs(y), ax = std::fabs(x);
-  if (!(ay > 0 && ax > 0 && ay < HUGE_VAL && ax < HUGE_VAL)) return std::atan2(y, x);
+  if (!(ay > 0 && ax > 0 && ay < HUGE_VAL && ax < HUGE_VAL)) {
+    // y = ±0 with a finite non-zero x (FINDINTS meets it often: a dual point straight above or below A): ±0 or
+    // ±π exactly as C's atan2 (Annex F) gives it, here so that the four-lane kernel can give it too
+    if (ay == 0 && ax > 0 && ax < HUGE_VAL) return std::copysign(x < 0 ? angle_detail::kPi : 0.0, y);
+    return std::atan2(y, x);
+  }
   // branch-free from here on: the octant is an index, not a jump (the signs of x and y are data, not patterns)
   const int swap = ay > ax;
   const double t = (ay < ax ? ay : ax) / (ax < ay ? ay : ax);  // minsd / maxsd

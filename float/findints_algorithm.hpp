@@ -135,9 +135,9 @@ struct FindintsWork {
 
   explicit FindintsWork(const fcv::ContactSet& cs) : n(static_cast<std::uint32_t>(cs.size())) {
     for (const auto& c : cs.contacts) w.push_back(findints_wrench<T>(c));
-    wx.assign(n + 4, T(0)), wy.assign(n + 4, T(0)), wz.assign(n + 4, T(0));
+    wx.assign(n + 8, T(0)), wy.assign(n + 8, T(0)), wz.assign(n + 8, T(0));
     for (std::uint32_t i = 0; i < n; ++i) wx[i] = w[i].x, wy[i] = w[i].y, wz[i] = w[i].z;
-    alpha.resize(n + 4), beta.resize(n + 4), code.resize(n + 4), redo.resize(n + 4);
+    alpha.resize(n + 8), beta.resize(n + 8), code.resize(n + 8), redo.resize(n + 8);
     stride = n + 8;
     ba.resize(7 * stride), bb.resize(7 * stride), bi.resize(7 * stride);
     bound_a.resize(n), bound_b.resize(n), masks.resize(n);
@@ -154,10 +154,12 @@ void findints(FindintsWork<T>& ws, std::uint32_t a, std::uint32_t b, Sink& sink)
   // the processor; with AVX2, four points at a time), then the buckets
   bool scalar = true;
   if constexpr (std::is_same_v<T, double>) {
-    if (fcv::avx2_available()) {
+    if (fcv::simd_level() != fcv::Simd::none) {
       const fcv::flt::simd::Frame sf{{f.tx.x, f.tx.y, f.tx.z}, {f.ty.x, f.ty.y, f.ty.z}, {f.tz.x, f.tz.y, f.tz.z},
                                      f.ax, f.ay, f.bx, f.by, Corrected};
-      const std::uint32_t nredo = fcv::flt::simd::dual_angles(sf, ws.wx.data(), ws.wy.data(), ws.wz.data(), b + 1,
+      const auto kernel = fcv::simd_level() == fcv::Simd::avx512 ? fcv::flt::simd::dual_angles_avx512
+                                                                 : fcv::flt::simd::dual_angles_avx2;
+      const std::uint32_t nredo = kernel(sf, ws.wx.data(), ws.wy.data(), ws.wz.data(), b + 1,
                                                               n, ws.alpha.data(), ws.beta.data(), ws.code.data(),
                                                               ws.redo.data());
       for (std::uint32_t r = 0; r < nredo; ++r) {
@@ -174,14 +176,25 @@ void findints(FindintsWork<T>& ws, std::uint32_t a, std::uint32_t b, Sink& sink)
     T* const ba = ws.ba.data();
     T* const bb = ws.bb.data();
     std::uint32_t* const bi = ws.bi.data();
-    for (std::uint32_t q = b + 1; q < n; ++q) {  // branch-free: the bucket is an index
-      const std::uint32_t c = ws.code[q] < 0 ? 6u : static_cast<std::uint32_t>(ws.code[q]);
-      const std::uint32_t at = c * ws.stride + cnt[c]++;
-      ba[at] = ws.alpha[q], bb[at] = ws.beta[q], bi[at] = q;
+    if (n < 512) {  // branch-free: the bucket is an index; the seven counts as 9-bit fields of one register
+      std::uint64_t counts = 0;
+      for (std::uint32_t q = b + 1; q < n; ++q) {
+        const std::uint32_t c = ws.code[q] < 0 ? 6u : static_cast<std::uint32_t>(ws.code[q]);
+        const std::uint32_t at = c * ws.stride + static_cast<std::uint32_t>((counts >> (9 * c)) & 511);
+        counts += std::uint64_t{1} << (9 * c);
+        ba[at] = ws.alpha[q], bb[at] = ws.beta[q], bi[at] = q;
+      }
+      for (std::uint32_t c = 0; c < 7; ++c) cnt[c] = static_cast<std::uint32_t>((counts >> (9 * c)) & 511);
+    } else {
+      for (std::uint32_t q = b + 1; q < n; ++q) {
+        const std::uint32_t c = ws.code[q] < 0 ? 6u : static_cast<std::uint32_t>(ws.code[q]);
+        const std::uint32_t at = c * ws.stride + cnt[c]++;
+        ba[at] = ws.alpha[q], bb[at] = ws.beta[q], bi[at] = q;
+      }
     }
     for (std::uint32_t c = 0; c < 7; ++c) {
       ws.m[c] = cnt[c];
-      for (std::uint32_t x = cnt[c]; x < cnt[c] + 4; ++x)
+      for (std::uint32_t x = cnt[c]; x < cnt[c] + 8; ++x)
         ba[c * ws.stride + x] = bb[c * ws.stride + x] = std::numeric_limits<T>::quiet_NaN();
     }
   }
@@ -209,8 +222,7 @@ void findints(FindintsWork<T>& ws, std::uint32_t a, std::uint32_t b, Sink& sink)
         base |= std::uint64_t{Upper ? (ta[x] > fixed && tb[x] > fixed) : (ta[x] < fixed && tb[x] < fixed)} << x;
       fcv::box_masks<Upper>(ta, tb, m, base, ws.bound_a.data(), ws.bound_b.data(), nq, ws.masks.data());
       for (std::uint32_t i = 0; i < nq; ++i)
-        for (std::uint64_t bits = ws.masks[i]; bits; bits &= bits - 1)
-          emit(qi[i], ti[static_cast<std::uint32_t>(std::countr_zero(bits))]);
+        if (ws.masks[i]) fcv::emit_pairs(sink, a, b, qi[i], ti, m, ws.masks[i]);
       return;
     }
     ws.items.clear();
@@ -256,10 +268,24 @@ void findints(FindintsWork<T>& ws, std::uint32_t a, std::uint32_t b, Sink& sink)
   }
 }
 
+// Algorithm 1's anchor pairs i < j in lexicographic order (the order fcv's quadruple streams promise), or, with
+// `colex`, in colexicographic order (j outer): the same pairs and the same FINDINTS calls. A bit-vector sink
+// wants colex: every quadruple of the anchors (·, j) then falls into the j-th run of its (k, l) block of the
+// colex-ranked vector, so the writes of one j stay within C(n − j − 1, 2) cache lines instead of all of them.
 template <class T, bool Corrected, class Sink>
-void algorithm1(const fcv::ContactSet& cs, Sink& sink, const fcv::Progress& progress) {
+void algorithm1(const fcv::ContactSet& cs, Sink& sink, const fcv::Progress& progress, bool colex = false) {
   FindintsWork<T> ws(cs);
   const std::uint32_t n = ws.n;
+  if (colex) {
+    std::uint64_t done = 0;
+    for (std::uint32_t j = 1; j + 2 < n; ++j) {
+      for (std::uint32_t i = 0; i < j; ++i) findints<T, Corrected>(ws, i, j, sink);
+      done += std::uint64_t{j} * (std::uint64_t{n - j - 1} * (n - j - 2) / 2);
+      progress(done, fcv::quad_count(n));
+    }
+    progress(fcv::quad_count(n), fcv::quad_count(n));
+    return;
+  }
   for (std::uint32_t i = 0; i < n; ++i) {
     for (std::uint32_t j = i + 1; j + 2 < n; ++j) findints<T, Corrected>(ws, i, j, sink);
     progress(fcv::quad_count(n) - fcv::quad_count(n - i - 1), fcv::quad_count(n));

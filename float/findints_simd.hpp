@@ -22,7 +22,12 @@ struct Frame {
 // neglected). wx, wy, wz: the wrenches, readable up to index end + 3. Where an angle's arguments are zero,
 // infinite or NaN (fatan2's special cases) the kernel leaves that q to the caller: it returns the number of such
 // q and writes them to `redo`.
-std::uint32_t dual_angles(const Frame& f, const double* wx, const double* wy, const double* wz, std::uint32_t begin,
-                          std::uint32_t end, double* alpha, double* beta, std::int8_t* code, std::uint32_t* redo);
+// wx, wy, wz, alpha, beta: readable and writable up to index end + 7.
+std::uint32_t dual_angles_avx2(const Frame& f, const double* wx, const double* wy, const double* wz,
+                               std::uint32_t begin, std::uint32_t end, double* alpha, double* beta, std::int8_t* code,
+                               std::uint32_t* redo);
+std::uint32_t dual_angles_avx512(const Frame& f, const double* wx, const double* wy, const double* wz,
+                                 std::uint32_t begin, std::uint32_t end, double* alpha, double* beta,
+                                 std::int8_t* code, std::uint32_t* redo);
 
 }  // namespace fcv::flt::simd

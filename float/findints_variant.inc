@@ -2,12 +2,6 @@
 // naive_variant.inc). Expects findints_algorithm.hpp included in an unnamed namespace and kCorrected defined;
 // defines the functions a PlanarFloatMethod points to.
 
-struct BitSink {
-  fcv::BitVec& out;
-  fcv::ColexRanker rank;
-  void operator()(std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) { out.set(rank(i, j, k, l), true); }
-};
-
 struct StreamSink {
   const fcv::QuadSink& sink;
   void operator()(std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) { sink(fcv::Quad{i, j, k, l}); }
@@ -15,8 +9,8 @@ struct StreamSink {
 
 void run_all(const fcv::ContactSet& cs, fcv::BitVec& out, const fcv::Progress& progress) {
   std::fill(out.words().begin(), out.words().end(), 0);
-  BitSink s{out, fcv::ColexRanker(static_cast<std::uint32_t>(cs.size()))};
-  algorithm1<double, kCorrected>(cs, s, progress);
+  fcv::ColexBitSink s(out, static_cast<std::uint32_t>(cs.size()));
+  algorithm1<double, kCorrected>(cs, s, progress, /*colex=*/true);
 }
 
 void enumerate(const fcv::ContactSet& cs, const fcv::QuadSink& sink, const fcv::Progress& progress) {

@@ -6,18 +6,25 @@
 // For each query i < nq, bit x of out[i] is set iff bit x of `base` is and
 //   a[x] < bound_a[i] and b[x] < bound_b[i]   (Upper),   or   a[x] > bound_a[i] and b[x] > bound_b[i]   (!Upper),
 // x < m ≤ 64. `base` carries bounds every query shares. a and b must be readable up to index m rounded up to a
-// multiple of 4, the padding NaN (a NaN is inside no box). With AVX2 (model/box_masks_avx2.cpp, chosen at run
-// time) four points are compared per instruction; the result is the same mask (tests/test_findints.cpp).
+// multiple of 8, the padding NaN (a NaN is inside no box). With AVX-512 or AVX2 (model/box_masks_avx512.cpp,
+// box_masks_avx2.cpp, chosen at run time) eight or four points are compared per instruction; the result is the same mask (tests/test_findints.cpp).
 #pragma once
 #include <cstdint>
 #include <type_traits>
 
 namespace fcv {
 
-bool avx2_available();           // AVX2 on this processor, unless set_avx2_enabled(false)
-void set_avx2_enabled(bool on);  // tests and benchmarks: force the scalar paths
+// The widest vector instructions fcv's kernels may use: what the processor has, capped by set_simd_cap (tests
+// and benchmarks run every path on one machine). Every path gives the same results.
+enum class Simd { none, avx2, avx512 };
+Simd simd_level();
+void set_simd_cap(Simd cap);
+inline bool avx2_available() { return simd_level() != Simd::none; }
 
 namespace detail {
+template <bool Upper>
+void box_masks_avx512(const double* a, const double* b, std::uint32_t m, std::uint64_t base, const double* bound_a,
+                      const double* bound_b, std::uint32_t nq, std::uint64_t* out);
 template <bool Upper>
 void box_masks_avx2(const double* a, const double* b, std::uint32_t m, std::uint64_t base, const double* bound_a,
                     const double* bound_b, std::uint32_t nq, std::uint64_t* out);
@@ -39,7 +46,9 @@ template <bool Upper, class T>
 void box_masks(const T* a, const T* b, std::uint32_t m, std::uint64_t base, const T* bound_a, const T* bound_b,
                std::uint32_t nq, std::uint64_t* out) {
   if constexpr (std::is_same_v<T, double>) {
-    if (avx2_available()) return detail::box_masks_avx2<Upper>(a, b, m, base, bound_a, bound_b, nq, out);
+    const Simd level = simd_level();
+    if (level == Simd::avx512) return detail::box_masks_avx512<Upper>(a, b, m, base, bound_a, bound_b, nq, out);
+    if (level == Simd::avx2) return detail::box_masks_avx2<Upper>(a, b, m, base, bound_a, bound_b, nq, out);
   }
   box_masks_scalar<Upper>(a, b, m, base, bound_a, bound_b, nq, out);
 }

@@ -4,8 +4,15 @@
 // Quadruple lists (DESIGN.md §4) are written in lexicographic order; quad_rank converts.
 #pragma once
 #include <array>
+#include <bit>
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <new>
 #include <vector>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace fcv {
 
@@ -27,6 +34,37 @@ inline std::uint64_t quad_rank(const Quad& q) {
 }
 
 inline std::uint64_t quad_count(std::uint64_t n) { return binom(n, 4); }
+
+// The storage of large bit vectors: 2 MiB-aligned and, on Linux, advised onto transparent huge pages (the kernel
+// may decline; nothing else changes). FINDINTS sets its bits all over a vector of C(n, 4) bits (8 MB at n = 200),
+// and with 4 KiB pages most such writes also miss the TLB.
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr std::size_t kHuge = std::size_t{1} << 21;
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < kHuge) return std::allocator<T>{}.allocate(n);
+    const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+    void* p = std::aligned_alloc(kHuge, rounded);
+    if (!p) throw std::bad_alloc();
+#if defined(__linux__)
+    madvise(p, rounded, MADV_HUGEPAGE);
+#endif
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) {
+    if (n * sizeof(T) < kHuge) return std::allocator<T>{}.deallocate(p, n);
+    std::free(p);
+  }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const {
+    return true;
+  }
+};
 
 class BitVec {
  public:
@@ -50,13 +88,14 @@ class BitVec {
     for (std::size_t i = 0; i < w_.size(); ++i) c += static_cast<std::uint64_t>(__builtin_popcountll(w_[i] & ~o.w_[i]));
     return c;
   }
-  std::vector<std::uint64_t>& words() { return w_; }
-  const std::vector<std::uint64_t>& words() const { return w_; }
+  using Words = std::vector<std::uint64_t, HugePageAllocator<std::uint64_t>>;
+  Words& words() { return w_; }
+  const Words& words() const { return w_; }
   bool operator==(const BitVec& o) const { return n_ == o.n_ && w_ == o.w_; }
 
  private:
   std::uint64_t n_ = 0;
-  std::vector<std::uint64_t> w_;
+  Words w_;
 };
 
 // Sequential writer used by the colex loops: packs 64 verdicts per word store.
@@ -119,6 +158,56 @@ class ColexRanker {
  private:
   std::vector<std::uint64_t> c2_, c3_, c4_;
 };
+
+// A sink of FINDINTS results into a colex-ranked verdict vector (float findints and findints-exact). Besides one
+// quadruple at a time it takes a whole range-search answer: pairs(a, b, p, t, m, mask) sets the bits of
+// (a, b, min(p, t[x]), max(p, t[x])) for every set bit x of mask, where t[0 … m) is ascending (a FINDINTS bucket
+// is filled in index order) and a < b < p, t[x]. The points below p are then a prefix of t, so each half of the
+// mask has one rank formula: C(p,4) + C(t,3) below p, C(t,4) + C(p,3) above, plus C(b,2) + a.
+class ColexBitSink {
+ public:
+  ColexBitSink(BitVec& out, std::uint32_t n) : out_(out), c2_(n + 1), c3_(n + 1), c4_(n + 1) {
+    for (std::uint32_t i = 0; i <= n; ++i) c2_[i] = binom(i, 2), c3_[i] = binom(i, 3), c4_[i] = binom(i, 4);
+  }
+  void operator()(std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) {
+    out_.set(c4_[l] + c3_[k] + c2_[j] + i, true);
+  }
+  void pairs(std::uint32_t a, std::uint32_t b, std::uint32_t p, const std::uint32_t* t, std::uint32_t m,
+             std::uint64_t mask) {
+    std::uint32_t cut = 0;  // t[x] < p for x < cut
+    for (std::uint32_t step = 64; step; step >>= 1)
+      if (cut + step <= m && t[cut + step - 1] < p) cut += step;
+    const std::uint64_t below = cut == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << cut) - 1;
+    const std::uint64_t base = c2_[b] + a;
+    const std::uint64_t* c3 = c3_.data();
+    const std::uint64_t* c4 = c4_.data();
+    std::uint64_t* w = out_.words().data();
+    auto set = [w](std::uint64_t r) { w[r >> 6] |= std::uint64_t{1} << (r & 63); };
+    for (std::uint64_t bits = mask & below, r = base + c4[p]; bits; bits &= bits - 1)
+      set(r + c3[t[std::countr_zero(bits)]]);
+    for (std::uint64_t bits = mask & ~below, r = base + c3[p]; bits; bits &= bits - 1)
+      set(r + c4[t[std::countr_zero(bits)]]);
+  }
+
+ private:
+  BitVec& out_;
+  std::vector<std::uint64_t> c2_, c3_, c4_;
+};
+
+// Hands a range-search answer to a sink: through sink.pairs when it has one (ColexBitSink), else one quadruple
+// at a time.
+template <class Sink>
+inline void emit_pairs(Sink& sink, std::uint32_t a, std::uint32_t b, std::uint32_t p, const std::uint32_t* t,
+                       std::uint32_t m, std::uint64_t mask) {
+  if constexpr (requires { sink.pairs(a, b, p, t, m, mask); }) {
+    sink.pairs(a, b, p, t, m, mask);
+  } else {
+    for (; mask; mask &= mask - 1) {
+      const std::uint32_t x = t[std::countr_zero(mask)];
+      sink(a, b, x < p ? x : p, x < p ? p : x);
+    }
+  }
+}
 
 // A stream of quadruples (i < j < k < l). Enumerators call it grouped by anchor (i, j), anchors in lexicographic
 // order, so a consumer that sorts each anchor's group writes a lexicographically sorted list.
