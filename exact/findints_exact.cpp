@@ -241,8 +241,8 @@ class Engine {
     auto emit = [&](std::uint32_t k, std::uint32_t l) {  // min/max, not a branch: the order is data
       sink(a, b, std::min(k, l), std::max(k, l));
     };
-    // every point of bucket tc in the box of each point of bucket qc (up to 64 points: one mask per query;
-    // above: RangeTree2D over (A, B) with the same strict comparisons)
+    // every point of bucket tc in the box of each point of bucket qc (up to kBoxLeaf points: masks of 64 points
+    // per query; above: RangeTree2D over (A, B) with the same strict comparisons)
     auto search = [&]<bool Upper>(std::uint32_t tc, std::uint32_t qc) {
       const std::uint32_t m = m_[tc], nq = m_[qc];
       if (!m || !nq) return;
@@ -254,11 +254,14 @@ class Engine {
         const double pa = ka_[qc * stride_ + i], pb = kb_[qc * stride_ + i];
         bound_a_[i] = Upper ? -pa : pa, bound_b_[i] = Upper ? -pb : pb;
       }
-      if (m <= 64) {
-        const std::uint64_t all = m == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << m) - 1;
-        box_masks<Upper>(ta, tb, m, all, bound_a_.data(), bound_b_.data(), nq, masks_.data());
-        for (std::uint32_t i = 0; i < nq; ++i)
-          if (masks_[i]) emit_pairs(sink, a, b, qi[i], ti, m, masks_[i]);
+      if (m <= box_leaf()) {
+        for (std::uint32_t c0 = 0; c0 < m; c0 += 64) {  // 64 points per mask
+          const std::uint32_t mc = std::min<std::uint32_t>(64, m - c0);
+          const std::uint64_t all = mc == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << mc) - 1;
+          box_masks<Upper>(ta + c0, tb + c0, mc, all, bound_a_.data(), bound_b_.data(), nq, masks_.data());
+          for (std::uint32_t i = 0; i < nq; ++i)
+            if (masks_[i]) emit_pairs(sink, a, b, qi[i], ti + c0, mc, masks_[i]);
+        }
         return;
       }
       items_.clear();

@@ -207,22 +207,27 @@ void findints(FindintsWork<T>& ws, std::uint32_t a, std::uint32_t b, Sink& sink)
   // The 2D range search of a pairing case: every point x of bucket `tc` (the tree) in the open box of each point
   // p of bucket `qc` (the queries). Each box has two bounds shared by all queries (`fixed`: α > 0 and β > 0, or
   // α < π and β < π) and two from the query point (ws.bound_a, ws.bound_b: upper bounds if Upper, else lower).
-  // Up to 64 points the "tree" is a single leaf whose points are all compared with the box, four at a time with
-  // AVX2 (one 64-bit mask per query); above that it is fcv::RangeTree2D, O(lg² m + K) per query, with the same
-  // strict comparisons as predicates.
+  // Up to fcv::kBoxLeaf (128) points the "tree" is a single leaf whose points are all compared with the box, eight
+  // or four at a time (fcv::box_masks: one 64-bit mask per query and 64 points); above that it is
+  // fcv::RangeTree2D, O(lg² m + K) per query, with the same strict comparisons as predicates.
   auto search = [&]<bool Upper>(std::uint32_t tc, std::uint32_t qc, T fixed) {
     const std::uint32_t m = ws.m[tc], nq = ws.m[qc];
     const T* const ta = ba + tc * ws.stride;
     const T* const tb = bb + tc * ws.stride;
     const std::uint32_t* const ti = bi + tc * ws.stride;
     const std::uint32_t* const qi = bi + qc * ws.stride;
-    if (m <= 64) {
-      std::uint64_t base = 0;  // the shared bounds, once per tree
-      for (std::uint32_t x = 0; x < m; ++x)
-        base |= std::uint64_t{Upper ? (ta[x] > fixed && tb[x] > fixed) : (ta[x] < fixed && tb[x] < fixed)} << x;
-      fcv::box_masks<Upper>(ta, tb, m, base, ws.bound_a.data(), ws.bound_b.data(), nq, ws.masks.data());
-      for (std::uint32_t i = 0; i < nq; ++i)
-        if (ws.masks[i]) fcv::emit_pairs(sink, a, b, qi[i], ti, m, ws.masks[i]);
+    if (m <= fcv::box_leaf()) {
+      for (std::uint32_t c0 = 0; c0 < m; c0 += 64) {  // 64 points per mask
+        const std::uint32_t mc = std::min<std::uint32_t>(64, m - c0);
+        std::uint64_t base = 0;  // the shared bounds, once per tree
+        for (std::uint32_t x = 0; x < mc; ++x)
+          base |= std::uint64_t{Upper ? (ta[c0 + x] > fixed && tb[c0 + x] > fixed)
+                                      : (ta[c0 + x] < fixed && tb[c0 + x] < fixed)}
+                  << x;
+        fcv::box_masks<Upper>(ta + c0, tb + c0, mc, base, ws.bound_a.data(), ws.bound_b.data(), nq, ws.masks.data());
+        for (std::uint32_t i = 0; i < nq; ++i)
+          if (ws.masks[i]) fcv::emit_pairs(sink, a, b, qi[i], ti + c0, mc, ws.masks[i]);
+      }
       return;
     }
     ws.items.clear();

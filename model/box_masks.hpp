@@ -14,6 +14,13 @@
 
 namespace fcv {
 
+// The largest range search FINDINTS answers by comparing every point with the box (two masks of 64); above it,
+// fcv::RangeTree2D. Measured on the n = 200 corpus: 64 → 128 made the float findints 5–20 % faster; the bound
+// O(lg² m + K) per query is unchanged (a leaf of at most 128 points costs O(1) comparisons of 8 lanes).
+inline constexpr std::uint32_t kBoxLeaf = 128;
+std::uint32_t box_leaf();            // kBoxLeaf, unless set_box_leaf changed it
+void set_box_leaf(std::uint32_t m);  // tests: 0 sends every search to the range tree (at most kBoxLeaf)
+
 // The widest vector instructions fcv's kernels may use: what the processor has, capped by set_simd_cap (tests
 // and benchmarks run every path on one machine). Every path gives the same results.
 enum class Simd { none, avx2, avx512 };

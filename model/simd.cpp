@@ -1,4 +1,5 @@
-// model/simd.cpp — which vector paths (model/box_masks_avx2.cpp, float/findints_simd*.cpp) may run. Compiled
+// model/simd.cpp — which vector paths (model/box_masks_avx2.cpp, float/findints_simd*.cpp) may run, and the
+// size of the range-search leaves (model/box_masks.hpp). Compiled
 // with the default flags: this is the test that guards the AVX2 and AVX-512 code.
 #include "model/box_masks.hpp"
 
@@ -6,7 +7,11 @@ namespace fcv {
 
 namespace {
 Simd g_cap = Simd::avx512;
+std::uint32_t g_leaf = kBoxLeaf;
 }
+
+std::uint32_t box_leaf() { return g_leaf; }
+void set_box_leaf(std::uint32_t m) { g_leaf = m < kBoxLeaf ? m : kBoxLeaf; }
 
 Simd simd_level() {
   static const Simd cpu = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx2") ? Simd::avx512

@@ -146,6 +146,23 @@ TEST(Findints, EveryPathGivesTheSameBits) {
   }
 }
 
+// The range tree (above fcv::kBoxLeaf points) and the leaf scan answer the same: every search sent to the tree.
+TEST(Findints, RangeTreeEqualsLeafScan) {
+  for (const auto& cs : embedded_objects()) {
+    if (cs.object != "hexagon" && cs.object != "circle" && cs.object != "superellipse") continue;
+    const auto n = static_cast<std::uint32_t>(cs.size());
+    BitVec leaf(quad_count(n)), tree(quad_count(n)), leaf_x(quad_count(n)), tree_x(quad_count(n));
+    flt::findints.run_all(cs, leaf, Progress{});
+    ex::findints_exact_all(cs, leaf_x, Progress{});
+    set_box_leaf(0);
+    flt::findints.run_all(cs, tree, Progress{});
+    ex::findints_exact_all(cs, tree_x, Progress{});
+    set_box_leaf(kBoxLeaf);
+    EXPECT_TRUE(leaf == tree) << cs.object << ": findints";
+    EXPECT_TRUE(leaf_x == tree_x) << cs.object << ": findints-exact";
+  }
+}
+
 // fatan2 answers y = ±0 (finite x ≠ 0) itself, with C's exact values; the other special arguments still go to
 // std::atan2. Compared bit for bit, one at a time and in pairs.
 TEST(Angle, ZeroYAnswersAsCAtan2) {
