@@ -34,9 +34,10 @@ find_library(QHULL_R_LIB qhull_r REQUIRED)
 find_library(MPFR_LIB mpfr REQUIRED)
 target_link_libraries(fcv_float PUBLIC fcv_model ${QHULL_R_LIB} CGAL::CGAL ${MPFR_LIB})
 set_source_files_properties(float/naive_fma.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
-# The four-lane FINDINTS kernels: AVX2 instructions (chosen at run time), still no contraction and no FMA.
-set_source_files_properties(float/findints_simd.cpp model/box_masks_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
-set_source_files_properties(float/findints_simd512.cpp model/box_masks_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mno-fma")
+# The FINDINTS vector kernels and box masks: AVX2 / AVX-512 instructions (chosen at run time). Contraction stays
+# off there as everywhere, so no FMA is emitted (ctest no_fma_outside_naive_fma checks the object code).
+set_source_files_properties(float/findints_simd.cpp model/box_masks_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+set_source_files_properties(float/findints_simd512.cpp model/box_masks_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
 
 # exact/: exact counterparts (never calls float/).
 add_library(fcv_exact STATIC exact/planar_fc_gmp.cpp exact/planar_fc_memo.cpp exact/findints_exact.cpp)

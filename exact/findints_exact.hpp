@@ -10,9 +10,13 @@
 //  * α and β order, and every query bound (eqs. 4.2–4.5): an angle at A (or B) compares as the orientation of
 //    three dual points, which is sign det(T·W) = sign det(W) times the flags of the representatives (det T = +1;
 //    a negative dual point is represented by −Tw, whose v_z is positive; a zero dual point is a point at infinity).
-// Orientation signs come from exact/planar_fc_memo's SignTable (interval filter, Mpzf fallback), copied into one
-// dense block per apex so that an anchor's look-ups stay local; the flags use the same two-stage scheme. No
-// trigonometry, no normalisation, no division.
+// Orientation signs: for each apex c the lines span(w_c, w_x) are sorted once, exactly, into their angular order
+// about w_c (O(n lg n) orientation signs from exact/planar_fc_memo's Orientations: interval filter, Mpzf
+// fallback); then det(w_c, w_x, w_y) = h_x h_y sign(pos_y − pos_x) for every pair, where pos is a line's rank and
+// h = ±1 tells which of its two rays w_x lies on. Cut at the anchor's axis line, the same ranks make every angle
+// comparison of FINDINTS a comparison of two integers, so the range searches run on integer coordinates
+// (model/box_masks.hpp leaves, fcv::RangeTree2D above 128 points). The flags use an interval filter on the Gram
+// matrix and an exact fallback. No trigonometry, no normalisation, no division.
 //
 // Two readings share this engine: corrected (a zero dual point's ray runs along −(v_x, v_y), as SPAN⁻ does) is
 // `findints-exact`; faithful (the chapter's "in the direction of the zero dual point", +(v_x, v_y)) is the exact

@@ -29,6 +29,18 @@
 //  * Angles are computed as atan2(|d_x|, ∓d_y) (the angle between two vectors, in [0, π]), with fcv's own atan2
 //    for double (float/angle.hpp: the same bits on every machine, at most 2 ulp from the true angle).
 //
+// How it is made fast (none of this changes a comparison or an operand; tests/test_findints_paths.cpp checks the
+// bits of every path against the plain code):
+//  * the dual points and angles of an anchor are computed first, 8 or 4 points at a time with AVX-512 or AVX2
+//    (float/findints_kernel.inc: the same operations in the same order in every lane), then put in their buckets;
+//  * a range search over at most fcv::kBoxLeaf (128) points is a leaf: every point is compared with the query's
+//    open box, 8 or 4 per instruction, giving one 64-bit mask per query and 64 points (model/box_masks.hpp);
+//    larger searches use fcv::RangeTree2D. The bound O(lg² m + K) per query holds either way. At n = 200 nearly
+//    every search is a leaf; the trees serve larger inputs (the n = 400 benchmark, and a test with leaves off);
+//  * into a bit vector the anchors run in colexicographic order (j outer, i inner; the same pairs, the same
+//    FINDINTS calls) and a search's answer is written by fcv::ColexBitSink::pairs: the writes of one j then stay
+//    in a part of the vector that fits the processor's cache. Streams keep the lexicographic order they promise.
+//
 // Included (not compiled on its own) by each float variant's translation unit inside an unnamed namespace, like
 // naive_algorithm.hpp; a template on the scalar.
 

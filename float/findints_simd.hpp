@@ -1,9 +1,10 @@
-// float/findints_simd.hpp — the two inner loops of the float FINDINTS (thesis ch. IV §4.3), four lanes at a time.
-// Not a method; no contract of its own. The kernels live in float/findints_simd.cpp, the one translation unit of
-// fcv compiled with -mavx2 (never -mfma: -ffp-contract=off holds there too); callers use them only when
-// fcv::avx2_available() (model/box_masks.hpp) says the processor has AVX2, and fall back to the scalar loops of findints_algorithm.hpp
-// otherwise. A kernel performs, lane by lane, the same IEEE operations in the same order as the scalar loop, so
-// its results are the same bits (tests/test_findints.cpp compares both paths on every corpus object).
+// float/findints_simd.hpp — the dual-point loop of the float FINDINTS (thesis ch. IV §4.3), several points at a
+// time. Not a method; no contract of its own. One kernel source, float/findints_kernel.inc, is compiled twice:
+// float/findints_simd.cpp with -mavx2 (4 lanes) and float/findints_simd512.cpp with -mavx512f (8 lanes), never
+// with -mfma (-ffp-contract=off holds there too). Callers pick one by fcv::simd_level() (model/box_masks.hpp) and
+// fall back to the scalar loop of findints_algorithm.hpp on a processor without AVX2. A kernel performs, lane by
+// lane, the same IEEE operations in the same order as the scalar loop, so every path gives the same bits
+// (tests/test_findints_paths.cpp runs them all on every corpus object).
 #pragma once
 #include <cstdint>
 

@@ -20,3 +20,6 @@ add_test(NAME bench_nsc_smoke COMMAND fcv_bench_nsc --grasps 50 --reps 1)
 add_test(NAME fuzz_smoke COMMAND fcv fuzz --count 128 --seed 7 --quiet)
 add_test(NAME fuzz_seconds_smoke COMMAND fcv fuzz --seconds 10 --seed 11 --quiet)
 set_tests_properties(fuzz_smoke fuzz_seconds_smoke PROPERTIES TIMEOUT 120)
+# -ffp-contract=off everywhere: no object file of float/ or model/ but naive_fma's holds an FMA instruction.
+add_test(NAME no_fma_outside_naive_fma
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_no_fma.sh $<TARGET_OBJECTS:fcv_float> $<TARGET_OBJECTS:fcv_model>)
