@@ -149,8 +149,9 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
   }
   md += "\nThesis: Pentium 4, 3.0 GHz (2008), its naive ~3.4 µs per query; ours: this machine, one run of each method "
         "in the same process (the benchmark `fcv_bench_findints` takes the best of several and adds n = 100, 400). "
-        "Every time includes writing one verdict bit per FC quadruple into the harness' bit vector. `exact` and "
-        "`findints-exact` include building the O(n³) table of exact orientation signs.\n\n";
+        "Every time includes writing one verdict bit per FC quadruple into the harness' bit vector. `exact` includes "
+        "building its O(n³) table of exact orientation signs, `findints-exact` its exact angular order of the lines "
+        "through each wrench (O(n² lg n) signs).\n\n";
 
   auto fault_table = [&](bool tilted_only) {
     std::string s;
