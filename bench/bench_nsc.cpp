@@ -39,12 +39,14 @@ int main(int argc, char** argv) {
   for (const auto& cs : embedded_objects_3d()) {
     const auto qs = sample_quads(static_cast<std::uint32_t>(cs.size()), per, 77);
     double tf = 1e30, tc = 1e30;
-    for (int r = 0; r < reps; ++r) {
+    for (int r = 0; r < reps; ++r) {  // the filter prepared once per contact set, as complete is (CompleteOracle)
       double t0 = now();
-      for (const auto& q : qs) sink += flt::nsc_filter_double(cs, q, flt::NscVariant::Faithful).pass;
+      const flt::NscFilterDouble filter(cs);
+      for (const auto& q : qs) sink += filter(q, flt::NscVariant::Faithful).pass;
       tf = std::min(tf, now() - t0);
       t0 = now();
-      for (const auto& q : qs) sink += flt::nsc_filter_double(cs, q, flt::NscVariant::Corrected).pass;
+      const flt::NscFilterDouble corrected(cs);
+      for (const auto& q : qs) sink += corrected(q, flt::NscVariant::Corrected).pass;
       tc = std::min(tc, now() - t0);
     }
     const orc::CompleteOracle o(cs);

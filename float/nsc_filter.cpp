@@ -10,4 +10,26 @@ NscOutcome nsc_filter_double(const ContactSet& cs, const Quad& q, NscVariant v) 
   return nsc::nsc_filter<double>(cs, q, v);
 }
 
+NscFilterDouble::NscFilterDouble(const ContactSet& cs) {
+  const nsc::Friction<double> f = nsc::friction<double>(cs.mu);
+  friction_ = {f.mu, f.mu2, f.cos_t, f.sin_t, f.cos2t, f.sin2t, f.cos4t};
+  for (const auto& k : cs.contacts) {
+    const nsc::Axis<double> a = nsc::axis(nsc::from<double>(k.n));
+    contacts_.push_back({k.p[0], k.p[1], k.p[2], a.raw.x, a.raw.y, a.raw.z, a.unit.x, a.unit.y, a.unit.z});
+  }
+}
+
+NscOutcome NscFilterDouble::operator()(const Quad& q, NscVariant v) const {
+  const auto& r = friction_;
+  const nsc::Friction<double> f{r[0], r[1], r[2], r[3], r[4], r[5], r[6]};
+  std::array<nsc::V3<double>, 4> P;
+  std::array<nsc::Axis<double>, 4> A;
+  for (int i = 0; i < 4; ++i) {
+    const auto& c = contacts_[q[i]];
+    P[i] = {c[0], c[1], c[2]};
+    A[i] = {{c[3], c[4], c[5]}, {c[6], c[7], c[8]}};
+  }
+  return nsc::nsc_filter_on(f, P, A, v);
+}
+
 }  // namespace fcv::flt

@@ -13,7 +13,9 @@
 // Inputs: a dim-3 ContactSet (normals inward, any length, μ = cs.mu taken as the rational it is) and four distinct
 // valid indices q (precondition, not checked).
 #pragma once
+#include <array>
 #include <cstdint>
+#include <vector>
 
 #include "model/contacts.hpp"
 #include "model/quad.hpp"
@@ -30,6 +32,19 @@ struct NscOutcome {
 };
 
 NscOutcome nsc_filter_double(const ContactSet& cs, const Quad& q, NscVariant v);
+
+// nsc_filter_double on one contact set: the friction constants and each contact's position and normalised normal
+// are computed once (the values nsc_filter_double computes per grasp, bit for bit), then each call runs the five
+// tests. Same outcomes (tests/test_nsc_filter.cpp); what the benchmark and the spatial runner call.
+class NscFilterDouble {
+ public:
+  explicit NscFilterDouble(const ContactSet& cs);
+  NscOutcome operator()(const Quad& q, NscVariant v) const;
+
+ private:
+  std::array<double, 7> friction_;                 // μ, μ², cos θ, sin θ, cos 2θ, sin 2θ, cos 4θ
+  std::vector<std::array<double, 9>> contacts_;  // p, n as given, n / ‖n‖
+};
 NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, int bits /* 113 or 256 */);
 NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v);
 

@@ -785,17 +785,14 @@ inline void load_contacts(const ContactSet& cs, const Quad& q, std::array<V3<T>,
 }
 
 // ---------------------------------------------------------------------------------------------------------------------
-// The filter: the five tests of §3.1 with early exit.
+// The filter: the five tests of §3.1 with early exit, on the friction constants and the four contacts' positions and
+// axes (nsc_filter computes them per grasp; flt::NscFilterDouble once per contact set: the same values).
 template <class T>
-inline NscOutcome nsc_filter(const ContactSet& cs, const Quad& q, NscVariant variant, int* ties = nullptr,
-                             bool fix_521 = false) {
+inline NscOutcome nsc_filter_on(const Friction<T>& f, const std::array<V3<T>, 4>& P, const std::array<Axis<T>, 4>& A,
+                                NscVariant variant, int* ties = nullptr, bool fix_521 = false) {
   Ctx c;
   c.corrected = variant == NscVariant::Corrected;
   c.fix_521 = fix_521;
-  const Friction<T> f = friction<T>(cs.mu);
-  std::array<V3<T>, 4> P;
-  std::array<Axis<T>, 4> A;
-  load_contacts(cs, q, P, A);
   auto done = [&](NscOutcome o) {
     if (ties) *ties = c.ties;
     return o;
@@ -814,6 +811,16 @@ inline NscOutcome nsc_filter(const ContactSet& cs, const Quad& q, NscVariant var
     if (!s.pass) return done(NscOutcome{false, static_cast<std::int8_t>(j + 1), s.branch});
   }
   return done(NscOutcome{true, -1, s.branch});
+}
+
+template <class T>
+inline NscOutcome nsc_filter(const ContactSet& cs, const Quad& q, NscVariant variant, int* ties = nullptr,
+                             bool fix_521 = false) {
+  const Friction<T> f = friction<T>(cs.mu);
+  std::array<V3<T>, 4> P;
+  std::array<Axis<T>, 4> A;
+  load_contacts(cs, q, P, A);
+  return nsc_filter_on(f, P, A, variant, ties, fix_521);
 }
 
 // ---------------------------------------------------------------------------------------------------------------------

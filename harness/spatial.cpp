@@ -122,7 +122,12 @@ flt::NscOutcome nsc(const ContactSet& cs, const Quad& q) {
 template <int Kind, flt::NscVariant V>
 void nsc_batch(const ContactSet& cs, const std::vector<Quad>& qs, std::vector<std::uint8_t>& st) {
   st.assign(qs.size(), 0);
-  parallel_for(qs.size(), [&](std::size_t i) { st[i] = nsc<Kind, V>(cs, qs[i]).pass ? 1 : 0; });
+  if constexpr (Kind == 0) {  // the double filter prepares the contact set once
+    const flt::NscFilterDouble filter(cs);
+    parallel_for(qs.size(), [&](std::size_t i) { st[i] = filter(qs[i], V).pass ? 1 : 0; });
+  } else {
+    parallel_for(qs.size(), [&](std::size_t i) { st[i] = nsc<Kind, V>(cs, qs[i]).pass ? 1 : 0; });
+  }
 }
 template <int Kind, flt::NscVariant V>
 bool nsc_pass(const ContactSet& cs, const Quad& q) {

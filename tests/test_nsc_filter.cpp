@@ -878,3 +878,38 @@ TEST(NscFilter, NormalScalingLeavesExactDecisionsUnchanged) {
   }
   std::printf("[nsc] normal scaling: %ld exact evaluations compared\n", checked);
 }
+
+// NscFilterDouble (friction constants and normalised normals computed once per contact set) gives
+// nsc_filter_double's outcome — pass, test and sub-case — on every grasp: the 3D corpus, the same contacts with
+// normals of other lengths (so raw and unit normals differ), and with repeated normals.
+TEST(NscFilter, PreparedSetEqualsPerGraspFilter) {
+  const char* objects[] = {"tetrahedron", "cube", "polyhedron-18", "l-prism", "sphere", "cylinder"};
+  SplitMix64 rng(0x9e3);
+  std::uint64_t grasps = 0, passes = 0;
+  for (const char* obj : objects) {
+    ContactSet base = read_contacts_file(std::string(FCV_SOURCE_DIR) + "/corpus/3d/" + obj + ".contacts");
+    for (int form = 0; form < 3; ++form) {
+      ContactSet cs = base;
+      for (std::size_t i = 0; i < cs.size(); ++i) {
+        if (form == 1) {
+          const double s = std::ldexp(0.5 + rng.unit(), static_cast<int>(rng.below(9)) - 4);
+          for (auto& x : cs.contacts[i].n) x *= s;
+        }
+        if (form == 2 && i % 3 == 1) cs.contacts[i].n = cs.contacts[i - 1].n;
+      }
+      const NscFilterDouble filter(cs);
+      for (int g = 0; g < 700; ++g) {
+        const Quad q = random_quad(rng, static_cast<std::uint32_t>(cs.size()));
+        for (NscVariant v : {NscVariant::Faithful, NscVariant::Corrected}) {
+          const NscOutcome a = nsc_filter_double(cs, q, v), b = filter(q, v);
+          ASSERT_EQ(a.pass, b.pass) << obj << " form " << form;
+          ASSERT_EQ(a.test, b.test) << obj << " form " << form;
+          ASSERT_STREQ(a.branch, b.branch) << obj << " form " << form;
+          ++grasps, passes += a.pass;
+        }
+      }
+    }
+  }
+  std::printf("  %llu filter runs equal (%llu passed)\n", static_cast<unsigned long long>(grasps),
+              static_cast<unsigned long long>(passes));
+}
