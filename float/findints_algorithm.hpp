@@ -188,21 +188,18 @@ void findints(FindintsWork<T>& ws, std::uint32_t a, std::uint32_t b, Sink& sink)
     T* const ba = ws.ba.data();
     T* const bb = ws.bb.data();
     std::uint32_t* const bi = ws.bi.data();
-    if (n < 512) {  // branch-free: the bucket is an index; the seven counts as 9-bit fields of one register
+    // branch-free: the bucket is an index. Within a run of at most 511 points the seven counts are 9-bit fields of
+    // one register (no chain of loads and stores through a counter in memory); the runs' totals add up in cnt.
+    for (std::uint32_t q0 = b + 1; q0 < n; q0 += 511) {
+      const std::uint32_t q1 = std::min<std::uint32_t>(n, q0 + 511);
       std::uint64_t counts = 0;
-      for (std::uint32_t q = b + 1; q < n; ++q) {
+      for (std::uint32_t q = q0; q < q1; ++q) {
         const std::uint32_t c = ws.code[q] < 0 ? 6u : static_cast<std::uint32_t>(ws.code[q]);
-        const std::uint32_t at = c * ws.stride + static_cast<std::uint32_t>((counts >> (9 * c)) & 511);
+        const std::uint32_t at = c * ws.stride + cnt[c] + static_cast<std::uint32_t>((counts >> (9 * c)) & 511);
         counts += std::uint64_t{1} << (9 * c);
         ba[at] = ws.alpha[q], bb[at] = ws.beta[q], bi[at] = q;
       }
-      for (std::uint32_t c = 0; c < 7; ++c) cnt[c] = static_cast<std::uint32_t>((counts >> (9 * c)) & 511);
-    } else {
-      for (std::uint32_t q = b + 1; q < n; ++q) {
-        const std::uint32_t c = ws.code[q] < 0 ? 6u : static_cast<std::uint32_t>(ws.code[q]);
-        const std::uint32_t at = c * ws.stride + cnt[c]++;
-        ba[at] = ws.alpha[q], bb[at] = ws.beta[q], bi[at] = q;
-      }
+      for (std::uint32_t c = 0; c < 7; ++c) cnt[c] += static_cast<std::uint32_t>((counts >> (9 * c)) & 511);
     }
     for (std::uint32_t c = 0; c < 7; ++c) {
       ws.m[c] = cnt[c];

@@ -177,3 +177,42 @@ TEST(Angle, ZeroYAnswersAsCAtan2) {
       EXPECT_EQ(std::memcmp(&want, &p0, sizeof want), 0) << "fatan2_pair(" << y << ", " << x << ")";
     }
 }
+
+// Above 511 points an anchor's bucket filling runs in several runs of packed counters. 520 contacts: 40 random
+// ones in general position, and between them 480 copies of one more (an anchor of two copies is degenerate, and
+// a quadruple with two copies is not FC, so the run stays short). Anchor (0, 1) has 518 points, the last seven
+// random ones in a second run. The float stream equals the exact one (count and order-free checksum).
+TEST(Findints, MoreThan511PointsPerAnchor) {
+  SplitMix64 r(2024);
+  auto random_contact = [&] {
+    Contact c;
+    c.p = {2 * r.unit() - 1, 2 * r.unit() - 1, 0};
+    const double a = 6.283185307179586 * r.unit();
+    c.n = {std::cos(a), std::sin(a), 0};
+    return c;
+  };
+  ContactSet cs;
+  cs.dim = 2;
+  for (int i = 0; i < 2; ++i) cs.contacts.push_back(random_contact());
+  const Contact copy = random_contact();
+  for (int i = 0; i < 480; ++i) cs.contacts.push_back(copy);
+  for (int i = 0; i < 38; ++i) cs.contacts.push_back(random_contact());
+  struct Tally {
+    std::uint64_t n = 0, sum = 0;
+  };
+  auto sink_of = [](Tally& t) {
+    return QuadSink{[](void* c, const Quad& q) {
+                      auto* x = static_cast<Tally*>(c);
+                      ++x->n;
+                      x->sum += (quad_rank(q) + 1) * 0x9e3779b97f4a7c15ULL;
+                    },
+                    &t};
+  };
+  Tally f, e;
+  flt::findints.enumerate(cs, sink_of(f), Progress{});
+  ex::findints_exact_stream(cs, sink_of(e), Progress{});
+  EXPECT_GT(e.n, 0u);
+  EXPECT_EQ(f.n, e.n);
+  EXPECT_EQ(f.sum, e.sum);
+  std::printf("  n = 520: %llu FC quadruples, findints = findints-exact\n", static_cast<unsigned long long>(e.n));
+}
