@@ -25,19 +25,6 @@ using namespace fcv;
 namespace {
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-ContactSet subsample(const ContactSet& cs, std::size_t n, std::uint64_t seed) {
-  std::vector<std::size_t> idx(cs.size());
-  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  SplitMix64 rng(seed);
-  for (std::size_t i = 0; i + 1 < idx.size(); ++i)  // Fisher–Yates
-    std::swap(idx[i], idx[i + rng.below(static_cast<std::uint32_t>(idx.size() - i))]);
-  idx.resize(n);
-  std::sort(idx.begin(), idx.end());
-  ContactSet s = cs;
-  s.contacts.clear();
-  for (auto i : idx) s.contacts.push_back(cs.contacts[i]);
-  return s;
-}
 
 template <class F>
 double best_of(int reps, F f) {
@@ -94,7 +81,7 @@ int main(int argc, char** argv) {
           return 2;
         }
       } else {
-        cs = n == objects[oi].size() ? objects[oi] : subsample(objects[oi], n, 1000 + oi);
+        cs = subsample(objects[oi], n, 1000 + oi);
       }
       BitVec b(quad_count(cs.size()));
       const double tn = best_of(reps, [&] { flt::naive.run_all(cs, b, Progress{}); });

@@ -254,6 +254,16 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
   return r;
 }
 
+void json_quads(Json& j, const std::vector<Quad>& qs) {
+  j.begin_array();
+  for (const auto& q : qs) {
+    j.begin_array();
+    for (auto i : q) j.value(static_cast<std::uint64_t>(i));
+    j.end_array();
+  }
+  j.end_array();
+}
+
 void compare_json_head(Json& j, const CompareHead& h) {
   j.key("input");
   j.begin_object();
@@ -322,13 +332,7 @@ void compare_json(Json& j, const CompareResult& r, bool with_timing) {
       j.end_object();
     }
     j.key("examples");
-    j.begin_array();
-    for (const auto& q : m.examples) {
-      j.begin_array();
-      for (auto i : q) j.value(static_cast<std::uint64_t>(i));
-      j.end_array();
-    }
-    j.end_array();
+    json_quads(j, m.examples);
     j.end_object();
   }
   j.end_array();

@@ -85,6 +85,8 @@ struct CompareHead {
   std::uint64_t oracle_fc;
 };
 void compare_json_head(Json& j, const CompareHead& h);
+// A list of quadruples as a JSON array of four-index arrays (the compare documents' "examples").
+void json_quads(Json& j, const std::vector<Quad>& qs);
 std::string compare_table(const CompareResult& r);
 
 // Colex rank → quadruple.

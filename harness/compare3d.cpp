@@ -308,13 +308,7 @@ void compare_spatial_json(Json& j, const SpatialCompareResult& r, bool with_timi
     if (with_timing) j.field("seconds", m.seconds);
     else j.key("seconds"), j.null();
     j.key("examples");
-    j.begin_array();
-    for (const auto& q : m.examples) {
-      j.begin_array();
-      for (auto i : q) j.value(static_cast<std::uint64_t>(i));
-      j.end_array();
-    }
-    j.end_array();
+    json_quads(j, m.examples);
     j.end_object();
   }
   j.end_array();

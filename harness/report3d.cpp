@@ -39,21 +39,6 @@ const PaperRow kPaper[] = {
     {"Avg.", "14,423.26", "507.91", "39.01", "279,352", "161,813", "0.964"},
 };
 
-ContactSet subsample(const ContactSet& cs, std::size_t n, std::uint64_t seed) {
-  if (n >= cs.size()) return cs;
-  std::vector<std::size_t> idx(cs.size());
-  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  SplitMix64 rng(seed);
-  for (std::size_t i = 0; i + 1 < idx.size(); ++i)
-    std::swap(idx[i], idx[i + rng.below(static_cast<std::uint32_t>(idx.size() - i))]);
-  idx.resize(n);
-  std::sort(idx.begin(), idx.end());
-  ContactSet s = cs;
-  s.contacts.clear();
-  for (auto i : idx) s.contacts.push_back(cs.contacts[i]);
-  s.object = cs.object;
-  return s;
-}
 
 const SpatialMethodResult* row(const SpatialCompareResult& r, const std::string& name) {
   for (const auto& m : r.methods)

@@ -3,7 +3,9 @@
 #pragma once
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
+#include "model/contacts.hpp"
 #include "model/quad.hpp"
 
 namespace fcv {
@@ -37,6 +39,24 @@ inline Quad random_quad(SplitMix64& rng, std::uint32_t n) {
   }
   std::sort(q.begin(), q.end());
   return q;
+}
+
+// A fixed-seed sub-sample of n contacts (all of them when n ≥ their number), in their original order: a
+// Fisher–Yates shuffle of the indices by SplitMix64(seed), the first n kept and sorted. The benchmarks' n = 100
+// sets and the report's Table 1 sets.
+inline ContactSet subsample(const ContactSet& cs, std::size_t n, std::uint64_t seed) {
+  if (n >= cs.size()) return cs;
+  std::vector<std::size_t> idx(cs.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  SplitMix64 rng(seed);
+  for (std::size_t i = 0; i + 1 < idx.size(); ++i)
+    std::swap(idx[i], idx[i + rng.below(static_cast<std::uint32_t>(idx.size() - i))]);
+  idx.resize(n);
+  std::sort(idx.begin(), idx.end());
+  ContactSet s = cs;
+  s.contacts.clear();
+  for (auto i : idx) s.contacts.push_back(cs.contacts[i]);
+  return s;
 }
 
 }  // namespace fcv
