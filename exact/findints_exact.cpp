@@ -12,8 +12,7 @@
 #include <vector>
 
 #include "exact/planar_fc_memo.hpp"
-#include "model/box_masks.hpp"
-#include "model/range_tree_2d.hpp"
+#include "model/box_search.hpp"
 #include "model/wrench.hpp"
 
 namespace fcv::ex {
@@ -26,7 +25,10 @@ using M = CGAL::Mpzf;
 class Engine {
  public:
   Engine(const ContactSet& cs, bool faithful)
-      : faithful_(faithful), w_(exact_wrench_exprs(cs)), n_(static_cast<std::uint32_t>(w_.size())) {
+      : faithful_(faithful),
+        w_(exact_wrench_exprs(cs)),
+        n_(static_cast<std::uint32_t>(w_.size())),
+        search_(static_cast<std::uint32_t>(cs.size())) {
     for (const auto& e : w_) {
       exact_.push_back({M(e.fx), M(e.fy), M(e.a) * M(e.b) - M(e.c) * M(e.d)});
     }
@@ -46,26 +48,13 @@ class Engine {
     build_pencils();  // in the default rounding mode: Orientations sets its own for the interval stage
     stride_ = n_ + 8;
     ka_.resize(7 * stride_), kb_.resize(7 * stride_), idx_.resize(7 * stride_);
-    bound_a_.resize(n_), bound_b_.resize(n_), masks_.resize(n_), flags_.resize(n_);
+    flags_.resize(n_);
   }
 
-  // anchors in lexicographic order (streams), or colexicographic (bit vectors; see float/findints_algorithm.hpp)
+  // anchors in lexicographic order (streams), or colexicographic (bit vectors; fcv::for_each_anchor)
   template <class Sink>
   void run(Sink& sink, const Progress& progress, bool colex = false) {
-    if (colex) {
-      std::uint64_t done = 0;
-      for (std::uint32_t j = 1; j + 2 < n_; ++j) {
-        for (std::uint32_t i = 0; i < j; ++i) findints(i, j, sink);
-        done += std::uint64_t{j} * (std::uint64_t{n_ - j - 1} * (n_ - j - 2) / 2);
-        progress(done, quad_count(n_));
-      }
-      progress(quad_count(n_), quad_count(n_));
-      return;
-    }
-    for (std::uint32_t i = 0; i < n_; ++i) {
-      for (std::uint32_t j = i + 1; j + 2 < n_; ++j) findints(i, j, sink);
-      progress(quad_count(n_) - quad_count(n_ - i - 1), quad_count(n_));
-    }
+    for_each_anchor(n_, colex, progress, [&](std::uint32_t i, std::uint32_t j) { findints(i, j, sink); });
   }
 
  private:
@@ -238,46 +227,17 @@ class Engine {
       for (std::uint32_t x = cnt[c]; x < cnt[c] + 8; ++x)
         ka_[c * stride_ + x] = kb_[c * stride_ + x] = std::numeric_limits<double>::quiet_NaN();
     }
-    auto emit = [&](std::uint32_t k, std::uint32_t l) {  // min/max, not a branch: the order is data
-      sink(a, b, std::min(k, l), std::max(k, l));
-    };
-    // every point of bucket tc in the box of each point of bucket qc (up to kBoxLeaf points: masks of 64 points
-    // per query; above: RangeTree2D over (A, B) with the same strict comparisons)
+    // every point of bucket tc in the box of each point of bucket qc (fcv::BoxSearch); every bound here depends on
+    // the query point, so the shared one is ∓∞
     auto search = [&]<bool Upper>(std::uint32_t tc, std::uint32_t qc) {
-      const std::uint32_t m = m_[tc], nq = m_[qc];
-      if (!m || !nq) return;
-      const double* ta = ka_.data() + tc * stride_;
-      const double* tb = kb_.data() + tc * stride_;
-      const std::uint32_t* ti = idx_.data() + tc * stride_;
-      const std::uint32_t* qi = idx_.data() + qc * stride_;
-      for (std::uint32_t i = 0; i < nq; ++i) {
+      for (std::uint32_t i = 0; i < m_[qc]; ++i) {
         const double pa = ka_[qc * stride_ + i], pb = kb_[qc * stride_ + i];
-        bound_a_[i] = Upper ? -pa : pa, bound_b_[i] = Upper ? -pb : pb;
+        search_.bound_a[i] = Upper ? -pa : pa, search_.bound_b[i] = Upper ? -pb : pb;
       }
-      if (m <= box_leaf()) {
-        for (std::uint32_t c0 = 0; c0 < m; c0 += 64) {  // 64 points per mask
-          const std::uint32_t mc = std::min<std::uint32_t>(64, m - c0);
-          const std::uint64_t all = mc == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << mc) - 1;
-          box_masks<Upper>(ta + c0, tb + c0, mc, all, bound_a_.data(), bound_b_.data(), nq, masks_.data());
-          for (std::uint32_t i = 0; i < nq; ++i)
-            if (masks_[i]) emit_pairs(sink, a, b, qi[i], ti + c0, mc, masks_[i]);
-        }
-        return;
-      }
-      items_.clear();
-      for (std::uint32_t x = 0; x < m; ++x) items_.push_back(Item{ta[x], tb[x], ti[x]});
-      tree_.build(items_, [](const Item& x, const Item& y) { return x.a < y.a; },
-                  [](const Item& x, const Item& y) { return x.b < y.b; });
-      auto always = [](const Item&) { return true; };
-      for (std::uint32_t i = 0; i < nq; ++i) {
-        const double ba = bound_a_[i], bb = bound_b_[i];
-        if constexpr (Upper)
-          tree_.query(always, [&](const Item& x) { return x.a < ba; }, always, [&](const Item& x) { return x.b < bb; },
-                      [&](const Item& x) { emit(qi[i], x.idx); });
-        else
-          tree_.query([&](const Item& x) { return x.a > ba; }, always, [&](const Item& x) { return x.b > bb; }, always,
-                      [&](const Item& x) { emit(qi[i], x.idx); });
-      }
+      const double inf = std::numeric_limits<double>::infinity();
+      search_.template run<Upper>(sink, a, b, ka_.data() + tc * stride_, kb_.data() + tc * stride_,
+                                  idx_.data() + tc * stride_, m_[tc], idx_.data() + qc * stride_, m_[qc],
+                                  Upper ? -inf : inf);
     };
     search.template operator()<true>(1, 0);   // negative–negative: tree V_R⁻, queries V_L⁻
     search.template operator()<false>(2, 0);  // negative–positive, left: tree V_L⁺, queries V_L⁻
@@ -285,11 +245,6 @@ class Engine {
     search.template operator()<true>(5, 0);   // negative–zero: V_R⁰ with V_L⁻
     search.template operator()<true>(4, 1);   // negative–zero: V_L⁰ with V_R⁻
   }
-
-  struct Item {
-    double a, b;
-    std::uint32_t idx;
-  };
 
   bool faithful_;
   std::vector<PlanarWrenchExpr> w_;
@@ -303,12 +258,9 @@ class Engine {
   std::vector<double> ka_, kb_;  // per bucket (at bucket·stride_): the coordinates A, B; NaN after the last
   std::vector<std::uint32_t> idx_;
   std::uint32_t m_[7] = {};
-  std::vector<double> bound_a_, bound_b_;
-  std::vector<std::uint64_t> masks_;
   std::vector<std::int8_t> flags_;
   std::vector<std::uint32_t> undecided_;
-  std::vector<Item> items_;
-  RangeTree2D<Item> tree_;
+  BoxSearch<double> search_;
 };
 
 void all(const ContactSet& cs, bool faithful, BitVec& out, const Progress& progress) {

@@ -11,6 +11,7 @@
 #include "float/angle.hpp"
 #include "float/findints_simd.hpp"
 #include "model/box_masks.hpp"
+#include "model/box_search.hpp"
 #include "float/planar_float_method.hpp"
 #include "model/range_tree_2d.hpp"
 

@@ -74,13 +74,6 @@ inline FV3<T> findints_wrench(const fcv::Contact& c) {
   return FV3<T>{nx, ny, px * ny - py * nx};
 }
 
-template <class T>
-struct DualItem {
-  T alpha, beta;
-  std::uint32_t idx;
-  std::int32_t bucket;
-};
-
 // The rotation T (eq. 4.1) of the anchor (w_a, w_b) and its dual points A, B.
 template <class T>
 struct AnchorFrame {
@@ -140,19 +133,16 @@ struct FindintsWork {
   std::vector<T> ba, bb;
   std::vector<std::uint32_t> bi;
   std::uint32_t m[7] = {};
-  std::vector<T> bound_a, bound_b;  // one open box per query: its two bounds that depend on the query point
-  std::vector<std::uint64_t> masks;
-  std::vector<DualItem<T>> items;
-  fcv::RangeTree2D<DualItem<T>> tree;
+  fcv::BoxSearch<T> search;
+  std::vector<fcv::BoxItem<T>> zero;  // a zero bucket sorted by α (negative–zero pairing)
 
-  explicit FindintsWork(const fcv::ContactSet& cs) : n(static_cast<std::uint32_t>(cs.size())) {
+  explicit FindintsWork(const fcv::ContactSet& cs) : n(static_cast<std::uint32_t>(cs.size())), search(n) {
     for (const auto& c : cs.contacts) w.push_back(findints_wrench<T>(c));
     wx.assign(n + 8, T(0)), wy.assign(n + 8, T(0)), wz.assign(n + 8, T(0));
     for (std::uint32_t i = 0; i < n; ++i) wx[i] = w[i].x, wy[i] = w[i].y, wz[i] = w[i].z;
     alpha.resize(n + 8), beta.resize(n + 8), code.resize(n + 8), redo.resize(n + 8);
     stride = n + 8;
     ba.resize(7 * stride), bb.resize(7 * stride), bi.resize(7 * stride);
-    bound_a.resize(n), bound_b.resize(n), masks.resize(n);
   }
 };
 
@@ -213,95 +203,49 @@ void findints(FindintsWork<T>& ws, std::uint32_t a, std::uint32_t b, Sink& sink)
   auto emit = [&](std::uint32_t k, std::uint32_t l) {  // min/max, not a branch: the order is data
     sink(a, b, std::min(k, l), std::max(k, l));
   };
-  // The 2D range search of a pairing case: every point x of bucket `tc` (the tree) in the open box of each point
-  // p of bucket `qc` (the queries). Each box has two bounds shared by all queries (`fixed`: α > 0 and β > 0, or
-  // α < π and β < π) and two from the query point (ws.bound_a, ws.bound_b: upper bounds if Upper, else lower).
-  // Up to fcv::kBoxLeaf (128) points the "tree" is a single leaf whose points are all compared with the box, eight
-  // or four at a time (fcv::box_masks: one 64-bit mask per query and 64 points); above that it is
-  // fcv::RangeTree2D, O(lg² m + K) per query, with the same strict comparisons as predicates.
+  // The 2D range search of a pairing case (fcv::BoxSearch): every point of bucket `tc` (the tree) in the open box
+  // of each point of bucket `qc` (the queries). Each box has two bounds shared by all queries (`fixed`: α > 0 and
+  // β > 0, or α < π and β < π) and two from the query point (upper bounds if Upper, else lower).
   auto search = [&]<bool Upper>(std::uint32_t tc, std::uint32_t qc, T fixed) {
-    const std::uint32_t m = ws.m[tc], nq = ws.m[qc];
-    const T* const ta = ba + tc * ws.stride;
-    const T* const tb = bb + tc * ws.stride;
-    const std::uint32_t* const ti = bi + tc * ws.stride;
-    const std::uint32_t* const qi = bi + qc * ws.stride;
-    if (m <= fcv::box_leaf()) {
-      for (std::uint32_t c0 = 0; c0 < m; c0 += 64) {  // 64 points per mask
-        const std::uint32_t mc = std::min<std::uint32_t>(64, m - c0);
-        std::uint64_t base = 0;  // the shared bounds, once per tree
-        for (std::uint32_t x = 0; x < mc; ++x)
-          base |= std::uint64_t{Upper ? (ta[c0 + x] > fixed && tb[c0 + x] > fixed)
-                                      : (ta[c0 + x] < fixed && tb[c0 + x] < fixed)}
-                  << x;
-        fcv::box_masks<Upper>(ta + c0, tb + c0, mc, base, ws.bound_a.data(), ws.bound_b.data(), nq, ws.masks.data());
-        for (std::uint32_t i = 0; i < nq; ++i)
-          if (ws.masks[i]) fcv::emit_pairs(sink, a, b, qi[i], ti + c0, mc, ws.masks[i]);
-      }
-      return;
-    }
-    ws.items.clear();
-    for (std::uint32_t x = 0; x < m; ++x) ws.items.push_back(DualItem<T>{ta[x], tb[x], ti[x], 0});
-    ws.tree.build(ws.items, [](const DualItem<T>& x, const DualItem<T>& y) { return x.alpha < y.alpha; },
-                  [](const DualItem<T>& x, const DualItem<T>& y) { return x.beta < y.beta; });
-    for (std::uint32_t i = 0; i < nq; ++i) {
-      const T la = Upper ? fixed : ws.bound_a[i], ha = Upper ? ws.bound_a[i] : fixed;
-      const T lb = Upper ? fixed : ws.bound_b[i], hb = Upper ? ws.bound_b[i] : fixed;
-      ws.tree.query([&](const DualItem<T>& x) { return x.alpha > la; }, [&](const DualItem<T>& x) { return x.alpha < ha; },
-                    [&](const DualItem<T>& x) { return x.beta > lb; }, [&](const DualItem<T>& x) { return x.beta < hb; },
-                    [&](const DualItem<T>& x) { emit(qi[i], x.idx); });
-    }
+    ws.search.template run<Upper>(sink, a, b, ba + tc * ws.stride, bb + tc * ws.stride, bi + tc * ws.stride, ws.m[tc],
+                                  bi + qc * ws.stride, ws.m[qc], fixed);
   };
   // negative–negative: tree of V_R⁻ (bucket 1), queries from V_L⁻ (bucket 0) (eqs. 4.2, 4.3):
   // 0 < α < π − α_p, 0 < β < π − β_p
   if (ws.m[0] && ws.m[1]) {
-    for (std::uint32_t i = 0; i < ws.m[0]; ++i) ws.bound_a[i] = pi - ba[i], ws.bound_b[i] = pi - bb[i];
+    for (std::uint32_t i = 0; i < ws.m[0]; ++i) ws.search.bound_a[i] = pi - ba[i], ws.search.bound_b[i] = pi - bb[i];
     search.template operator()<true>(1, 0, T(0));
   }
   // negative–positive, each side: tree of V_S⁺, queries from V_S⁻ (eqs. 4.4, 4.5): α_p < α < π, β_p < β < π
   for (std::uint32_t side = 0; side < 2; ++side) {
     if (!ws.m[side] || !ws.m[2 + side]) continue;
     for (std::uint32_t i = 0; i < ws.m[side]; ++i)
-      ws.bound_a[i] = ba[side * ws.stride + i], ws.bound_b[i] = bb[side * ws.stride + i];
+      ws.search.bound_a[i] = ba[side * ws.stride + i], ws.search.bound_b[i] = bb[side * ws.stride + i];
     search.template operator()<false>(2 + side, side, pi);
   }
   // negative–zero: sorted zero points of the other side, binary search on α in (β_p, π − α_p)
   for (std::uint32_t side = 0; side < 2; ++side) {
     const std::uint32_t zc = 5 - side;  // p ∈ V_L⁻ with V_R⁰, p ∈ V_R⁻ with V_L⁰
     if (!ws.m[side] || !ws.m[zc]) continue;
-    auto& zero = ws.items;
+    auto& zero = ws.zero;
     zero.clear();
     for (std::uint32_t x = 0; x < ws.m[zc]; ++x)
-      zero.push_back(DualItem<T>{ba[zc * ws.stride + x], bb[zc * ws.stride + x], bi[zc * ws.stride + x], 0});
-    std::sort(zero.begin(), zero.end(), [](const DualItem<T>& x, const DualItem<T>& y) { return x.alpha < y.alpha; });
+      zero.push_back(fcv::BoxItem<T>{ba[zc * ws.stride + x], bb[zc * ws.stride + x], bi[zc * ws.stride + x]});
+    std::sort(zero.begin(), zero.end(), [](const fcv::BoxItem<T>& x, const fcv::BoxItem<T>& y) { return x.a < y.a; });
     for (std::uint32_t i = 0; i < ws.m[side]; ++i) {
       const std::uint32_t p = side * ws.stride + i;
       const T lo = bb[p], hi = pi - ba[p];
-      auto first = std::partition_point(zero.begin(), zero.end(), [&](const DualItem<T>& x) { return !(x.alpha > lo); });
-      for (auto it = first; it != zero.end() && it->alpha < hi; ++it) emit(bi[p], it->idx);
+      auto first = std::partition_point(zero.begin(), zero.end(), [&](const fcv::BoxItem<T>& x) { return !(x.a > lo); });
+      for (auto it = first; it != zero.end() && it->a < hi; ++it) emit(bi[p], it->idx);
     }
   }
 }
 
-// Algorithm 1's anchor pairs i < j in lexicographic order (the order fcv's quadruple streams promise), or, with
-// `colex`, in colexicographic order (j outer): the same pairs and the same FINDINTS calls. A bit-vector sink
-// wants colex: every quadruple of the anchors (·, j) then falls into the j-th run of its (k, l) block of the
-// colex-ranked vector, so the writes of one j stay within C(n − j − 1, 2) cache lines instead of all of them.
+// Algorithm 1: FINDINTS for every anchor pair, in lexicographic order (streams) or, with `colex`, in
+// colexicographic order (bit vectors): the same pairs and calls (fcv::for_each_anchor).
 template <class T, bool Corrected, class Sink>
 void algorithm1(const fcv::ContactSet& cs, Sink& sink, const fcv::Progress& progress, bool colex = false) {
   FindintsWork<T> ws(cs);
-  const std::uint32_t n = ws.n;
-  if (colex) {
-    std::uint64_t done = 0;
-    for (std::uint32_t j = 1; j + 2 < n; ++j) {
-      for (std::uint32_t i = 0; i < j; ++i) findints<T, Corrected>(ws, i, j, sink);
-      done += std::uint64_t{j} * (std::uint64_t{n - j - 1} * (n - j - 2) / 2);
-      progress(done, fcv::quad_count(n));
-    }
-    progress(fcv::quad_count(n), fcv::quad_count(n));
-    return;
-  }
-  for (std::uint32_t i = 0; i < n; ++i) {
-    for (std::uint32_t j = i + 1; j + 2 < n; ++j) findints<T, Corrected>(ws, i, j, sink);
-    progress(fcv::quad_count(n) - fcv::quad_count(n - i - 1), fcv::quad_count(n));
-  }
+  fcv::for_each_anchor(ws.n, colex, progress,
+                       [&](std::uint32_t i, std::uint32_t j) { findints<T, Corrected>(ws, i, j, sink); });
 }

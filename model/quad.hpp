@@ -217,6 +217,28 @@ struct QuadSink {
   void operator()(const Quad& q) const { fn(ctx, q); }
 };
 
+// The anchor pairs (i, j), i < j, j + 2 < n, of the FINDINTS enumerators (thesis Algorithm 1), each once, with
+// progress after each outer step: in lexicographic order (i outer: the order quadruple streams promise) or, with
+// `colex`, colexicographic (j outer): into a colex-ranked bit vector every quadruple (·, j, k, l) of one j then
+// lands in the j-th run of its (k, l) block, so the writes of one j stay in C(n − j − 1, 2) cache lines.
+template <class F>
+void for_each_anchor(std::uint32_t n, bool colex, const Progress& progress, F&& f) {
+  if (colex) {
+    std::uint64_t done = 0;
+    for (std::uint32_t j = 1; j + 2 < n; ++j) {
+      for (std::uint32_t i = 0; i < j; ++i) f(i, j);
+      done += std::uint64_t{j} * (std::uint64_t{n - j - 1} * (n - j - 2) / 2);
+      progress(done, quad_count(n));
+    }
+    progress(quad_count(n), quad_count(n));
+    return;
+  }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    for (std::uint32_t j = i + 1; j + 2 < n; ++j) f(i, j);
+    progress(quad_count(n) - quad_count(n - i - 1), quad_count(n));
+  }
+}
+
 // Visits every quadruple i<j<k<l of n indices in colex order (so the k-th call has colex rank k) and reports
 // progress once per value of l. f(i, j, k, l) returns the verdict, which is appended to out.
 template <class F>
