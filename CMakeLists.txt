@@ -29,7 +29,8 @@ target_link_libraries(fcv_model PUBLIC ${GMPXX_LIB} ${GMP_LIB})
 # float/: faithful float implementations, one file per method.
 add_library(fcv_float STATIC float/naive.cpp float/naive_corrected.cpp float/naive_ld.cpp float/naive_fma.cpp
             float/findints.cpp float/findints_corrected.cpp float/findints_simd.cpp float/findints_simd512.cpp float/angle.cpp float/qd.cpp float/qhull_peer.cpp float/qhull_graspit.cpp
-            float/qhull_openrave.cpp float/qhull_simox.cpp float/qhull6_8.cpp float/nsc_filter.cpp float/nsc_filter_mpfr.cpp float/nsc_filter_exact.cpp)
+            float/qhull_openrave.cpp float/qhull_simox.cpp float/qhull6_8.cpp float/nsc_filter.cpp float/nsc_filter_mpfr.cpp float/nsc_filter_exact.cpp
+            float/isolated_worker.cpp)
 find_library(QHULL_R_LIB qhull_r REQUIRED)
 find_library(MPFR_LIB mpfr REQUIRED)
 target_link_libraries(fcv_float PUBLIC fcv_model ${QHULL_R_LIB} CGAL::CGAL ${MPFR_LIB})
@@ -73,7 +74,7 @@ string(APPEND _emb "}  // namespace\nconst std::vector<EmbeddedFile>& embedded_c
 file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp CONTENT "${_emb}")
 
 # harness/: registry, side-by-side runner, fault classification, report.
-add_library(fcv_harness STATIC harness/registry.cpp harness/spatial.cpp harness/compare3d.cpp harness/report3d.cpp harness/compare.cpp harness/progress.cpp harness/scipy_peer.cpp
+add_library(fcv_harness STATIC harness/registry.cpp harness/spatial.cpp harness/compare3d.cpp harness/report3d.cpp harness/compare.cpp harness/oracle_check.cpp harness/progress.cpp harness/scipy_peer.cpp
             harness/socp_peer.cpp harness/python_peer.cpp
             harness/embedded_corpus.cpp
             ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)
@@ -94,7 +95,7 @@ option(FCV_FUZZ_TARGETS "Build the libFuzzer targets" OFF)
 set(FCV_FUZZ_ENGINE "-fsanitize=fuzzer" CACHE STRING "link flags of the fuzzing engine (OSS-Fuzz: LIB_FUZZING_ENGINE)")
 if(FCV_FUZZ_TARGETS)
   separate_arguments(_engine UNIX_COMMAND "${FCV_FUZZ_ENGINE}")
-  foreach(t fuzz_contacts_parser fuzz_planar_differential fuzz_spatial_differential)
+  foreach(t fuzz_contacts_parser fuzz_planar_differential fuzz_planar_batch fuzz_spatial_differential)
     add_executable(${t} fuzz/${t}.cpp)
     target_link_libraries(${t} PRIVATE fcv_fuzzlib)
     target_link_options(${t} PRIVATE ${_engine})
@@ -117,4 +118,5 @@ target_link_libraries(fcv_bench_nsc PRIVATE fcv_harness)
 if(BUILD_TESTING)
   add_subdirectory(tests)
   target_link_libraries(test_fuzz_spatial PRIVATE fcv_fuzzlib)  # the 3D decoders of the libFuzzer target (fuzz/)
+  target_link_libraries(test_exact_tier PRIVATE fcv_fuzzlib)    # the whole-set decoders (fuzz/generators.hpp)
 endif()

@@ -1,9 +1,9 @@
 // cli/fcv.cpp — the `fcv` executable (DESIGN.md §5).
-//   fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--quiet]
+//   fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--check-oracles] [--quiet]
 //   fcv enumerate FILE --method NAME --out OUT [--quiet]
 //   fcv classify FILE --method NAME --quads QFILE [--out OUT]
 //   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--fuzz-count-3d K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]
-//   fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]
+//   fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--whole-sets K] [--json OUT] [--reproducers DIR] [--quiet]
 //   fcv shrink FILE --method NAME [--out DIR]
 //   fcv methods
 // Bad input: one line `fcv: FILE:LINE: what is wrong`, exit status 2. Usage errors: `fcv: ...`, exit status 2.
@@ -23,6 +23,7 @@
 #include "harness/compare.hpp"
 #include "harness/compare3d.hpp"
 #include "harness/progress.hpp"
+#include "harness/python_peer.hpp"
 #include "harness/registry.hpp"
 #include "harness/report.hpp"
 #include "model/contacts_io.hpp"
@@ -37,11 +38,11 @@ struct UsageError : std::runtime_error {
 
 const char* kUsage =
     "usage:\n"
-    "  fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--quiet]\n"
+    "  fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--check-oracles] [--quiet]\n"
     "  fcv enumerate FILE --method NAME --out OUT [--quiet]\n"
     "  fcv classify FILE --method NAME --quads QFILE [--out OUT]\n"
     "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--fuzz-count-3d K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]\n"
-    "  fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--json OUT] [--reproducers DIR] [--quiet]\n"
+    "  fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--whole-sets K] [--json OUT] [--reproducers DIR] [--quiet]\n"
     "  fcv shrink FILE --method NAME [--out DIR]\n"
     "  fcv methods\n";
 
@@ -120,7 +121,8 @@ ContactSet one_file(const Args& a) {
 
 int cmd_compare(int argc, char** argv) {
   Args a = parse_args(argc, argv, 2, {"--methods", "--oracle", "--json", "--sample", "--seed", "--certificates"},
-                      {"--quiet"});
+                      {"--quiet", "--check-oracles"});
+  const bool check = a.flag("--check-oracles");
   ContactSet cs = one_file(a);
   const auto methods = split_commas(a.need("--methods"));
   if (methods.empty()) throw UsageError("--methods needs at least one method");
@@ -131,6 +133,7 @@ int cmd_compare(int argc, char** argv) {
     so.oracle = a.opt("--oracle", "complete");
     so.progress = !a.flag("--quiet");
     so.certificates = a.opt("--certificates");
+    so.check_oracles = check;
     SpatialCompareResult r = compare_spatial(cs, methods, so);
     std::fputs(compare_spatial_table(r).c_str(), stdout);
     if (a.opts.count("--json")) {
@@ -138,7 +141,22 @@ int cmd_compare(int argc, char** argv) {
       compare_spatial_json(j, r);
       write_text(a.opt("--json"), j.str() + "\n");
     }
-    return 0;
+    int status = 0;
+    if (check && !so.certificates.empty()) {
+      // the independent checker (Python, exact rationals, no shared code) on every certificate just written
+      std::fflush(stdout);
+      const int rc = run_peer_script("check_certificates.py",
+                                     {so.certificates, "--contacts", cs.file, "--quiet", "--max-undecided",
+                                      std::to_string(r.oracle_undecided)});
+      if (rc != 0) {
+        std::fprintf(stderr, "fcv: BUG: scripts/check_certificates.py rejects the certificates in %s (exit %d)\n",
+                     so.certificates.c_str(), rc);
+        status = 1;
+      }
+    }
+    for (const auto& b : r.check_bugs) std::fprintf(stderr, "fcv: BUG: %s", b.c_str());
+    if (r.check_violations) status = 1;
+    return status;
   }
   if (a.opts.count("--certificates"))
     throw UsageError("--certificates is for dim-3 contacts (the certificates of the oracle 'complete')");
@@ -147,12 +165,20 @@ int cmd_compare(int argc, char** argv) {
   a.whole("--seed", co.seed);
   co.oracle = a.opt("--oracle", "exact");
   co.progress = !a.flag("--quiet");
+  co.check_oracles = check;
   CompareResult r = compare(cs, methods, co);
   std::fputs(compare_table(r).c_str(), stdout);
   if (a.opts.count("--json")) {
     Json j;
     compare_json(j, r);
     write_text(a.opt("--json"), j.str() + "\n");
+  }
+  if (r.checked && !r.check.ok()) {
+    for (const auto& b : r.check.bugs) std::fprintf(stderr, "fcv: BUG: %s", b.c_str());
+    std::fprintf(stderr, "fcv: BUG: exact paths disagree on %llu of %llu queries\n",
+                 static_cast<unsigned long long>(r.check.disagreements),
+                 static_cast<unsigned long long>(r.check.queries));
+    return 1;
   }
   return 0;
 }
@@ -193,6 +219,36 @@ int cmd_enumerate(int argc, char** argv) {
     ProgressPrinter pp(m.name, !a.flag("--quiet"));
     m.enumerate(cs, sink, pp.hook());
     ctx.flush();
+  } else if (!m.run_all && m.status_batch) {
+    // Spatial methods answer per quadruple in batches (status 1 FC, 0 not FC, 2 undecided / failed): lexicographic
+    // order, FC ones written; the undecided ones are counted on stderr, never listed as FC or silently dropped.
+    (void)run_method_check(m, cs);
+    ProgressPrinter pp(m.name, !a.flag("--quiet"));
+    const std::uint64_t total = quad_count(n);
+    std::vector<Quad> batch;
+    std::vector<std::uint8_t> st;
+    std::uint64_t undecided = 0, done = 0;
+    auto flush = [&] {
+      m.status_batch(cs, batch, st);
+      for (std::size_t i = 0; i < batch.size(); ++i) {
+        if (st[i] == 1) write(batch[i]);
+        undecided += st[i] == 2;
+      }
+      done += batch.size();
+      pp.hook()(done, total);
+      batch.clear();
+    };
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = i + 1; j < n; ++j)
+        for (std::uint32_t k = j + 1; k < n; ++k)
+          for (std::uint32_t l = k + 1; l < n; ++l) {
+            batch.push_back(Quad{i, j, k, l});
+            if (batch.size() == 4096) flush();
+          }
+    if (!batch.empty()) flush();
+    if (undecided)
+      std::fprintf(stderr, "fcv: %s: %llu quadruples undecided (%s), not listed\n", m.name.c_str(),
+                   static_cast<unsigned long long>(undecided), m.hull_flag ? "hull failed" : "no certified answer");
   } else {
     BitVec v = run_method(m, cs, !a.flag("--quiet"));
     for (std::uint32_t i = 0; i < n; ++i)
@@ -307,7 +363,8 @@ int cmd_report(int argc, char** argv) {
 
 int cmd_fuzz(int argc, char** argv) {
   Args a = parse_args(argc, argv, 2,
-                      {"--seconds", "--count", "--seed", "--json", "--methods", "--reproducers", "--dim"}, {"--quiet"});
+                      {"--seconds", "--count", "--seed", "--json", "--methods", "--reproducers", "--dim", "--whole-sets"},
+                      {"--quiet"});
   if (!a.positional.empty()) throw UsageError("fuzz takes no positional arguments");
   fuzz::FuzzOptions fo;
   std::uint64_t dim = 2;
@@ -318,6 +375,10 @@ int cmd_fuzz(int argc, char** argv) {
   a.whole("--seconds", secs);
   a.whole("--count", fo.count);
   a.whole("--seed", fo.seed);
+  // whole contact sets per whole-set class (dim 2): default one per 16 small sets of a class, at least 2
+  fo.whole_count = dim == 2 ? std::max<std::uint64_t>(2, (fo.count ? fo.count : 200) / 16) : 0;
+  a.whole("--whole-sets", fo.whole_count);
+  if (dim == 3 && fo.whole_count) throw UsageError("--whole-sets is for --dim 2");
   fo.seconds = static_cast<double>(secs);
   fo.progress = !a.flag("--quiet");
   if (a.opts.count("--methods")) fo.methods = split_commas(a.opt("--methods"));

@@ -44,12 +44,16 @@ inline int orientation_interval(const PlanarWrenchExpr& a, const PlanarWrenchExp
 
 // Exact sign of f.x·g.y − f.y·g.x for doubles, or 2 when a product is not finite or too small for its rounding
 // error to be a double. Rounding to nearest is monotone, so distinct rounded products order the exact ones; equal
-// rounded products are ordered by their exact errors (fma).
+// rounded products are ordered by their exact errors (fma). A rounded product of 0 is exact only when a factor is
+// 0: a product of two non-zero doubles that underflowed to ±0 (2^-1074 · 0.25) is below `tiny` like any other
+// product too small for its error to be a double, and the sign is left to the exact stage.
 int sign_cross2(double fx, double fy, double gx, double gy) {
   const double p1 = fx * gy, p2 = fy * gx;
   const double tiny = 0x1p-969;
-  auto ok = [&](double p) { return std::isfinite(p) && (p == 0 || std::fabs(p) >= tiny); };
-  if (!ok(p1) || !ok(p2)) return 2;
+  auto ok = [&](double p, double a, double b) {
+    return std::isfinite(p) && (a == 0 || b == 0 || std::fabs(p) >= tiny);
+  };
+  if (!ok(p1, fx, gy) || !ok(p2, fy, gx)) return 2;
   if (p1 != p2) return p1 > p2 ? 1 : -1;
   const double e1 = std::fma(fx, gy, -p1), e2 = std::fma(fy, gx, -p2);
   return e1 > e2 ? 1 : e1 < e2 ? -1 : 0;

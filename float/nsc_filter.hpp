@@ -29,7 +29,14 @@ struct NscOutcome {
   std::int8_t test;  // -1 all five passed; 0 the force test; 1..4 the torque test with the origin at contact q[test-1]
   const char* branch;  // static string: the sub-case that decided (see the algorithm header); for a pass, the
                        // sub-case that passed the last test
+  // exact evaluation only: CORE::Expr failed on this grasp (its process ended: float/isolated_worker.hpp), so the
+  // exact evaluation has no answer. It is reported as a pass — the filter rejects nothing it has not decided, which
+  // keeps a necessary condition sound — and counted apart (nsc_exact_undecided_count()).
+  bool undecided = false;
 };
+
+// How many exact evaluations (of any contact set, in this process) CORE::Expr left undecided; monotone.
+std::uint64_t nsc_exact_undecided_count();
 
 NscOutcome nsc_filter_double(const ContactSet& cs, const Quad& q, NscVariant v);
 

@@ -11,9 +11,11 @@
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 
+#include "float/isolated_worker.hpp"
 #include "float/nsc_filter.hpp"
 #include "float/nsc_filter_algorithm.hpp"
 #include "float/nsc_filter_core.hpp"
@@ -76,7 +78,8 @@ namespace {
 // is homogeneous in them; φ, û are ratios), so the exact evaluation's decisions are unchanged (tests/test_nsc_filter.cpp: NormalScalingLeavesExactDecisionsUnchanged). It keeps the exact stages in
 // range: CORE::Expr aborts the process ("BigFloat error: possible zero divisor") when it divides by the norm of a
 // normal of magnitude 2^35 that is nearly parallel to another (found by fcv fuzz --dim 3), and the interval stage
-// would overflow on normals of magnitude 2^600.
+// would overflow on normals of magnitude 2^600. Scaling cannot help when one normal's own components span the
+// exponent range (a subnormal beside 1): CORE then still fails on some grasps, and core_stage below contains that.
 ContactSet scaled_four(const ContactSet& cs, const Quad& q) {
   ContactSet f;
   f.dim = 3;
@@ -114,14 +117,68 @@ ContactSet scaled_four(const ContactSet& cs, const Quad& q) {
   return f;
 }
 const Quad kFirstFour{0, 1, 2, 3};
+
+// The CORE::Expr stage runs in a child process (float/isolated_worker.hpp): CORE ends its process on some inputs
+// ("BigFloat error: possible zero divisor" on coordinates spanning 2^-1043 … 2^985 with subnormal normal components,
+// which scaled_four cannot rescale). A grasp whose child dies is undecided: a pass, counted apart.
+struct CoreRequest {
+  double c[4][6];
+  double mu;
+  int variant, fix_521;
+};
+struct CoreReply {
+  int pass, test, ties;
+  const char* branch;  // a string literal of the algorithm: the same address in the forked child
+};
+void core_serve(const unsigned char* in, unsigned char* out) {
+  CoreRequest rq;
+  std::copy(in, in + sizeof rq, reinterpret_cast<unsigned char*>(&rq));
+  ContactSet f;
+  f.dim = 3;
+  f.mu = rq.mu;
+  for (const auto& r : rq.c) {
+    Contact c;
+    c.p = {r[0], r[1], r[2]};
+    c.n = {r[3], r[4], r[5]};
+    f.contacts.push_back(c);
+  }
+  int ties = 0;
+  const NscOutcome o = nsc::nsc_filter<CORE::Expr>(f, kFirstFour, rq.variant ? NscVariant::Corrected : NscVariant::Faithful,
+                                                   &ties, rq.fix_521 != 0);
+  const CoreReply rp{o.pass ? 1 : 0, o.test, ties, o.branch};
+  const auto* b = reinterpret_cast<const unsigned char*>(&rp);
+  std::copy(b, b + sizeof rp, out);
+}
+std::atomic<std::uint64_t> g_undecided{0};
+NscOutcome core_stage(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521) {
+  thread_local IsolatedWorker worker(core_serve, sizeof(CoreRequest), sizeof(CoreReply));
+  CoreRequest rq{};
+  for (int k = 0; k < 4; ++k) {
+    const Contact& c = cs.contacts[q[static_cast<std::size_t>(k)]];
+    for (int d = 0; d < 3; ++d) rq.c[k][d] = c.p[static_cast<std::size_t>(d)], rq.c[k][3 + d] = c.n[static_cast<std::size_t>(d)];
+  }
+  rq.mu = cs.mu;
+  rq.variant = v == NscVariant::Corrected ? 1 : 0;
+  rq.fix_521 = fix_521 ? 1 : 0;
+  CoreReply rp{};
+  if (!worker.call(&rq, &rp)) {
+    g_undecided.fetch_add(1, std::memory_order_relaxed);
+    if (ties) *ties = 0;
+    return NscOutcome{true, -1, "exact evaluation undecided (CORE::Expr failed)", true};
+  }
+  if (ties) *ties = rp.ties;
+  return NscOutcome{rp.pass != 0, static_cast<std::int8_t>(rp.test), rp.branch};
+}
 }  // namespace
 
+std::uint64_t nsc_exact_undecided_count() { return g_undecided.load(std::memory_order_relaxed); }
+
 NscOutcome nsc_filter_exact_core(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521) {
-  return nsc::nsc_filter<CORE::Expr>(scaled_four(cs, q), kFirstFour, v, ties, fix_521);
+  return core_stage(scaled_four(cs, q), kFirstFour, v, ties, fix_521);
 }
 
 NscOutcome nsc_filter_exact_unscaled_core(const ContactSet& cs, const Quad& q, NscVariant v) {
-  return nsc::nsc_filter<CORE::Expr>(cs, q, v, nullptr, false);
+  return core_stage(cs, q, v, nullptr, false);
 }
 
 NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521,
@@ -137,7 +194,7 @@ NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v, i
     }
   }
   if (used_core) *used_core = true;
-  return nsc::nsc_filter<CORE::Expr>(four, kFirstFour, v, ties, fix_521);
+  return core_stage(four, kFirstFour, v, ties, fix_521);
 }
 
 NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v) {

@@ -15,8 +15,8 @@ CXXFLAGS="$CXXFLAGS -fsanitize-coverage-ignorelist=$PWD/fuzz/coverage_ignorelist
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER="$CXX" -DCMAKE_CXX_FLAGS="$CXXFLAGS" -DCMAKE_EXE_LINKER_FLAGS="$CXXFLAGS" \
   -DBUILD_TESTING=OFF -DFCV_FUZZ_TARGETS=ON -DFCV_FUZZ_ENGINE="$LIB_FUZZING_ENGINE" >/dev/null
-cmake --build build-fuzz --target fuzz_contacts_parser fuzz_planar_differential fuzz_spatial_differential
+cmake --build build-fuzz --target fuzz_contacts_parser fuzz_planar_differential fuzz_planar_batch fuzz_spatial_differential
 mkdir -p "$OUT"
-cp build-fuzz/fuzz_contacts_parser build-fuzz/fuzz_planar_differential build-fuzz/fuzz_spatial_differential "$OUT"/
+cp build-fuzz/fuzz_contacts_parser build-fuzz/fuzz_planar_differential build-fuzz/fuzz_planar_batch build-fuzz/fuzz_spatial_differential "$OUT"/
 python3 fuzz/make_seeds.py "$OUT"
 echo "fuzz/build.sh: targets and seed corpora in $OUT" >&2

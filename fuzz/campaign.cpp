@@ -138,6 +138,49 @@ void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t b
 }
 }  // namespace
 
+std::vector<std::string> whole_set_methods(const std::vector<std::string>& methods) {
+  std::vector<std::string> out;
+  for (const auto& m : methods) {
+    const Method* x = find_method(m);
+    if (x && !x->hull_based() && x->run_all) out.push_back(m);
+  }
+  return out;
+}
+
+namespace {
+// One whole set: compare on all its quadruples with every exact path cross-checked; a disagreement is a FuzzBug.
+void whole_set_run(const ContactSet& set, const std::vector<std::string>& methods, const FuzzOptions& opt,
+                   ClassTally& tally, FuzzResult& res) {
+  CompareOptions co;
+  co.progress = false;
+  co.max_examples = opt.reproducers;
+  co.check_oracles = true;
+  co.check.per_quad_budget = 256;  // quickhull, lp, findints-exact per quadruple: a spread of 256 per set
+  const CompareResult r = compare(set, methods, co);
+  if (!r.check.ok())
+    throw FuzzBug("exact paths disagree on a whole set of class " + tally.name + " (" + std::to_string(set.size()) +
+                  " contacts):\n" + r.check.bugs.at(0) + "the whole set:\n" + format_contacts(set));
+  for (const auto& p : r.check.paths) res.whole_checked_paths += p.decided;
+  ++tally.sets;
+  tally.queries += r.queries;
+  tally.fc += r.oracle_fc;
+  for (const auto& m : r.methods)
+    for (auto& mt : tally.methods) {
+      if (mt.name != m.method->name) continue;
+      mt.false_positive += m.false_positive;
+      mt.false_negative += m.false_negative;
+      for (const auto& q : m.examples) {
+        if (mt.reproducers.size() >= opt.reproducers) break;
+        Reproducer rep;
+        for (auto i : q) rep.contacts.push_back(set.contacts[i]);
+        rep.exact = find_method("exact")->decide(set, q);
+        rep.said = !rep.exact;
+        mt.reproducers.push_back(rep);
+      }
+    }
+}
+}  // namespace
+
 FuzzResult run_fuzz(const FuzzOptions& opt) {
   FuzzResult res;
   res.seed = opt.seed;
@@ -177,6 +220,15 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
       for (std::uint64_t b = 0; b < batch; ++b) {
         const ContactSet s = classes[ci].make(words);
         append_set(all_sets, quads, s);
+        // the set alone through the batch paths (sign table, findints-exact's pencils) and every per-quadruple
+        // exact path, cross-checked (the concatenated batch below is decided per quadruple)
+        CompareOptions cc;
+        cc.progress = false;
+        cc.check_oracles = true;
+        const CompareResult chk = compare(s, {}, cc);
+        if (!chk.check.ok())
+          throw FuzzBug("exact paths disagree on a set of class " + tally.name + ":\n" + chk.check.bugs.at(0) +
+                        "the whole set:\n" + format_contacts(s));
       }
       CompareOptions co;
       co.progress = false;
@@ -223,6 +275,28 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
                    now_s() - t0, static_cast<unsigned long long>(q));
     }
     if (done || (opt.seconds > 0 && now_s() - t0 >= opt.seconds)) break;
+  }
+  if (opt.dim == 2 && opt.whole_count) {
+    const auto wm = whole_set_methods(methods);
+    for (const auto& c : whole_set_classes()) {
+      ClassTally t;
+      t.name = c.name;
+      t.what = c.what;
+      for (const auto& m : wm) t.methods.push_back(MethodTally{m, 0, 0, 0, {}});
+      res.whole.push_back(t);
+    }
+    const auto& wc = whole_set_classes();
+    for (std::uint64_t k = 0; k < opt.whole_count; ++k) {
+      for (std::size_t ci = 0; ci < wc.size(); ++ci) {
+        SplitWords words(opt.seed * 0xc2b2ae3d27d4eb4fULL + k * 977 + ci);
+        ContactSet set = wc[ci].make(words);
+        set.file = "whole set " + std::to_string(k) + " of class " + wc[ci].name;
+        whole_set_run(set, wm, opt, res.whole[ci], res);
+      }
+      if (opt.progress)
+        std::fprintf(stderr, "fcv fuzz: whole sets %llu/%llu per class, %.1f s\n", static_cast<unsigned long long>(k + 1),
+                     static_cast<unsigned long long>(opt.whole_count), now_s() - t0);
+    }
   }
   res.seconds = now_s() - t0;
   return res;
@@ -281,6 +355,36 @@ void fuzz_json(Json& j, const FuzzResult& r, bool with_timing) {
     j.end_object();
   }
   j.end_array();
+  if (!r.whole.empty()) {
+    j.key("whole_sets");
+    j.begin_object();
+    j.field("checked_decisions", r.whole_checked_paths);
+    j.key("classes");
+    j.begin_array();
+    for (const auto& c : r.whole) {
+      j.begin_object();
+      j.field("name", c.name);
+      j.field("what", c.what);
+      j.field("sets", c.sets);
+      j.field("queries", c.queries);
+      j.field("fc", c.fc);
+      j.key("methods");
+      j.begin_array();
+      for (const auto& m : c.methods) {
+        j.begin_object();
+        j.field("name", m.name);
+        j.field("faults", m.faults());
+        j.field("fault_ratio", c.queries ? double(m.faults()) / double(c.queries) : 0.0);
+        j.field("false_positive", m.false_positive);
+        j.field("false_negative", m.false_negative);
+        j.end_object();
+      }
+      j.end_array();
+      j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+  }
   j.end_object();
 }
 
@@ -316,6 +420,28 @@ std::string fuzz_table(const FuzzResult& r) {
       s += b;
     }
     s += "\n";
+  }
+  if (!r.whole.empty()) {
+    std::snprintf(b, sizeof b,
+                  "whole contact sets (5-40 contacts, all quadruples; every exact path cross-checked: %llu decisions, "
+                  "no disagreement)\n%-24s %5s %10s %9s",
+                  static_cast<unsigned long long>(r.whole_checked_paths), "class", "sets", "queries", "FC");
+    s += b;
+    for (const auto& m : r.whole[0].methods) {
+      std::snprintf(b, sizeof b, " %15s", m.name.c_str());
+      s += b;
+    }
+    s += "\n";
+    for (const auto& c : r.whole) {
+      std::snprintf(b, sizeof b, "%-24s %5llu %10llu %9llu", c.name.c_str(), static_cast<unsigned long long>(c.sets),
+                    static_cast<unsigned long long>(c.queries), static_cast<unsigned long long>(c.fc));
+      s += b;
+      for (const auto& m : c.methods) {
+        std::snprintf(b, sizeof b, " %15.4f", c.queries ? 100.0 * double(m.faults()) / double(c.queries) : 0.0);
+        s += b;
+      }
+      s += "\n";
+    }
   }
   return s;
 }

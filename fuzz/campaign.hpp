@@ -30,6 +30,10 @@ struct FuzzOptions {
   bool progress = true;
   std::size_t reproducers = 3;
   int dim = 2;  // 2: planar frictionless classes; 3: spatial frictional classes
+  // dim 2: whole contact sets (fuzz/generators.hpp whole_set_classes, 5–40 contacts) per whole-set class; 0: none.
+  // Each set is compared on all its quadruples through the batch paths with --check-oracles on (every exact path
+  // against exact-gmp); the float methods with a whole-set run are tallied beside them.
+  std::uint64_t whole_count = 0;
 };
 
 struct Reproducer {
@@ -58,7 +62,13 @@ struct FuzzResult {
   int dim = 2;
   double seconds = 0;
   std::vector<ClassTally> classes;
+  std::vector<ClassTally> whole;  // the whole-set classes (dim 2, FuzzOptions::whole_count)
+  std::uint64_t whole_checked_paths = 0;  // exact-path decisions cross-checked on the whole sets
 };
+
+// The float methods the whole-set classes run: those with a whole-set run (hull peers decide per quadruple and are
+// fuzzed in the small-set classes).
+std::vector<std::string> whole_set_methods(const std::vector<std::string>& methods);
 
 struct FuzzBug : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -3,6 +3,7 @@
 // ulps or by rounding a rational rotation, which is where float methods break.
 #include "fuzz/generators.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -157,7 +158,127 @@ ContactSet rational_rotation(WordSource& s) {  // a square rotated by an angle w
   return finish(v, "rational-rotation");
 }
 
+// ---- whole contact sets (5–40 contacts): what the batch paths (sign table, findints-exact's pencils) run on ----
+
+// A power of two 2^e, e in [lo, hi], as a double (subnormal when e < −1022).
+double pow2(WordSource& s, int lo, int hi) { return std::ldexp(1.0, s.range(lo, hi)); }
+
+// x scaled by 2^e, but never to 0 or ∞ (the contact must stay valid): the exponent is clamped so x·2^e is finite and
+// non-zero; digits that fall below 2^-1074 are rounded off, which only changes the configuration.
+double scaled(double x, int e) {
+  if (x == 0) return 0;
+  const int ex = std::ilogb(x);
+  e = std::max(std::min(e, 1023 - ex), -1074 - ex);
+  return std::ldexp(x, e);
+}
+
+// The contacts of a whole set, built from exact pieces: polygon sides (contacts sharing a bit-identical normal, on
+// one line), pencils of exactly concurrent lines about dyadic centres, parallel lines, repeated contacts, and
+// random dyadic contacts. `exp_mode` then rescales: 0 none, 1 all positions by one 2^e (e in [−1000, 960]),
+// 2 each normal by its own 2^e (e in [−1074, 1023]), 3 single components tiny or huge (mixed exponents within a
+// normal, subnormals among them), 4 all of 1–3.
+ContactSet whole_set(WordSource& s, int exp_mode, const char* name) {
+  const int n = 5 + s.range(0, 35);
+  std::vector<Contact> v;
+  while (static_cast<int>(v.size()) < n) {
+    switch (s.below(5)) {
+      case 0: {  // a polygon side: one normal, points on its line
+        const auto& d = kDirs[s.below(16)];
+        const double off = dyadic(s, 2, 8);
+        const int k = 2 + s.range(0, 3);
+        for (int i = 0; i < k; ++i) {
+          const double t = dyadic(s, 3, 16);
+          v.push_back(contact(off * d[0] - t * d[1], off * d[1] + t * d[0], -d[0], -d[1]));
+        }
+        break;
+      }
+      case 1: {  // a pencil: every line through (cx, cy)
+        const double cx = dyadic(s), cy = dyadic(s);
+        const int k = 2 + s.range(0, 3);
+        for (int i = 0; i < k; ++i) {
+          const auto& d = kDirs[s.below(16)];
+          const double r = std::ldexp(static_cast<double>(s.range(1, 8)), -2);
+          v.push_back(contact(cx + r * d[0], cy + r * d[1], -d[0], -d[1]));
+        }
+        break;
+      }
+      case 2: {  // parallel lines: one direction, antipodal or shifted
+        const auto& d = kDirs[s.below(16)];
+        const double sg = s.below(2) ? 1.0 : -1.0;
+        v.push_back(contact(dyadic(s), dyadic(s), sg * d[0], sg * d[1]));
+        break;
+      }
+      case 3:  // a repeated contact, bit for bit
+        if (!v.empty()) {
+          v.push_back(v[s.below(static_cast<std::uint32_t>(v.size()))]);
+          break;
+        }
+        [[fallthrough]];
+      default:
+        v.push_back(contact(dyadic(s, 3, 24), dyadic(s, 3, 24), dyadic(s, 2, 6), dyadic(s, 2, 6)));
+    }
+  }
+  v.resize(static_cast<std::size_t>(n));
+  const bool pos = exp_mode == 1 || (exp_mode == 4 && s.below(2));
+  const bool nor = exp_mode == 2 || (exp_mode == 4 && s.below(2));
+  const bool mix = exp_mode == 3 || exp_mode == 4;
+  if (pos) {
+    const int e = s.range(-1000, 960);
+    for (auto& c : v) c.p = {scaled(c.p[0], e), scaled(c.p[1], e), 0};
+  }
+  if (nor)
+    for (auto& c : v)
+      if (s.below(3)) {
+        const int e = s.range(-1074, 1023);
+        c.n = {scaled(c.n[0], e), scaled(c.n[1], e), 0};
+      }
+  if (mix) {
+    const int k = 1 + s.range(0, 3);
+    for (int i = 0; i < k; ++i) {
+      Contact& c = v[s.below(static_cast<std::uint32_t>(v.size()))];
+      const double sg = s.below(2) ? 1.0 : -1.0;
+      const double x = s.below(2) ? sg * pow2(s, -1074, -1000) * (1 + s.range(0, 3)) : sg * pow2(s, 900, 1020);
+      if (s.below(3)) {  // a normal component, changed in every contact that shares the normal bit for bit (so
+                         // sides keep equal force parts: the equal-force rule meets products that underflow)
+        const auto old = c.n;
+        const std::uint32_t d = s.below(2);
+        for (auto& o : v)
+          if (o.n == old) o.n[d] = x;
+      } else {
+        c.p[s.below(2)] = x;
+      }
+    }
+  }
+  for (auto& c : v)
+    if (c.n[0] == 0 && c.n[1] == 0) c.n[0] = 1;
+  return finish(v, name);
+}
+
+ContactSet whole_exact(WordSource& s) { return whole_set(s, 0, "whole-exact"); }
+ContactSet whole_positions(WordSource& s) { return whole_set(s, 1, "whole-scaled-positions"); }
+ContactSet whole_normals(WordSource& s) { return whole_set(s, 2, "whole-scaled-normals"); }
+ContactSet whole_mixed(WordSource& s) { return whole_set(s, 3, "whole-mixed-exponents"); }
+ContactSet whole_all(WordSource& s) { return whole_set(s, 4, "whole-all"); }
+
 }  // namespace
+
+const std::vector<GeneratorClass>& whole_set_classes() {
+  static const std::vector<GeneratorClass> g = {
+      {"whole-exact", "5-40 contacts: polygon sides, concurrent pencils, parallel lines, repeats, exact", whole_exact},
+      {"whole-scaled-positions", "the same, every position scaled by one 2^e, e in [-1000, 960]", whole_positions},
+      {"whole-scaled-normals", "the same, normals scaled by their own 2^e, e in [-1074, 1023]", whole_normals},
+      {"whole-mixed-exponents", "the same, single coordinates subnormal or near 2^1020", whole_mixed},
+      {"whole-all", "the same, all three rescalings at random", whole_all},
+  };
+  return g;
+}
+
+ContactSet decode_whole(WordSource& src, std::string* class_name) {
+  const auto& g = whole_set_classes();
+  const auto& cls = g[src.below(static_cast<std::uint32_t>(g.size()))];
+  if (class_name) *class_name = cls.name;
+  return cls.make(src);
+}
 
 const std::vector<GeneratorClass>& generator_classes() {
   static const std::vector<GeneratorClass> g = {

@@ -43,4 +43,10 @@ const std::vector<GeneratorClass>& generator_classes();
 // First word picks the class (libFuzzer), the rest decode the set.
 ContactSet decode_any(WordSource& src, std::string* class_name = nullptr);
 
+// Whole contact sets of 5–40 contacts (sides, pencils, parallel lines, bit-identical repeats; positions and normals
+// rescaled to subnormal, tiny, huge and mixed exponents), for the batch exact paths: whole-exact,
+// whole-scaled-positions, whole-scaled-normals, whole-mixed-exponents, whole-all.
+const std::vector<GeneratorClass>& whole_set_classes();
+ContactSet decode_whole(WordSource& src, std::string* class_name = nullptr);
+
 }  // namespace fcv::fuzz

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Seed corpora for the libFuzzer targets, written as OUT/<target>_seed_corpus.zip (OSS-Fuzz's convention):
-fuzz_contacts_parser gets the stored corpus and regression files; fuzz_planar_differential gets, for every
+fuzz_contacts_parser gets the stored corpus and regression files; fuzz_planar_batch gets 8 random inputs per
+whole-set class; fuzz_planar_differential gets, for every
 degeneracy class, byte strings whose first word selects that class; fuzz_spatial_differential gets the same for the
 spatial classes, and quadruples of every corpus/3d object written as words that the decoders turn back into those
 contacts (fuzz/generators3d.hpp describes the layout) plus spheres like the corpus sphere (fixed random.Random
@@ -15,6 +16,7 @@ import zipfile
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 CLASSES = 7  # fuzz/generators.cpp: generator_classes()
 SPATIAL_CLASSES = 7  # fuzz/generators3d.cpp: spatial_generator_classes()
+WHOLE_CLASSES = 5  # fuzz/generators.cpp: whole_set_classes()
 CONCURRENT, MIRRORED = 1, 3  # their indices
 TAN10 = float.fromhex('0x1.691e1ebc5cbbcp-3')
 MU_WORD = {0.0: 0, TAN10: 1, 0.5: 2, 1.0: 3, 0.75: 4, 1e6: 5}  # pick_mu: below(8)
@@ -87,6 +89,12 @@ def main(out):
             for k in range(8):
                 body = bytes(rng.randrange(256) for _ in range(248))
                 put(z, 'class%d-%d' % (c, k), c.to_bytes(8, 'big') + body)
+    with zipfile.ZipFile(out / 'fuzz_planar_batch_seed_corpus.zip', 'w') as z:
+        rng = random.Random(20261216)
+        for c in range(WHOLE_CLASSES):
+            for k in range(8):
+                body = bytes(rng.randrange(256) for _ in range(2048))
+                put(z, 'whole%d-%d' % (c, k), word(c) + body)
     with zipfile.ZipFile(out / 'fuzz_spatial_differential_seed_corpus.zip', 'w') as z:
         rng = random.Random(20261219)
         for c in range(SPATIAL_CLASSES):

@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 secs=${1:-20}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for t in fuzz_contacts_parser fuzz_planar_differential fuzz_spatial_differential; do
+for t in fuzz_contacts_parser fuzz_planar_differential fuzz_planar_batch fuzz_spatial_differential; do
   mkdir -p "$work/$t" "$work/$t.art"
   python3 -c "import zipfile,sys; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])" "$OUT/${t}_seed_corpus.zip" "$work/$t"
   echo "fuzz/smoke.sh: $t for $secs s" >&2

@@ -63,6 +63,7 @@ std::uint64_t run_method_check(const Method& m, const ContactSet& cs, bool all_q
 
 BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* seconds) {
   const std::uint64_t q = run_method_check(m, cs);
+  if (!m.run_all) throw std::invalid_argument("method '" + m.name + "' has no whole-set run");
   BitVec out(q);
   ProgressPrinter pp(m.name, progress);
   const double t0 = now_s();
@@ -148,6 +149,8 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
   r.n = cs.size();
   r.oracle = find_method(opt.oracle);
   if (!r.oracle) throw std::invalid_argument("unknown oracle '" + opt.oracle + "'");
+  if (r.oracle->tier == Tier::Float)
+    throw std::invalid_argument("--oracle takes a method of tier exact or oracle; '" + opt.oracle + "' is a float method");
   std::vector<const Method*> ms;
   for (const auto& n : names) {
     const Method* m = find_method(n);
@@ -177,6 +180,12 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
   r.queries = qs.count;
   const BitVec oracle = verdicts(*r.oracle, cs, qs, nullptr, opt.progress, nullptr, &r.oracle_seconds);
   r.oracle_fc = oracle.count();
+  if (opt.check_oracles) {
+    OracleCheckOptions co = opt.check;
+    co.progress = opt.progress;
+    r.check = check_planar_oracles(cs, qs.sample, oracle, r.oracle->name, co);
+    r.checked = true;
+  }
 
   std::map<std::vector<double>, BitVec> fw_cache;  // exact verdicts on a given set of float wrenches
   for (const Method* m : ms) {
@@ -336,6 +345,10 @@ void compare_json(Json& j, const CompareResult& r, bool with_timing) {
     j.end_object();
   }
   j.end_array();
+  if (r.checked) {
+    j.key("oracle_check");
+    oracle_check_json(j, r.check);
+  }
   j.end_object();
 }
 
@@ -369,6 +382,7 @@ std::string compare_table(const CompareResult& r) {
                   attr.c_str());
     s += b;
   }
+  if (r.checked) s += oracle_check_text(r.check);
   return s;
 }
 

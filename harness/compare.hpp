@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "harness/json.hpp"
+#include "harness/oracle_check.hpp"
 #include "harness/registry.hpp"
 #include "model/contacts.hpp"
 #include "model/quad.hpp"
@@ -45,6 +46,8 @@ struct CompareOptions {
   std::uint64_t sample = 0;  // 0: every C(n,4) quadruple; K: K distinct quadruples drawn with SplitMix64(seed)
   std::uint64_t seed = 1;
   const std::vector<Quad>* quads = nullptr;  // explicit quadruples (fuzzing: many small sets concatenated)
+  bool check_oracles = false;  // run every exact path on the queries too (harness/oracle_check.hpp)
+  OracleCheckOptions check;
 };
 
 struct CompareResult {
@@ -58,6 +61,8 @@ struct CompareResult {
   std::uint64_t oracle_fc = 0;
   double oracle_seconds = 0;
   std::vector<MethodResult> methods;
+  bool checked = false;  // CompareOptions::check_oracles
+  OracleCheck check;
 };
 
 // Throws std::invalid_argument for unknown/unavailable methods or unsupported input (message for the CLI).

@@ -8,8 +8,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "float/nsc_filter.hpp"
 #include "harness/compare.hpp"
 #include "harness/progress.hpp"
+#include "model/contacts_io.hpp"
 #include "model/exact_number.hpp"
 #include "oracle/complete.hpp"
 
@@ -155,6 +157,48 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
     else ++r.oracle_undecided;
   }
 
+  if (opt.check_oracles && r.oracle->name == "complete") {
+    r.checked = true;
+    std::vector<std::size_t> fc;
+    for (std::size_t i = 0; i < truth.size(); ++i)
+      if (truth[i] == 1) fc.push_back(i);
+    r.check_fc_grasps = fc.size();
+    std::vector<std::size_t> pick;
+    if (fc.size() <= opt.check_budget) pick = fc;
+    else
+      for (std::uint64_t k = 0; k < opt.check_budget; ++k) pick.push_back(fc[k * fc.size() / opt.check_budget]);
+    ProgressPrinter pp("check: nsc-filter-corrected exactly on complete's FC grasps", opt.progress);
+    std::vector<flt::NscOutcome> out(pick.size());
+    {
+      std::vector<std::thread> th;
+      for (unsigned t = 0; t < 2; ++t)
+        th.emplace_back([&, t] {
+          for (std::size_t k = t; k < pick.size(); k += 2)
+            out[k] = flt::nsc_filter_exact(cs, qs[pick[k]], flt::NscVariant::Corrected);
+        });
+      for (auto& x : th) x.join();
+    }
+    pp.hook()(pick.size(), pick.size());
+    r.check_evaluated = pick.size();
+    for (std::size_t k = 0; k < pick.size(); ++k) {
+      if (out[k].undecided) ++r.check_undecided;
+      if (out[k].pass) continue;
+      ++r.check_violations;
+      if (r.check_bugs.size() >= 5) continue;
+      const Quad& q = qs[pick[k]];
+      ContactSet four;
+      four.object = cs.object;
+      four.dim = 3;
+      four.mu = cs.mu;
+      for (auto x : q) four.contacts.push_back(cs.contacts[x]);
+      r.check_bugs.push_back("nsc-filter-corrected evaluated exactly (sound by construction) rejects quadruple " +
+                             std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " " +
+                             std::to_string(q[3]) + " of " + cs.file + ", which complete certifies FC (at " +
+                             std::string(out[k].branch) + "); reproducer (its quadruple 0 1 2 3):\n" +
+                             format_contacts(four, "fcv --check-oracles: complete FC, corrected filter rejects"));
+    }
+  }
+
   for (const Method* m : ms) {
     SpatialMethodResult mr;
     mr.method = m;
@@ -193,6 +237,7 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
       ProgressPrinter pp(m->name + " (evaluated exactly)", opt.progress);
       const double t0 = now_s();
       std::vector<std::uint8_t> ex(qs.size());
+      const std::uint64_t undecided0 = flt::nsc_exact_undecided_count();
       {
         std::vector<std::thread> th;
         for (unsigned t = 0; t < 2; ++t)
@@ -202,6 +247,7 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
         for (auto& x : th) x.join();
       }
       pp.hook()(qs.size(), qs.size());
+      mr.exact_undecided = flt::nsc_exact_undecided_count() - undecided0;
       mr.exact_seconds = now_s() - t0;
       for (std::size_t i = 0; i < qs.size(); ++i) {
         const bool pass = said[i] == 1, epass = ex[i] == 1;
@@ -237,6 +283,15 @@ void compare_spatial_json(Json& j, const SpatialCompareResult& r, bool with_timi
   compare_json_head(j, {r.file, r.object, 3, r.n, r.mu, r.queries, r.sampled, r.seed, r.oracle, r.oracle_fc});
   j.field("oracle_not_fc", r.oracle_not_fc);
   j.field("oracle_undecided", r.oracle_undecided);
+  if (r.checked) {
+    j.key("oracle_check");
+    j.begin_object();
+    j.field("fc_grasps", r.check_fc_grasps);
+    j.field("corrected_filter_exactly", r.check_evaluated);
+    j.field("undecided", r.check_undecided);
+    j.field("disagreements", r.check_violations);
+    j.end_object();
+  }
   if (with_timing) j.field("oracle_seconds", r.oracle_seconds);
   if (!r.stages.empty()) {
     j.key("certificate_stages");
@@ -278,6 +333,7 @@ void compare_spatial_json(Json& j, const SpatialCompareResult& r, bool with_timi
         j.begin_object();
         j.field("disagreements_with_float", m.float_vs_exact);
         j.field("soundness_violations", m.exact_soundness_violations);
+        j.field("undecided", m.exact_undecided);
         j.key("specificity");
         if (r.oracle_not_fc) j.value(double(m.exact_rejected_not_fc) / double(r.oracle_not_fc));
         else j.null();
@@ -363,14 +419,22 @@ std::string compare_spatial_table(const SpatialCompareResult& r) {
     if (m.evaluated_exactly) {
       std::snprintf(b, sizeof b,
                     "  evaluated exactly: soundness_violations %llu (algorithmic), specificity %.6f, float vs exact "
-                    "disagreements %llu\n",
+                    "disagreements %llu, undecided %llu\n",
                     (unsigned long long)m.exact_soundness_violations,
                     r.oracle_not_fc ? double(m.exact_rejected_not_fc) / double(r.oracle_not_fc) : 0.0,
-                    (unsigned long long)m.float_vs_exact);
+                    (unsigned long long)m.float_vs_exact, (unsigned long long)m.exact_undecided);
       s += b;
       for (const auto& [k, v] : m.exact_violations_by_branch)
         s += "  exact violation at " + k + ": " + std::to_string(v) + "\n";
     }
+  }
+  if (r.checked) {
+    std::snprintf(b, sizeof b,
+                  "oracle check: complete certifies %llu FC; nsc-filter-corrected evaluated exactly on %llu of them: "
+                  "%llu rejections (bugs), %llu undecided\n",
+                  (unsigned long long)r.check_fc_grasps, (unsigned long long)r.check_evaluated,
+                  (unsigned long long)r.check_violations, (unsigned long long)r.check_undecided);
+    s += b;
   }
   return s;
 }

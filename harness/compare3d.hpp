@@ -33,6 +33,11 @@ struct SpatialOptions {
   bool filters_exactly_everywhere = true;
   bool attribute_filters = true;  // false: a filter's faults are not re-evaluated exactly (fn_rounding/_algorithmic 0)
   bool keep_oracle = false;       // true: the oracle's verdict and certificate stage per query in the result
+  // --check-oracles: exact against exact where the contracts allow it — `nsc-filter-corrected` evaluated exactly (a
+  // necessary condition, sound by construction) must pass every grasp `complete` certifies FC (on all of them, or on
+  // check_budget spread evenly); a rejection is a bug in fcv (SpatialCompareResult::check_bugs).
+  bool check_oracles = false;
+  std::uint64_t check_budget = 20000;
 };
 
 struct SpatialMethodResult {
@@ -49,6 +54,7 @@ struct SpatialMethodResult {
   bool evaluated_exactly = false;
   double exact_seconds = 0;
   std::uint64_t float_vs_exact = 0, exact_soundness_violations = 0, exact_rejected_not_fc = 0;
+  std::uint64_t exact_undecided = 0;  // exact evaluations CORE::Expr could not finish (answered as a pass)
   std::map<std::string, std::uint64_t> violations_by_branch, exact_violations_by_branch;
   double seconds = 0;
   std::vector<Quad> examples;
@@ -72,6 +78,10 @@ struct SpatialCompareResult {
   // `complete`, its certificate's stage ("marginal": not FC with no strict certificate)
   std::vector<std::uint8_t> oracle_status;
   std::vector<std::string> oracle_stage;
+  // SpatialOptions::check_oracles
+  bool checked = false;
+  std::uint64_t check_fc_grasps = 0, check_evaluated = 0, check_undecided = 0, check_violations = 0;
+  std::vector<std::string> check_bugs;
 };
 
 // Throws std::invalid_argument for unknown/unavailable methods or input the methods do not take.

@@ -7,20 +7,41 @@ float.fromhex, decimals with Python's correctly rounded float(); every double is
 rational it denotes, fractions.Fraction(x), never through a decimal string) and it does all arithmetic in
 exact rationals (fractions.Fraction); linear algebra (the rank of the grasp map) is exact as well, see RANK.
 
-usage: check_certificates.py C.json [--contacts PATH] [--quiet] [--sympy-rank]
+usage: check_certificates.py C.json [--contacts PATH] [--compare-json PATH] [--max-undecided N] [--quiet]
+                             [--sympy-rank]
 
-Exit status 0 when every "fc" and "not-fc" certificate is valid (an "undecided" entry is counted and never
-fails), 1 when any certificate is invalid or the certificate file does not describe the contacts file (its
-"mu" differs from the exact rational of the contacts file's mu, or input.dim / input.n / input.object
-disagree with the file), 2 on a missing or malformed certificate file or contacts file (one line
-`check_certificates: ...` on stderr).  stdout gets the summary
+Exit status 0 when every "fc" and "not-fc" certificate is valid, the certificate file describes the contacts file,
+there are at most N "undecided" entries (--max-undecided N, default 0: by default any undecided entry fails) and,
+with --compare-json, the certificates cover exactly the compared queries; 1 otherwise: any certificate is invalid,
+the certificate file does not describe the contacts file (its "mu" differs from the exact rational of the
+contacts file's mu, or input.dim / input.n / input.object disagree with the file), more than N entries are
+undecided, or the certificates disagree with the compare JSON (see COVERAGE); 2 on a missing or malformed
+certificate file, contacts file or compare JSON (one line `check_certificates: ...` on stderr).  stdout gets the
+summary
     checked N certificates: fc A, not-fc B, undecided U; invalid X
-(A, B, U count the claimed verdicts; an entry without a known verdict counts only in N and X) followed by at
-most 20 lines `invalid: quad [i, j, k, l]: reason`.  Progress goes to stderr every 10^4 certificates unless
---quiet.  The contacts file is --contacts PATH if given, else input.file as given (relative to the current
-directory), else input.file relative to the directory of C.json.  input.mu (a double) is not used: the exact
-"mu" string is the authority and must equal the contacts file's mu exactly (on a mismatch the certificates are
-still checked, with the contacts file's mu, and the mismatch is reported as `invalid: file: ...`).
+(A, B, U count the claimed verdicts; an entry without a known verdict counts only in N and X; X counts the
+invalid entries) followed by the lines `invalid: file: reason` and (at most 20) `invalid: compare: reason`
+(descriptions that disagree), at most 20 lines `invalid: quad [i, j, k, l]: reason` (or `invalid: entry K: reason`
+for an entry without a usable quad), and, when U > N, the line
+    too many undecided: U > N (--max-undecided)
+Progress goes to stderr every 10^4 certificates unless --quiet.  The contacts file is --contacts PATH if given,
+else input.file as given (relative to the current directory), else input.file relative to the directory of C.json.
+input.mu (a double) is not used: the exact "mu" string is the authority and must equal the contacts file's mu
+exactly (on a mismatch the certificates are still checked, with the contacts file's mu, and the mismatch is
+reported as `invalid: file: ...`).
+
+COVERAGE (--compare-json PATH, the JSON that the same `fcv compare FILE3D --methods complete,... --certificates
+C.json --json PATH` run wrote).  Each disagreement is one `invalid: compare: ...` line:
+  * its input.n equals the contacts file's count, its input.dim is 3, its input.object and input.file equal those
+    of C.json, and its input.mu (a double printed with 10 significant digits) is the contacts file's mu so printed;
+  * the number of certificates equals its "queries" (and its sample.count when there is a "sample" object);
+  * no quadruple (as a set of indices) has two certificates;
+  * without a "sample" object the run was on all quadruples: every one of the C(n, 4) quadruples of the n contacts
+    has a certificate (with the count and no duplicates: each exactly once).  With a "sample" object the sampled
+    quadruples are drawn inside fcv and not listed, so only the count and the duplicates are checked;
+  * its "oracle" is "complete" (fcv writes certificates only for that oracle), and the numbers of "fc",
+    "not-fc" and "undecided" certificates equal its oracle_fc, oracle_not_fc and oracle_undecided (the last two
+    when present).
 
 THE MATHEMATICS.  mu >= 0 is rational.  Contact i has point p_i and inward normal n_i (any length); its friction
 cone is K_i = {f : mu (f.n_i) >= |f x n_i|} when mu > 0 and the ray K_i = {t n_i : t >= 0} when mu = 0.  A force
@@ -53,8 +74,9 @@ the quad, with u_i = a + b x p_i:
   w in W: W lies in the closed half-space {w : v.w <= 0}, and v itself is not in W since v.v = |v|^2 > 0 (here
   v != 0 is needed): the wrenches do not positively span R^6.
 
-"undecided": nothing to verify; counted.  Every certificate must also have a verdict of the three, and a quad of
->= 2 distinct in-range 0-based indices (ints).  Extra keys anywhere are ignored.
+"undecided": nothing to verify; counted (and more than --max-undecided of them fail the run).  Every certificate
+must also have a verdict of the three, and a quad of exactly 4 distinct in-range 0-based indices (ints), as fcv
+writes them.  Extra keys anywhere are ignored.
 
 RANK.  By default the rank (c) is computed by this script's own exact elimination: every row of the rational
 matrix is scaled by the positive lcm of its denominators (row scaling keeps the rank), then fraction-free
@@ -67,6 +89,7 @@ SPEED (Python 3.11, one core, certificates on 4 contacts each): about 4000 "fc" 
 per second once the files are read; with --sympy-rank about 600 "fc" per second.
 """
 import argparse
+import itertools
 import json
 import math
 import os
@@ -76,6 +99,10 @@ from fractions import Fraction
 
 PROGRESS_EVERY = 10000
 MAX_INVALID_LINES = 20
+MAX_COMPARE_LINES = 20
+MAX_MISSING_SCAN = 10 ** 7  # name missing quadruples only when C(n, 4) is at most this (they are always counted)
+QUAD_LEN = 4
+VERDICTS = ('fc', 'not-fc', 'undecided')
 SYMPY_GUARD_QUADS = 100
 
 _DEC = re.compile(r'[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?\Z')
@@ -366,11 +393,13 @@ def check_one(cert, contacts, mu2, ranks):
         return None, None, 'entry is not an object'
     quad = cert.get('quad')
     verdict = cert.get('verdict')
-    if not isinstance(quad, list) or len(quad) < 2 \
-            or not all(isinstance(i, int) and not isinstance(i, bool) for i in quad):
-        return (verdict if verdict in ('fc', 'not-fc', 'undecided') else None), None, \
-            '"quad" is not a list of >= 2 integers'
-    if verdict not in ('fc', 'not-fc', 'undecided'):
+    known = verdict if verdict in VERDICTS else None
+    if not isinstance(quad, list) or not all(isinstance(i, int) and not isinstance(i, bool) for i in quad):
+        return known, None, '"quad" is not a list of %d integers' % QUAD_LEN
+    if len(quad) != QUAD_LEN:
+        return known, (quad if len(quad) <= 2 * QUAD_LEN else None), \
+            '"quad" has %d %s, not %d' % (len(quad), 'index' if len(quad) == 1 else 'indices', QUAD_LEN)
+    if verdict not in VERDICTS:
         return None, quad, 'unknown verdict %s' % json.dumps(verdict)[:40]
     bad = [i for i in quad if not 0 <= i < len(contacts)]
     if bad:
@@ -436,8 +465,111 @@ def file_mismatches(doc, contacts, contacts_path):
     return out
 
 
-def run(json_path, contacts_override=None, quiet=False, use_sympy=False, out=sys.stdout, err=sys.stderr):
+def _is_count(x):
+    return isinstance(x, int) and not isinstance(x, bool) and x >= 0
+
+
+def load_compare_json(path):
+    """The JSON of `fcv compare ... --json PATH`, with the keys the coverage check needs."""
+    try:
+        with open(path, encoding='utf-8') as f:
+            doc = json.load(f)
+    except FileNotFoundError:
+        raise InputError('%s: no such compare JSON' % path)
+    except (OSError, UnicodeDecodeError, ValueError) as e:
+        raise InputError('%s: malformed compare JSON: %s' % (path, e))
+    if not isinstance(doc, dict):
+        raise InputError('%s: compare JSON top level is not an object' % path)
+    inp = doc.get('input')
+    if not isinstance(inp, dict) or not _is_count(inp.get('n')):
+        raise InputError('%s: compare JSON has no "input" object with an integer "n"' % path)
+    if not _is_count(doc.get('queries')):
+        raise InputError('%s: compare JSON has no integer "queries"' % path)
+    if not isinstance(doc.get('oracle'), str):
+        raise InputError('%s: compare JSON has no "oracle" name' % path)
+    for k in ('oracle_fc', 'oracle_not_fc', 'oracle_undecided'):
+        if (k == 'oracle_fc' or k in doc) and not _is_count(doc.get(k)):
+            raise InputError('%s: compare JSON has no integer "%s"' % (path, k))
+    if 'sample' in doc and not isinstance(doc['sample'], dict):
+        raise InputError('%s: compare JSON "sample" is not an object' % path)
+    return doc
+
+
+def quad_key(quad, n):
+    """The quad as a sorted tuple when it is 4 distinct in-range indices, else None."""
+    if quad is None or len(quad) != QUAD_LEN or len(set(quad)) != QUAD_LEN or not all(0 <= i < n for i in quad):
+        return None
+    return tuple(sorted(quad))
+
+
+def _fmt_quad(key):
+    return '[%s]' % ', '.join(str(i) for i in key)
+
+
+def compare_mismatches(cmp, doc, contacts, keys, counts, total):
+    """Disagreements between the certificates and the compare JSON of the same run (see COVERAGE).
+
+    keys: the sorted-tuple key (or None) of every certificate, in file order; counts: claimed verdict counts."""
+    out = []
+    n = len(contacts)
+    ci, di = cmp['input'], doc['input']
+    if ci['n'] != n:
+        out.append('compare JSON input.n is %d, the contacts file has %d contacts' % (ci['n'], n))
+    if 'dim' in ci and ci['dim'] != 3:
+        out.append('compare JSON input.dim is %s, not 3' % json.dumps(ci['dim']))
+    for k in ('object', 'file'):
+        if k in ci and k in di and ci[k] != di[k]:
+            out.append('compare JSON input.%s is %s, the certificate file has %s'
+                       % (k, json.dumps(ci[k]), json.dumps(di[k])))
+    if 'mu' in ci:
+        want = '%.10g' % float(contacts.mu)
+        if not isinstance(ci['mu'], (int, float)) or isinstance(ci['mu'], bool) or ci['mu'] != float(want):
+            out.append('compare JSON input.mu is %s, the contacts file mu is %s' % (json.dumps(ci['mu']), want))
+    if cmp['queries'] != total:
+        out.append('compare JSON has %d queries, the certificate file has %d certificates' % (cmp['queries'], total))
+    sample = cmp.get('sample')
+    if sample is not None and 'count' in sample and sample['count'] != total:
+        out.append('compare JSON sample.count is %s, the certificate file has %d certificates'
+                   % (json.dumps(sample['count']), total))
+    seen = {}
+    for key in keys:
+        if key is not None:
+            seen[key] = seen.get(key, 0) + 1
+    dups = [(key, c) for key, c in seen.items() if c > 1]
+    if dups:
+        out.append('%d quadruples have more than one certificate (%d certificates too many)'
+                   % (len(dups), sum(c - 1 for _, c in dups)))
+        for key, c in dups[:5]:
+            out.append('quadruple %s has %d certificates' % (_fmt_quad(key), c))
+    if sample is None:  # all C(n, 4) quadruples were compared: each needs exactly one certificate
+        every = math.comb(n, QUAD_LEN)
+        missing = every - len(seen)  # seen holds only 4-subsets of range(n)
+        if missing:
+            out.append('%d of the C(%d, 4) = %d quadruples have no certificate (the compare JSON has no "sample": '
+                       'all quadruples were compared)' % (missing, n, every))
+            if every <= MAX_MISSING_SCAN:
+                shown = 0
+                for key in itertools.combinations(range(n), QUAD_LEN):
+                    if key not in seen:
+                        out.append('quadruple %s has no certificate' % _fmt_quad(key))
+                        shown += 1
+                        if shown == 5:
+                            break
+    if cmp['oracle'] != 'complete':
+        out.append('compare JSON oracle is %s; fcv writes certificates only for the oracle "complete"'
+                   % json.dumps(cmp['oracle']))
+    else:
+        for verdict, k in (('fc', 'oracle_fc'), ('not-fc', 'oracle_not_fc'), ('undecided', 'oracle_undecided')):
+            if k in cmp and cmp[k] != counts[verdict]:
+                out.append('compare JSON has %s %d, the certificate file has %d "%s" certificates'
+                           % (k, cmp[k], counts[verdict], verdict))
+    return out
+
+
+def run(json_path, contacts_override=None, quiet=False, use_sympy=False, out=sys.stdout, err=sys.stderr,
+        max_undecided=0, compare_json=None):
     doc = load_certificates(json_path)
+    cmp = load_compare_json(compare_json) if compare_json is not None else None
     cpath = locate_contacts(doc, json_path, contacts_override)
     contacts = read_contacts(cpath)
     mismatches = file_mismatches(doc, contacts, cpath)
@@ -446,12 +578,15 @@ def run(json_path, contacts_override=None, quiet=False, use_sympy=False, out=sys
     ranks = RankCache(contacts, mu == 0, use_sympy)
     counts = {'fc': 0, 'not-fc': 0, 'undecided': 0}
     invalid = []
+    keys = []
     certs = doc['certificates']
     total = len(certs)
     for k, cert in enumerate(certs, 1):
         verdict, quad, reason = check_one(cert, contacts, mu2, ranks)
         if verdict is not None:
             counts[verdict] += 1
+        if cmp is not None:
+            keys.append(quad_key(quad, len(contacts)))
         if reason is not None:
             invalid.append((k - 1, quad, reason))
         if not quiet and k % PROGRESS_EVERY == 0:
@@ -459,27 +594,49 @@ def run(json_path, contacts_override=None, quiet=False, use_sympy=False, out=sys
                   file=err, flush=True)
     print('checked %d certificates: fc %d, not-fc %d, undecided %d; invalid %d'
           % (total, counts['fc'], counts['not-fc'], counts['undecided'], len(invalid)), file=out)
+    cmp_mismatches = compare_mismatches(cmp, doc, contacts, keys, counts, total) if cmp is not None else []
     for m in mismatches:
         print('invalid: file: %s' % m, file=out)
+    for m in cmp_mismatches[:MAX_COMPARE_LINES]:
+        print('invalid: compare: %s' % m, file=out)
     for idx, quad, reason in invalid[:MAX_INVALID_LINES]:
         if quad is None:
             print('invalid: entry %d: %s' % (idx, reason), file=out)
         else:
             print('invalid: quad [%s]: %s' % (', '.join(str(i) for i in quad), reason), file=out)
-    return 1 if invalid or mismatches else 0
+    too_many = counts['undecided'] > max_undecided
+    if too_many:
+        print('too many undecided: %d > %d (--max-undecided)' % (counts['undecided'], max_undecided), file=out)
+    return 1 if invalid or mismatches or cmp_mismatches or too_many else 0
+
+
+def _count_arg(text):
+    try:
+        v = int(text)
+    except ValueError:
+        v = -1
+    if v < 0:
+        raise argparse.ArgumentTypeError('not a non-negative integer: %r' % text)
+    return v
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description='Exact re-verification of fcv force-closure certificates.')
     ap.add_argument('certificates', help='certificate JSON written by fcv compare --certificates')
     ap.add_argument('--contacts', help='the contacts file (default: input.file of the JSON)')
+    ap.add_argument('--compare-json', metavar='PATH',
+                    help='the JSON of the same fcv compare run (--json PATH): check that the certificates cover '
+                         'exactly its queries')
+    ap.add_argument('--max-undecided', metavar='N', type=_count_arg, default=0,
+                    help='fail when more than N certificates are "undecided" (default 0)')
     ap.add_argument('--quiet', action='store_true', help='no progress on stderr')
     ap.add_argument('--sympy-rank', action='store_true', help='rank every quad with sympy.Matrix.rank')
     args = ap.parse_args(argv)
     if hasattr(sys, 'set_int_max_str_digits'):
         sys.set_int_max_str_digits(0)  # exact rationals may have long numerators
     try:
-        return run(args.certificates, args.contacts, args.quiet, args.sympy_rank)
+        return run(args.certificates, args.contacts, args.quiet, args.sympy_rank,
+                   max_undecided=args.max_undecided, compare_json=args.compare_json)
     except (InputError, InternalError) as e:
         print('check_certificates: %s' % e, file=sys.stderr)
         return 2

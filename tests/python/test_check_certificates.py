@@ -1,5 +1,6 @@
 """scripts/check_certificates.py re-verifies force-closure certificates exactly; hand-made dim-3 cases."""
 import importlib.util
+import itertools
 import json
 import random
 import sys
@@ -202,14 +203,15 @@ def test_fc_with_mu_zero(tmp_path):
     assert lines[2] == 'invalid: quad [0, 1, 2, 3]: grasp map has rank 3 < 6'
 
 
-def test_fc_two_contact_squeeze_has_rank_5(tmp_path):
-    # antipodal squeeze: in equilibrium, strictly inside the cones, but it cannot resist torque about the axis
-    c = write_contacts(tmp_path / 'a.contacts', [(1, 0, 0, -1, 0, 0), (-1, 0, 0, 1, 0, 0)])
-    out = check(write_certs(tmp_path / 'c.json', [fc_cert([0, 1], [(-1, 0, 0), (1, 0, 0)])], '1/2', c))
+def test_fc_two_point_squeeze_has_rank_5(tmp_path):
+    # antipodal squeeze (each of the two points holds two identical contacts of the quad): in equilibrium,
+    # strictly inside the cones, but it cannot resist torque about the axis
+    c = write_contacts(tmp_path / 'a.contacts', [(1, 0, 0, -1, 0, 0), (-1, 0, 0, 1, 0, 0)] * 2)
+    cert = fc_cert(range(4), [(-1, 0, 0), (1, 0, 0)] * 2)
+    out = check(write_certs(tmp_path / 'c.json', [cert], '1/2', c))
     assert out.returncode == 1
-    assert 'grasp map has rank 5 < 6' in out.stdout
-    assert check(write_certs(tmp_path / 'c.json', [fc_cert([0, 1], [(-1, 0, 0), (1, 0, 0)])], '1/2', c),
-                 '--sympy-rank').stdout == out.stdout
+    assert out.stdout.splitlines()[1] == 'invalid: quad [0, 1, 2, 3]: grasp map has rank 5 < 6'
+    assert check(write_certs(tmp_path / 'c.json', [cert], '1/2', c), '--sympy-rank').stdout == out.stdout
 
 
 def test_fc_wrong_number_of_forces_and_bad_numbers(tmp_path):
@@ -263,34 +265,76 @@ def test_not_fc_mu_zero_only_needs_the_half_space(tmp_path):
 
 # ---------------------------------------------------------------- 4. antipodal pair
 
-def test_two_contact_antipodal_not_fc(tmp_path):
+def test_two_point_antipodal_not_fc(tmp_path):
     p1, p2 = (Fraction(1), Fraction(0), Fraction(0)), (Fraction(-1), Fraction(1), Fraction(0))
     b = tuple(y - x for x, y in zip(p1, p2))
-    rows = [p1 + b, p2 + tuple(-x for x in b)]  # inward normals along the line through both contacts
+    rows = [p1 + b, p2 + tuple(-x for x in b)] * 2  # inward normals along the line through both points
     c = write_contacts(tmp_path / 'pair.contacts', rows, mu='0x1p-1')
     a = tuple(-x for x in cross(b, p1))
-    out = check(write_certs(tmp_path / 'c.json', [nfc_cert([0, 1], a + b)], '1/2', c))
+    out = check(write_certs(tmp_path / 'c.json', [nfc_cert(range(4), a + b)], '1/2', c))
     assert out.returncode == 0, out.stdout
-    # u_i = 0 at both contacts, so -v is a certificate as well
+    # u_i = 0 at every contact, so -v is a certificate as well
     minus = tuple(-x for x in a + b)
-    assert check(write_certs(tmp_path / 'd.json', [nfc_cert([0, 1], minus)], '1/2', c)).returncode == 0
-    # moving a off the line: u = (1, 0, 0) at both contacts, and u.n_1 = 2 > 0
+    assert check(write_certs(tmp_path / 'd.json', [nfc_cert(range(4), minus)], '1/2', c)).returncode == 0
+    # moving a off the line: u = (1, 0, 0) at every contact, and u.n_1 = 2 > 0
     a2 = (a[0] + 1, a[1], a[2])
-    out = check(write_certs(tmp_path / 'e.json', [nfc_cert([0, 1], a2 + b)], '1/2', c))
+    out = check(write_certs(tmp_path / 'e.json', [nfc_cert(range(4), a2 + b)], '1/2', c))
     assert out.returncode == 1
-    assert 'invalid: quad [0, 1]: contact 1: u.n = 2 > 0' in out.stdout
+    assert 'invalid: quad [0, 1, 2, 3]: contact 1: u.n = 2 > 0' in out.stdout
 
 
 # ---------------------------------------------------------------- 5. bookkeeping and input errors
 
-def test_undecided_is_counted_and_does_not_fail(tmp_path):
+def test_undecided_is_counted_and_fails_beyond_max_undecided(tmp_path):
     c = tet_contacts(tmp_path)
     certs = [{'quad': [0, 1, 2, 3], 'verdict': 'undecided', 'why': 'budget'},
              fc_cert(range(4), tet_forces(0), note='extra keys are ignored'),
              {'quad': [3, 2, 1, 0], 'verdict': 'undecided'}]
-    out = check(write_certs(tmp_path / 'c.json', certs, '1/2', c, extra={'version': 7}))
+    j = write_certs(tmp_path / 'c.json', certs, '1/2', c, extra={'version': 7})
+    summary = 'checked 3 certificates: fc 1, not-fc 0, undecided 2; invalid 0'
+    out = check(j)  # default --max-undecided 0
+    assert out.returncode == 1, out.stdout
+    assert out.stdout.splitlines() == [summary, 'too many undecided: 2 > 0 (--max-undecided)']
+    out = check(j, '--max-undecided', '1')
+    assert out.returncode == 1, out.stdout
+    assert out.stdout.splitlines() == [summary, 'too many undecided: 2 > 1 (--max-undecided)']
+    for k in ('2', '3'):
+        out = check(j, '--max-undecided', k)
+        assert out.returncode == 0, out.stdout
+        assert out.stdout.splitlines() == [summary]
+
+
+def test_one_undecided_fails_by_default(tmp_path):
+    c = tet_contacts(tmp_path)
+    j = write_certs(tmp_path / 'c.json', [{'quad': [0, 1, 2, 3], 'verdict': 'undecided'}], '1/2', c)
+    out = check(j)
+    assert out.returncode == 1, out.stdout
+    assert out.stdout.splitlines() == ['checked 1 certificates: fc 0, not-fc 0, undecided 1; invalid 0',
+                                       'too many undecided: 1 > 0 (--max-undecided)']
+    out = check(j, '--max-undecided', '1')
     assert out.returncode == 0, out.stdout
-    assert out.stdout.splitlines() == ['checked 3 certificates: fc 1, not-fc 0, undecided 2; invalid 0']
+    assert out.stdout.splitlines() == ['checked 1 certificates: fc 0, not-fc 0, undecided 1; invalid 0']
+    assert cc.main([str(j), '--quiet']) == 1 and cc.main([str(j), '--quiet', '--max-undecided', '1']) == 0
+
+
+def test_too_many_undecided_is_reported_beside_invalid_certificates(tmp_path):
+    c = tet_contacts(tmp_path)
+    certs = [{'quad': [0, 1, 2, 3], 'verdict': 'undecided'}, nfc_cert(range(4), (0,) * 6)]
+    out = check(write_certs(tmp_path / 'c.json', certs, '1/2', c))
+    assert out.returncode == 1
+    assert out.stdout.splitlines() == ['checked 2 certificates: fc 0, not-fc 1, undecided 1; invalid 1',
+                                       'invalid: quad [0, 1, 2, 3]: direction is zero',
+                                       'too many undecided: 1 > 0 (--max-undecided)']
+    # allowing the undecided one does not excuse the invalid one
+    assert check(write_certs(tmp_path / 'c.json', certs, '1/2', c), '--max-undecided', '1').returncode == 1
+
+
+@pytest.mark.parametrize('bad', ['-1', 'x', '1.5'])
+def test_max_undecided_must_be_a_count(tmp_path, bad):
+    c = tet_contacts(tmp_path)
+    out = check(write_certs(tmp_path / 'c.json', [fc_cert(range(4), tet_forces(0))], '1/2', c), '--max-undecided', bad)
+    assert out.returncode == 2 and out.stdout == ''
+    assert '--max-undecided' in out.stderr
 
 
 def test_mu_mismatch_exits_1(tmp_path):
@@ -322,12 +366,55 @@ def test_header_mismatches_exit_1(tmp_path):
     ([0, 1, 2, 4], 'index 4 out of range 0..3'),
     ([0, 1, 2, -1], 'index -1 out of range 0..3'),
     ([0, 1, 1, 2], 'repeated index'),
+    ([3, 0, 3, 3], 'repeated index'),
+    ([0, 1, 2], '"quad" has 3 indices, not 4'),
+    ([0, 1], '"quad" has 2 indices, not 4'),
+    ([0], '"quad" has 1 index, not 4'),
+    ([0, 1, 2, 3, 0], '"quad" has 5 indices, not 4'),
 ])
 def test_bad_indices_exit_1(tmp_path, quad, reason):
     c = tet_contacts(tmp_path)
     out = check(write_certs(tmp_path / 'c.json', [fc_cert(quad, tet_forces(0))], '1/2', c))
     assert out.returncode == 1
     assert out.stdout.splitlines()[1] == 'invalid: quad [%s]: %s' % (', '.join(map(str, quad)), reason)
+
+
+@pytest.mark.parametrize('verdict', ['fc', 'not-fc', 'undecided'])
+@pytest.mark.parametrize('quad, reason', [
+    ([0, 1, 2], '"quad" has 3 indices, not 4'),
+    ([0, 1, 2, 3, 4], '"quad" has 5 indices, not 4'),
+    ([0, 1, 2, 2], 'repeated index'),
+    ([0, 1, 2, 5], 'index 5 out of range 0..4'),
+])
+def test_quads_need_four_distinct_in_range_indices_for_every_verdict(tmp_path, verdict, quad, reason):
+    # five contacts on the face z = 0: the not-fc direction (0, 0, -1, 0, 0, 0) is sound for every subset of them,
+    # so only the quad's shape can make the not-fc and undecided entries invalid
+    c = write_contacts(tmp_path / 'face5.contacts', FACE + [(0, 0, 0, 0, 0, 1)], mu='0x1p-2')
+    cert = {'fc': fc_cert(quad, [(0, 0, 1)] * len(quad)), 'not-fc': nfc_cert(quad, (0, 0, -1, 0, 0, 0)),
+            'undecided': {'quad': quad, 'verdict': 'undecided'}}[verdict]
+    out = check(write_certs(tmp_path / 'c.json', [cert], '1/4', c), '--max-undecided', '1')
+    assert out.returncode == 1, out.stdout
+    lines = out.stdout.splitlines()
+    assert lines[0] == 'checked 1 certificates: fc %d, not-fc %d, undecided %d; invalid 1' \
+        % tuple(int(verdict == v) for v in ('fc', 'not-fc', 'undecided'))
+    assert lines[1:] == ['invalid: quad [%s]: %s' % (', '.join(map(str, quad)), reason)]
+    # the same entry on a well-formed quad: not-fc and undecided pass
+    if verdict != 'fc':
+        cert['quad'] = [0, 1, 2, 4]
+        assert check(write_certs(tmp_path / 'd.json', [cert], '1/4', c), '--max-undecided', '1').returncode == 0
+
+
+def test_two_index_quads_are_rejected_even_when_the_certificate_is_sound(tmp_path):
+    # the antipodal pair's not-fc direction is a sound certificate for the quad [0, 1] (see above), but fcv writes
+    # quads of four contacts: a two-index quad is malformed
+    p1, p2 = (Fraction(1), Fraction(0), Fraction(0)), (Fraction(-1), Fraction(1), Fraction(0))
+    b = tuple(y - x for x, y in zip(p1, p2))
+    c = write_contacts(tmp_path / 'pair.contacts', [p1 + b, p2 + tuple(-x for x in b)] * 2, mu='0x1p-1')
+    a = tuple(-x for x in cross(b, p1))
+    assert check(write_certs(tmp_path / 'c.json', [nfc_cert(range(4), a + b)], '1/2', c)).returncode == 0
+    out = check(write_certs(tmp_path / 'd.json', [nfc_cert([0, 1], a + b)], '1/2', c))
+    assert out.returncode == 1
+    assert out.stdout.splitlines()[1] == 'invalid: quad [0, 1]: "quad" has 2 indices, not 4'
 
 
 def test_bad_entries_exit_1(tmp_path):
@@ -342,7 +429,11 @@ def test_bad_entries_exit_1(tmp_path):
     lines = out.stdout.splitlines()
     assert lines[0] == 'checked 5 certificates: fc 0, not-fc 0, undecided 3; invalid 5'
     assert lines[1] == 'invalid: quad [0, 1, 2, 3]: unknown verdict "maybe"'
+    assert lines[2] == 'invalid: quad [0]: "quad" has 1 index, not 4'
+    assert lines[3] == 'invalid: entry 2: "quad" is not a list of 4 integers'
+    assert lines[4] == 'invalid: entry 3: "quad" is not a list of 4 integers'
     assert lines[5] == 'invalid: entry 4: entry is not an object'
+    assert lines[6:] == ['too many undecided: 3 > 0 (--max-undecided)']
 
 
 def test_at_most_20_invalid_lines(tmp_path):
@@ -424,13 +515,244 @@ def test_contacts_location(tmp_path):
 def test_progress_on_stderr(tmp_path):
     c = tet_contacts(tmp_path)
     j = write_certs(tmp_path / 'c.json', [{'quad': [0, 1, 2, 3], 'verdict': 'undecided'}] * 20000, '1/2', c)
-    out = check(j)
+    out = check(j, '--max-undecided', '20000')
     assert out.returncode == 0
     assert out.stderr.splitlines() == ['check_certificates: 10000/20000 certificates, 0 invalid',
                                        'check_certificates: 20000/20000 certificates, 0 invalid']
-    out = check(j, '--quiet')
+    out = check(j, '--quiet', '--max-undecided', '20000')
     assert out.returncode == 0 and out.stderr == ''
     assert out.stdout.startswith('checked 20000 certificates: fc 0, not-fc 0, undecided 20000; invalid 0')
+
+
+# ---------------------------------------------------------------- 5b. coverage of the compared queries (--compare-json)
+
+FACE5 = FACE + [(0, 0, 0, 0, 0, 1)]  # five contacts on the face z = 0: (0, 0, -1, 0, 0, 0) is not-fc for every quad
+ALL5 = [list(x) for x in itertools.combinations(range(5), 4)]
+
+
+def face5(tmp_path):
+    return write_contacts(tmp_path / 'face5.contacts', FACE5, mu='0x1p-2')
+
+
+def write_compare(path, contacts_file, n, queries, oracle='complete', counts=(0, None, None), sample=None,
+                  obj='obj', dim=3, mu=0.25):
+    """A compare JSON shaped like the one of `fcv compare FILE3D --json PATH` (harness/compare3d.cpp)."""
+    doc = {'input': {'file': str(contacts_file), 'object': obj, 'dim': dim, 'n': n, 'mu': mu}, 'queries': queries}
+    if sample is not None:
+        doc['sample'] = sample
+    doc['oracle'] = oracle
+    for k, v in zip(('oracle_fc', 'oracle_not_fc', 'oracle_undecided'), counts):
+        if v is not None:
+            doc[k] = v
+    doc['methods'] = [{'name': oracle, 'fc': counts[0]}]
+    path.write_text(json.dumps(doc), encoding='utf-8')
+    return path
+
+
+def face5_run(tmp_path, quads, sample=None, queries=None, counts=None, **kw):
+    """Certificates (not-fc) on the given quads and the matching compare JSON: (certificate path, compare path)."""
+    c = face5(tmp_path)
+    certs = [nfc_cert(qd, (0, 0, -1, 0, 0, 0)) for qd in quads]
+    j = write_certs(tmp_path / 'c.json', certs, '1/4', c, n=5)
+    cmp = write_compare(tmp_path / 'cmp.json', c, 5, len(quads) if queries is None else queries, sample=sample,
+                        counts=(0, len(quads), 0) if counts is None else counts, **kw)
+    return j, cmp
+
+
+def compare_lines(out):
+    return [x for x in out.stdout.splitlines() if x.startswith('invalid: compare: ')]
+
+
+def test_compare_json_all_quadruples_exactly_once(tmp_path):
+    j, cmp = face5_run(tmp_path, ALL5)
+    out = check(j, '--compare-json', cmp)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert out.stdout.splitlines() == ['checked 5 certificates: fc 0, not-fc 5, undecided 0; invalid 0']
+    # any order of the quads and of the indices inside a quad is the same coverage
+    j, cmp = face5_run(tmp_path, [list(reversed(x)) for x in reversed(ALL5)])
+    assert check(j, '--compare-json', cmp).returncode == 0
+    assert check(j).returncode == 0  # without --compare-json nothing is asked of the coverage
+
+
+def test_compare_json_queries_count_differs(tmp_path):
+    j, cmp = face5_run(tmp_path, ALL5, queries=6)
+    out = check(j, '--compare-json', cmp)
+    assert out.returncode == 1, out.stdout
+    assert out.stdout.splitlines()[0] == 'checked 5 certificates: fc 0, not-fc 5, undecided 0; invalid 0'
+    assert compare_lines(out) == ['invalid: compare: compare JSON has 6 queries, the certificate file has 5 '
+                                  'certificates']
+    j, cmp = face5_run(tmp_path, ALL5[:3], queries=4, sample={'count': 4, 'seed': 1})
+    out = check(j, '--compare-json', cmp)
+    assert out.returncode == 1
+    assert 'invalid: compare: compare JSON has 4 queries, the certificate file has 3 certificates' in out.stdout
+    assert 'invalid: compare: compare JSON sample.count is 4, the certificate file has 3 certificates' in out.stdout
+
+
+def test_compare_json_missing_quadruple(tmp_path):
+    # the count agrees (queries 4) but the run was on all C(5, 4) = 5 quadruples: [0, 1, 3, 4] has no certificate
+    j, cmp = face5_run(tmp_path, [x for x in ALL5 if x != [0, 1, 3, 4]])
+    out = check(j, '--compare-json', cmp)
+    assert out.returncode == 1, out.stdout
+    assert compare_lines(out) == [
+        'invalid: compare: 1 of the C(5, 4) = 5 quadruples have no certificate (the compare JSON has no "sample": '
+        'all quadruples were compared)',
+        'invalid: compare: quadruple [0, 1, 3, 4] has no certificate']
+    # with a "sample" object the same certificates are a complete answer to a sample of 4 quadruples
+    j, cmp = face5_run(tmp_path, [x for x in ALL5 if x != [0, 1, 3, 4]], sample={'count': 4, 'seed': 7})
+    out = check(j, '--compare-json', cmp)
+    assert out.returncode == 0, out.stdout
+
+
+@pytest.mark.parametrize('sample', [None, {'count': 5, 'seed': 1}])
+@pytest.mark.parametrize('dup', [[0, 1, 2, 3], [3, 1, 0, 2]])
+def test_compare_json_duplicated_quadruple(tmp_path, sample, dup):
+    # five certificates, as many as the queries, but [0, 1, 2, 3] twice (as given or permuted) and [1, 2, 3, 4] never
+    quads = [x for x in ALL5 if x != [1, 2, 3, 4]] + [dup]
+    j, cmp = face5_run(tmp_path, quads, sample=sample)
+    out = check(j, '--compare-json', cmp)
+    assert out.returncode == 1, out.stdout
+    lines = compare_lines(out)
+    assert lines[:2] == ['invalid: compare: 1 quadruples have more than one certificate (1 certificates too many)',
+                         'invalid: compare: quadruple [0, 1, 2, 3] has 2 certificates']
+    if sample is None:
+        assert lines[2:] == ['invalid: compare: 1 of the C(5, 4) = 5 quadruples have no certificate (the compare '
+                             'JSON has no "sample": all quadruples were compared)',
+                             'invalid: compare: quadruple [1, 2, 3, 4] has no certificate']
+    else:
+        assert lines[2:] == []
+
+
+def test_compare_json_oracle_counts(tmp_path):
+    # an fc certificate: the tetrahedral grasp (mu 1/2)
+    t = tet_contacts(tmp_path)
+    certs = [fc_cert(range(4), tet_forces(0))]
+    j = write_certs(tmp_path / 't.json', certs, '1/2', t, n=4)
+    ok = write_compare(tmp_path / 'ok.json', t, 4, 1, counts=(1, 0, 0), mu=0.5)
+    assert check(j, '--compare-json', ok).returncode == 0
+    for counts, line in [((0, 0, 0), 'compare JSON has oracle_fc 0, the certificate file has 1 "fc" certificates'),
+                         ((1, 1, 0), 'compare JSON has oracle_not_fc 1, the certificate file has 0 "not-fc" '
+                                     'certificates'),
+                         ((1, 0, 1), 'compare JSON has oracle_undecided 1, the certificate file has 0 "undecided" '
+                                     'certificates')]:
+        bad = write_compare(tmp_path / 'bad.json', t, 4, 1, counts=counts, mu=0.5)
+        out = check(j, '--compare-json', bad)
+        assert out.returncode == 1, (counts, out.stdout)
+        assert compare_lines(out) == ['invalid: compare: ' + line]
+    # only oracle_fc is required: without oracle_not_fc / oracle_undecided those are not compared
+    assert check(j, '--compare-json', write_compare(tmp_path / 'fc.json', t, 4, 1, counts=(1, None, None),
+                                                    mu=0.5)).returncode == 0
+    # the undecided count of the JSON is compared as well as limited by --max-undecided
+    j2, cmp2 = face5_run(tmp_path, ALL5, counts=(0, 5, 0))
+    doc = json.loads(j2.read_text())
+    doc['certificates'][4] = {'quad': ALL5[4], 'verdict': 'undecided'}
+    j2.write_text(json.dumps(doc))
+    out = check(j2, '--compare-json', cmp2, '--max-undecided', '1')
+    assert out.returncode == 1
+    assert compare_lines(out) == [
+        'invalid: compare: compare JSON has oracle_not_fc 5, the certificate file has 4 "not-fc" certificates',
+        'invalid: compare: compare JSON has oracle_undecided 0, the certificate file has 1 "undecided" certificates']
+    write_compare(cmp2, tmp_path / 'face5.contacts', 5, 5, counts=(0, 4, 1))
+    assert check(j2, '--compare-json', cmp2, '--max-undecided', '1').returncode == 0
+    assert check(j2, '--compare-json', cmp2).returncode == 1  # --max-undecided 0 still applies
+
+
+@pytest.mark.parametrize('kw, line', [
+    ({'n': 6}, 'compare JSON input.n is 6, the contacts file has 5 contacts'),
+    ({'obj': 'other'}, 'compare JSON input.object is "other", the certificate file has "obj"'),
+    ({'dim': 2}, 'compare JSON input.dim is 2, not 3'),
+    ({'mu': 0.5}, 'compare JSON input.mu is 0.5, the contacts file mu is 0.25'),
+    ({'oracle': 'exact'}, 'compare JSON oracle is "exact"; fcv writes certificates only for the oracle "complete"'),
+])
+def test_compare_json_describes_another_run(tmp_path, kw, line):
+    c = face5(tmp_path)
+    j = write_certs(tmp_path / 'c.json', [nfc_cert(x, (0, 0, -1, 0, 0, 0)) for x in ALL5], '1/4', c, n=5)
+    args = dict(n=5, queries=5, counts=(0, 5, 0))
+    args.update(kw)
+    cmp = write_compare(tmp_path / 'cmp.json', c, args.pop('n'), args.pop('queries'), **args)
+    out = check(j, '--compare-json', cmp)
+    assert out.returncode == 1, out.stdout
+    assert 'invalid: compare: ' + line in compare_lines(out)
+
+
+def test_compare_json_other_file(tmp_path):
+    c = face5(tmp_path)
+    j = write_certs(tmp_path / 'c.json', [nfc_cert(x, (0, 0, -1, 0, 0, 0)) for x in ALL5], '1/4', c, n=5)
+    cmp = write_compare(tmp_path / 'cmp.json', tmp_path / 'other.contacts', 5, 5, counts=(0, 5, 0))
+    out = check(j, '--compare-json', cmp)
+    assert out.returncode == 1
+    assert compare_lines(out) == ['invalid: compare: compare JSON input.file is %s, the certificate file has %s'
+                                  % (json.dumps(str(tmp_path / 'other.contacts')), json.dumps(str(c)))]
+
+
+@pytest.mark.parametrize('text', ['{"input": {', '[]', '{"queries": 5, "oracle": "complete", "oracle_fc": 0}',
+                                  '{"input": {"n": 5}, "oracle": "complete", "oracle_fc": 0}',
+                                  '{"input": {"n": 5}, "queries": "5", "oracle": "complete", "oracle_fc": 0}',
+                                  '{"input": {"n": 5}, "queries": 5, "oracle_fc": 0}',
+                                  '{"input": {"n": 5}, "queries": 5, "oracle": "complete"}',
+                                  '{"input": {"n": 5}, "queries": 5, "oracle": "complete", "oracle_fc": 0, '
+                                  '"oracle_not_fc": null}',
+                                  '{"input": {"n": 5}, "queries": 5, "oracle": "complete", "oracle_fc": 0, '
+                                  '"sample": 5}'])
+def test_malformed_compare_json_exits_2(tmp_path, text):
+    j, _ = face5_run(tmp_path, ALL5)
+    bad = tmp_path / 'bad.json'
+    bad.write_text(text)
+    out = check(j, '--compare-json', bad)
+    assert out.returncode == 2, out.stdout
+    assert out.stdout == '' and len(out.stderr.splitlines()) == 1 and out.stderr.startswith('check_certificates: ')
+    out = check(j, '--compare-json', tmp_path / 'nope.json')
+    assert out.returncode == 2 and 'no such compare JSON' in out.stderr
+
+
+def small_spatial_file(tmp_path, k):
+    """The first k contacts of corpus/3d/sphere.contacts, as a contacts file of its own."""
+    rows, head = [], []
+    for line in (ROOT / 'corpus' / '3d' / 'sphere.contacts').read_text().splitlines():
+        tok = line.split('#', 1)[0].split()
+        if not tok:
+            continue
+        if tok[0] in ('fcv-contacts', 'object', 'dim', 'mu'):
+            head.append(line)
+        elif tok[0] != 'count':
+            rows.append(line)
+    path = tmp_path / ('sphere%d.contacts' % k)
+    path.write_text('\n'.join(head + ['count %d' % k] + rows[:k]) + '\n')
+    return path
+
+
+def fcv_compare(fcv, tmp_path, contacts, *extra):
+    certs, js = tmp_path / 'certs.json', tmp_path / 'compare.json'
+    r = run(fcv, 'compare', contacts, '--methods', 'complete', '--certificates', certs, '--json', js, '--quiet',
+            *extra)
+    assert r.returncode == 0, r.stderr
+    return certs, js
+
+
+def test_compare_json_of_a_real_run(fcv, tmp_path):
+    # all C(9, 4) = 126 quadruples: every quad fcv writes has four distinct indices, and the coverage is exact
+    contacts = small_spatial_file(tmp_path, 9)
+    certs, js = fcv_compare(fcv, tmp_path, contacts)
+    doc = json.loads(certs.read_text())
+    assert len(doc['certificates']) == 126 == json.loads(js.read_text())['queries']
+    assert all(len(x['quad']) == 4 == len(set(x['quad'])) for x in doc['certificates'])
+    und = str(json.loads(js.read_text())['oracle_undecided'])
+    out = check(certs, '--compare-json', js, '--max-undecided', und)
+    assert out.returncode == 0, out.stdout + out.stderr
+    # dropping one certificate, or doubling one, is noticed
+    for k, mutate in enumerate([lambda cs: cs[:-1], lambda cs: cs[:-1] + cs[:1], lambda cs: cs + cs[:1]]):
+        bad = dict(doc, certificates=mutate(doc['certificates']))
+        p = tmp_path / ('bad%d.json' % k)
+        p.write_text(json.dumps(bad))
+        out = check(p, '--compare-json', js, '--max-undecided', und)
+        assert out.returncode == 1, (k, out.stdout)
+        assert compare_lines(out), (k, out.stdout)
+    # a fixed-seed sample of 40 of the C(30, 4) quadruples: the count and the duplicates are checked
+    contacts = small_spatial_file(tmp_path, 30)
+    certs, js = fcv_compare(fcv, tmp_path, contacts, '--sample', '40', '--seed', '5')
+    assert 'sample' in json.loads(js.read_text())
+    und = str(json.loads(js.read_text())['oracle_undecided'])
+    out = check(certs, '--compare-json', js, '--max-undecided', und)
+    assert out.returncode == 0, out.stdout + out.stderr
 
 
 # ---------------------------------------------------------------- 6. exact doubles
@@ -452,12 +774,12 @@ def test_parser_takes_the_exact_double():
 def test_certificate_valid_only_with_the_exact_double(tmp_path, xtok):
     # p1 = (x, 1, 0), p2 = (x, -1, 0), normals along the line through them: the direction
     # v = (-b x p1, b) with b = p2 - p1 = (0, -2, 0) is (0, 0, -2x, 0, -2, 0), exact only for x = double(0.1)
-    rows = [(xtok, 1, 0, 0, -1, 0), (xtok, -1, 0, 0, 1, 0)]
+    rows = [(xtok, 1, 0, 0, -1, 0), (xtok, -1, 0, 0, 1, 0)] * 2  # a quad of the two points, each twice
     c = write_contacts(tmp_path / 'x.contacts', rows, mu='0x1p-1')
     x = Fraction(0.1)
-    out = check(write_certs(tmp_path / 'c.json', [nfc_cert([0, 1], (0, 0, -2 * x, 0, -2, 0))], '1/2', c))
+    out = check(write_certs(tmp_path / 'c.json', [nfc_cert(range(4), (0, 0, -2 * x, 0, -2, 0))], '1/2', c))
     assert out.returncode == 0, out.stdout
-    out = check(write_certs(tmp_path / 'd.json', [nfc_cert([0, 1], (0, 0, Fraction(-1, 5), 0, -2, 0))], '1/2', c))
+    out = check(write_certs(tmp_path / 'd.json', [nfc_cert(range(4), (0, 0, Fraction(-1, 5), 0, -2, 0))], '1/2', c))
     assert out.returncode == 1
     assert 'outside the dual friction cone' in out.stdout
 

@@ -1,0 +1,31 @@
+// fuzz/fuzz_planar_batch.cpp — libFuzzer target for what production runs on whole contact sets: the bytes decode
+// through fuzz/generators.hpp's whole-set decoders (5–40 contacts: polygon sides with bit-identical normals,
+// concurrent pencils, parallel lines, repeats; subnormal, tiny, huge and mixed exponents), and `compare` runs on all
+// their quadruples with --check-oracles: the sign table, findints-exact's n-contact pencils, per-quadruple exact,
+// findints-exact, quickhull and lp against the rational reference exact-gmp (harness/oracle_check.hpp). Any
+// disagreement between exact paths is a bug in fcv: the reproducer is printed and the target aborts.
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+
+#include "fuzz/generators.hpp"
+#include "harness/compare.hpp"
+#include "model/contacts_io.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace fcv;
+  fuzz::ByteWords words(data, size);
+  std::string cls;
+  ContactSet cs = fuzz::decode_whole(words, &cls);
+  cs.file = "fuzz input (" + cls + ")";
+  CompareOptions co;
+  co.progress = false;
+  co.check_oracles = true;
+  co.check.per_quad_budget = 64;  // quickhull, lp and findints-exact per quadruple on a spread of 64 quadruples
+  const CompareResult r = compare(cs, {}, co);
+  if (!r.check.ok()) {
+    std::fprintf(stderr, "fcv fuzz: %s\nthe whole set:\n%s", r.check.bugs.at(0).c_str(), format_contacts(cs).c_str());
+    std::abort();
+  }
+  return 0;
+}

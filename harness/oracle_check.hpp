@@ -1,0 +1,57 @@
+// harness/oracle_check.hpp — the kernel checker of the exact tier (docs: `fcv compare --check-oracles`).
+// In the spirit of CGAL's Kernel_checker: every exact path decides the same queries through the route it really
+// takes in production, and any two answers that differ are a bug in fcv. Planar frictionless sets:
+//   exact (sign table)          the O(n³) SignTable behind `compare`, `enumerate --method exact` and the report
+//   findints-exact (pencils)    the n-contact enumeration with exact angular pencils (its whole-set run)
+//   exact (per quadruple)       interval filter, then Mpzf, one quadruple at a time (`classify`, `--sample`)
+//   exact-gmp                   rational cofactors in mpq_class — the reference: it shares no code with the others
+//   findints-exact (per quad)   Algorithm 1 on the quadruple's four contacts alone
+//   quickhull, lp               the oracles (CGAL quickhull on an exact kernel; the exact LP)
+//   the judge's verdicts        the bits `compare` judged with (whichever path produced them)
+// The two batch paths and the judge are compared on every query; exact-gmp and per-quadruple exact on every query
+// too when there are at most `reference_budget`, otherwise on that many spread evenly over the query order; the
+// slower per-quadruple paths on `per_quad_budget` of those, spread evenly (said in the result: `decided` per path). A batch path needs the whole set's C(n,4) bits and is left out (and
+// said so) above the all-quadruple limit.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "harness/json.hpp"
+#include "model/contacts.hpp"
+#include "model/quad.hpp"
+
+namespace fcv {
+
+struct OracleCheckOptions {
+  std::uint64_t reference_budget = 1000000;  // queries decided by exact-gmp and exact (per quadruple)
+  std::uint64_t per_quad_budget = 20000;     // of those, decided by findints-exact (per quad), quickhull and lp
+  std::size_t max_bugs = 5;  // disagreements described in full (all are counted)
+  bool progress = false;
+};
+
+struct OraclePath {
+  std::string name;
+  std::uint64_t decided = 0;        // queries this path decided
+  std::uint64_t disagreements = 0;  // of which it disagreed with the reference (exact-gmp) or, for the batch paths
+                                    // and the judge on the queries the reference did not decide, with each other
+};
+
+struct OracleCheck {
+  std::uint64_t queries = 0, reference_decided = 0;
+  std::vector<OraclePath> paths;
+  std::vector<std::string> bugs;    // one message each: the paths, their verdicts, the quadruple, a reproducer file
+  std::uint64_t disagreements = 0;  // queries on which any two paths differ
+  std::vector<std::string> notes;   // paths left out, and why
+  bool ok() const { return disagreements == 0; }
+};
+
+// qs: the queries (null: every quadruple, index = colex rank); judge: the verdicts compare used, indexed the same way;
+// judge_name: which method produced them.
+OracleCheck check_planar_oracles(const ContactSet& cs, const std::vector<Quad>* qs, const BitVec& judge,
+                                 const std::string& judge_name, const OracleCheckOptions& opt = {});
+
+void oracle_check_json(Json& j, const OracleCheck& c);
+std::string oracle_check_text(const OracleCheck& c);
+
+}  // namespace fcv
