@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "exact/planar_fc_memo.hpp"
+#include "model/stage_tally.hpp"
 #include "model/box_search.hpp"
 #include "model/wrench.hpp"
 
@@ -92,7 +93,11 @@ class Engine {
           CGAL::Protect_FPU_rounding<true> guard;
           sg = orient.filtered_sign(cr[x], y);
         }
-        return sg != 2 ? sg : orient.exact_sign(c, x, y, stats);
+        if (sg != 2) {
+          stage_add(&StageTally::interval);
+          return sg;
+        }
+        return orient.exact_sign(c, x, y, stats);
       };
       order.clear();
       {
@@ -180,6 +185,7 @@ class Engine {
     if (hab == 0) return;  // w_b ∥ w_a: every point is on the f'_y axis
     const std::uint32_t pab = pos(a, b), pba = pos(b, a), ga = groups_[a], gb = groups_[b];
     undecided_.clear();
+    std::uint64_t filtered = 0;
     {
       CGAL::Protect_FPU_rounding<true> guard;
       const I norm_a = CGAL::sqrt(gram_i(a, a)), norm_b = CGAL::sqrt(gram_i(b, b));
@@ -187,9 +193,12 @@ class Engine {
         if (pos(a, q) == pab || h(a, q) == 0) { flags_[q] = 3; continue; }  // det(w_a, w_b, w_q) = 0: on the axis
         const int f = flag_filtered(a, b, q, norm_a, norm_b);
         flags_[q] = static_cast<std::int8_t>(f);
+        ++filtered;
         if (f == 2) undecided_.push_back(q);
       }
     }
+    stage_add(&StageTally::interval, filtered - undecided_.size());
+    stage_add(&StageTally::mpzf, undecided_.size());
     for (std::uint32_t q : undecided_) flags_[q] = static_cast<std::int8_t>(flag_exact(a, b, q));
     // Buckets (0 L−, 1 R−, 2 L+, 3 R+, 4 L0, 5 R0, 6 on the axis) with two integer coordinates per point, in which
     // every comparison FINDINTS makes is a comparison of numbers. The cyclic ranks of q's lines about w_a and w_b,

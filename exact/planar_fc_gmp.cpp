@@ -1,6 +1,7 @@
 // exact/planar_fc_gmp.cpp — see planar_fc_gmp.hpp.
 #include "exact/planar_fc_gmp.hpp"
 
+#include "model/stage_tally.hpp"
 #include "model/exact_number.hpp"
 
 namespace fcv::ex {
@@ -13,6 +14,7 @@ int det3_sign(const Row& a, const Row& b, const Row& c) {
   mpq_class m1 = b[0] * c[2] - b[2] * c[0];
   mpq_class m2 = b[0] * c[1] - b[1] * c[0];
   mpq_class d = a[0] * m0 - a[1] * m1 + a[2] * m2;
+  stage_add(&StageTally::gmp);
   return sgn(d);
 }
 }  // namespace

@@ -1,6 +1,8 @@
 // exact/planar_fc_memo.cpp — see planar_fc_memo.hpp.
 #include "exact/planar_fc_memo.hpp"
 
+#include "model/stage_tally.hpp"
+
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Mpzf.h>
 
@@ -122,8 +124,12 @@ int orientation(const PlanarWrenchExpr& a, const PlanarWrenchExpr& b, const Plan
     s = orientation_interval(a, b, c);
   }
   if (stats) ++stats->signs;
-  if (s != 2) return s;
+  if (s != 2) {
+    stage_add(&StageTally::interval);
+    return s;
+  }
   if (stats) ++stats->fallbacks;
+  stage_add(&StageTally::mpzf);
   return orientation_mpzf(a, b, c);
 }
 
@@ -157,9 +163,11 @@ int Orientations::exact_sign(std::uint32_t i, std::uint32_t j, std::uint32_t k, 
   const int s = equal_force_sign(w_, tau_, i, j, k);
   if (s != 2) {
     ++stats.equal_forces;
+    stage_add(&StageTally::error_free);
     return s;
   }
   ++stats.fallbacks;
+  stage_add(&StageTally::mpzf);
   return orientation_mpzf(w_[i], w_[j], w_[k]);
 }
 
@@ -187,6 +195,7 @@ SignTable::SignTable(const std::vector<PlanarWrenchExpr>& w) : n_(static_cast<st
       }
   }
   stats_.signs = s_.size();
+  stage_add(&StageTally::interval, s_.size() - undecided.size());
   for (std::uint64_t r : undecided) {
     const auto [i, j, k] = unrank3(r);
     s_[r] = static_cast<std::int8_t>(orient.exact_sign(i, j, k, stats_));

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "model/stage_tally.hpp"
 #include "float/isolated_worker.hpp"
 #include "float/nsc_filter.hpp"
 #include "float/nsc_filter_algorithm.hpp"
@@ -163,10 +164,12 @@ NscOutcome core_stage(const ContactSet& cs, const Quad& q, NscVariant v, int* ti
   CoreReply rp{};
   if (!worker.call(&rq, &rp)) {
     g_undecided.fetch_add(1, std::memory_order_relaxed);
+    stage_add(&StageTally::undecided);
     if (ties) *ties = 0;
     return NscOutcome{true, -1, "exact evaluation undecided (CORE::Expr failed)", true};
   }
   if (ties) *ties = rp.ties;
+  stage_add(&StageTally::core);
   return NscOutcome{rp.pass != 0, static_cast<std::int8_t>(rp.test), rp.branch};
 }
 }  // namespace
@@ -189,6 +192,7 @@ NscOutcome nsc_filter_exact(const ContactSet& cs, const Quad& q, NscVariant v, i
     try {
       const NscOutcome o = nsc::nsc_filter<nsc::Ti>(four, kFirstFour, v, ties, fix_521);
       if (used_core) *used_core = false;
+      stage_add(&StageTally::interval);
       return o;
     } catch (const nsc::UncertainSign&) {
     }

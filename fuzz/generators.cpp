@@ -177,8 +177,10 @@ double scaled(double x, int e) {
 // random dyadic contacts. `exp_mode` then rescales: 0 none, 1 all positions by one 2^e (e in [−1000, 960]),
 // 2 each normal by its own 2^e (e in [−1074, 1023]), 3 single components tiny or huge (mixed exponents within a
 // normal, subnormals among them), 4 all of 1–3.
+int g_whole_max = 40;
+
 ContactSet whole_set(WordSource& s, int exp_mode, const char* name) {
-  const int n = 5 + s.range(0, 35);
+  const int n = 5 + s.range(0, g_whole_max - 5);
   std::vector<Contact> v;
   while (static_cast<int>(v.size()) < n) {
     switch (s.below(5)) {
@@ -261,6 +263,8 @@ ContactSet whole_mixed(WordSource& s) { return whole_set(s, 3, "whole-mixed-expo
 ContactSet whole_all(WordSource& s) { return whole_set(s, 4, "whole-all"); }
 
 }  // namespace
+
+void set_whole_set_max_contacts(int n) { g_whole_max = std::max(5, std::min(40, n)); }
 
 const std::vector<GeneratorClass>& whole_set_classes() {
   static const std::vector<GeneratorClass> g = {

@@ -48,5 +48,8 @@ ContactSet decode_any(WordSource& src, std::string* class_name = nullptr);
 // whole-scaled-positions, whole-scaled-normals, whole-mixed-exponents, whole-all.
 const std::vector<GeneratorClass>& whole_set_classes();
 ContactSet decode_whole(WordSource& src, std::string* class_name = nullptr);
+// The largest whole set the decoders make (5…40, default 40): `fcv fuzz --whole-max-contacts` (long campaigns of
+// many small whole sets). Not thread-safe: set it before decoding.
+void set_whole_set_max_contacts(int n);
 
 }  // namespace fcv::fuzz

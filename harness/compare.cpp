@@ -178,13 +178,21 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
     qs.count = quad_count(cs.size());
   }
   r.queries = qs.count;
+  StageCounts st0 = stage_tally().read();
+  auto note_stages = [&](const std::string& name) {
+    const StageCounts now = stage_tally().read(), d = stage_delta(st0, now);
+    if (d.total()) r.stages.emplace_back(name, d);
+    st0 = now;
+  };
   const BitVec oracle = verdicts(*r.oracle, cs, qs, nullptr, opt.progress, nullptr, &r.oracle_seconds);
   r.oracle_fc = oracle.count();
+  note_stages(r.oracle->name);
   if (opt.check_oracles) {
     OracleCheckOptions co = opt.check;
     co.progress = opt.progress;
     r.check = check_planar_oracles(cs, qs.sample, oracle, r.oracle->name, co);
     r.checked = true;
+    note_stages("oracle check");
   }
 
   std::map<std::vector<double>, BitVec> fw_cache;  // exact verdicts on a given set of float wrenches
@@ -192,8 +200,10 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
     MethodResult mr;
     mr.method = m;
     mr.hull_based = m->hull_based();
+    st0 = stage_tally().read();
     const BitVec v = m == r.oracle ? oracle : verdicts(*m, cs, qs, &oracle, opt.progress, &mr, &mr.seconds);
     if (m == r.oracle) mr.seconds = r.oracle_seconds;
+    else if (m->tier != Tier::Float) note_stages(m->name);
     mr.fc = v.count();
     mr.false_positive = v.count_and_not(oracle);
     mr.false_negative = oracle.count_and_not(v);
@@ -218,6 +228,7 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
           ex::planar_fc_exact_all(exprs, b, pp.hook());
         }
         it = fw_cache.emplace(std::move(key), std::move(b)).first;
+        note_stages("exact on the float wrenches of " + m->name);
       }
       fw = &it->second;
       mr.fw_fc = fw->count();
@@ -236,6 +247,7 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
     const auto& a = v.words();
     const auto& o = oracle.words();
     std::vector<Quad> ex;
+    st0 = stage_tally().read();  // attribution's exact evaluations are not a judge's run: not tallied
     for (std::size_t wi = 0; wi < a.size(); ++wi) {
       std::uint64_t x = a[wi] ^ o[wi];
       while (x) {
@@ -349,6 +361,24 @@ void compare_json(Json& j, const CompareResult& r, bool with_timing) {
     j.key("oracle_check");
     oracle_check_json(j, r.check);
   }
+  j.key("stages");
+  j.begin_object();
+  for (const auto& [name, c] : r.stages) {
+    j.key(name);
+    stages_json(j, c);
+  }
+  j.end_object();
+  j.end_object();
+}
+
+void stages_json(Json& j, const StageCounts& c) {
+  j.begin_object();
+  j.field("interval", c.interval);
+  j.field("error_free", c.error_free);
+  j.field("mpzf", c.mpzf);
+  j.field("gmp", c.gmp);
+  j.field("core", c.core);
+  j.field("undecided", c.undecided);
   j.end_object();
 }
 
@@ -383,6 +413,14 @@ std::string compare_table(const CompareResult& r) {
     s += b;
   }
   if (r.checked) s += oracle_check_text(r.check);
+  for (const auto& [name, c] : r.stages) {
+    std::snprintf(b, sizeof b,
+                  "stages of %s: interval %llu, error-free %llu, Mpzf %llu, GMP %llu, CORE %llu, undecided %llu\n",
+                  name.c_str(), (unsigned long long)c.interval, (unsigned long long)c.error_free,
+                  (unsigned long long)c.mpzf, (unsigned long long)c.gmp, (unsigned long long)c.core,
+                  (unsigned long long)c.undecided);
+    s += b;
+  }
   return s;
 }
 

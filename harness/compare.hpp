@@ -14,6 +14,7 @@
 
 #include "harness/json.hpp"
 #include "harness/oracle_check.hpp"
+#include "model/stage_tally.hpp"
 #include "harness/registry.hpp"
 #include "model/contacts.hpp"
 #include "model/quad.hpp"
@@ -63,7 +64,11 @@ struct CompareResult {
   std::vector<MethodResult> methods;
   bool checked = false;  // CompareOptions::check_oracles
   OracleCheck check;
+  // which stage decided the signs of each exact run (model/stage_tally.hpp), by run: the oracle and every exact or
+  // oracle method by name, "exact on the float wrenches of M", "oracle check"; runs that computed no sign are absent
+  std::vector<std::pair<std::string, StageCounts>> stages;
 };
+void stages_json(Json& j, const StageCounts& c);
 
 // Throws std::invalid_argument for unknown/unavailable methods or unsupported input (message for the CLI).
 CompareResult compare(const ContactSet& cs, const std::vector<std::string>& methods, const CompareOptions& opt);

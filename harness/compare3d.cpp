@@ -238,6 +238,7 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
       const double t0 = now_s();
       std::vector<std::uint8_t> ex(qs.size());
       const std::uint64_t undecided0 = flt::nsc_exact_undecided_count();
+      const StageCounts stages0 = stage_tally().read();
       {
         std::vector<std::thread> th;
         for (unsigned t = 0; t < 2; ++t)
@@ -248,6 +249,7 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
       }
       pp.hook()(qs.size(), qs.size());
       mr.exact_undecided = flt::nsc_exact_undecided_count() - undecided0;
+      mr.exact_stages = stage_delta(stages0, stage_tally().read());
       mr.exact_seconds = now_s() - t0;
       for (std::size_t i = 0; i < qs.size(); ++i) {
         const bool pass = said[i] == 1, epass = ex[i] == 1;
@@ -334,6 +336,8 @@ void compare_spatial_json(Json& j, const SpatialCompareResult& r, bool with_timi
         j.field("disagreements_with_float", m.float_vs_exact);
         j.field("soundness_violations", m.exact_soundness_violations);
         j.field("undecided", m.exact_undecided);
+        j.key("stages");
+        stages_json(j, m.exact_stages);
         j.key("specificity");
         if (r.oracle_not_fc) j.value(double(m.exact_rejected_not_fc) / double(r.oracle_not_fc));
         else j.null();

@@ -72,7 +72,7 @@ std::string fuzz_class_table(const fuzz::FuzzResult& fz, bool spatial) {
 struct ObjectRun {
   CompareResult cmp;
   CompareResult peers;
-  std::uint64_t sample = 0, qh_agree = 0, gmp_agree = 0;
+  std::uint64_t sample = 0, qh_agree = 0, gmp_agree = 0, lp_agree = 0, batch_agree = 0;
   const MethodResult* m(const std::string& name) const {
     for (const auto& r : cmp.methods)
       if (r.method->name == name) return &r;
@@ -85,15 +85,20 @@ struct ObjectRun {
 std::string run_report(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d,
                        const ReportOptions& opt) {
   std::vector<ObjectRun> runs;
-  const Method* qh = find_method("quickhull");
-  const Method* gmp = find_method("exact-gmp");
-  const Method* ex = find_method("exact");
   for (std::size_t oi = 0; oi < objects.size(); ++oi) {
     const ContactSet& cs = objects[oi];
     if (opt.progress) std::fprintf(stderr, "fcv report: %s (%zu contacts)\n", cs.object.c_str(), cs.size());
     CompareOptions co;
     co.progress = opt.progress;
+    // the kernel checker on the report's own run: the judge's bits (the sign table that fills the tables) against
+    // the sign table rebuilt and findints-exact's pencils on every quadruple, and against exact-gmp, per-quadruple
+    // exact, findints-exact, quickhull and lp on `oracle_sample` distinct quadruples spread over the colex order
+    co.check_oracles = opt.oracle_sample > 0;
+    co.check.reference_budget = opt.oracle_sample;
+    co.check.per_quad_budget = opt.oracle_sample;
     ObjectRun run{compare(cs, kMethods, co), {}};
+    if (run.cmp.checked && !run.cmp.check.ok())
+      throw std::runtime_error("BUG: exact paths disagree on " + cs.object + ": " + run.cmp.check.bugs.at(0));
     if (opt.peer_sample) {
       CompareOptions po = co;
       po.sample = opt.peer_sample;
@@ -105,14 +110,15 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
                           name.c_str(), find_method(name)->why_unavailable.c_str());
       run.peers = compare(cs, peers, po);
     }
-    // Independent oracles re-check the exact verdict on a fixed sample of quadruples.
-    SplitMix64 rng(0x5eedULL + oi);
-    for (unsigned s = 0; s < opt.oracle_sample; ++s) {
-      const Quad q = random_quad(rng, static_cast<std::uint32_t>(cs.size()));
-      const bool e = ex->decide(cs, q);
-      run.qh_agree += qh->decide(cs, q) == e;
-      run.gmp_agree += gmp->decide(cs, q) == e;
-      ++run.sample;
+    if (run.cmp.checked) {
+      const OracleCheck& c = run.cmp.check;
+      run.sample = c.reference_decided;
+      for (const auto& p : c.paths) {
+        if (p.name == "quickhull") run.qh_agree = p.decided - p.disagreements;
+        if (p.name.rfind("exact-gmp", 0) == 0) run.gmp_agree = p.decided - p.disagreements;
+        if (p.name == "lp") run.lp_agree = p.decided - p.disagreements;
+        if (p.name == "findints-exact (pencils)") run.batch_agree = p.decided - p.disagreements;
+      }
     }
     runs.push_back(std::move(run));
   }
@@ -311,12 +317,18 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
     }
   }
   md += "\n## Oracle cross-check\n\n";
-  md += "On a fixed random sample of quadruples per object, the independent oracle `quickhull` (CGAL quickhull, "
-        "exact kernel) and the plain GMP path `exact-gmp` re-decide every quadruple; the full C(40,4) and 10^5 "
-        "random-quadruple agreement runs are in the test suite.\n\n";
-  md += "| Test object | sampled quadruples | `quickhull` agrees | `exact-gmp` agrees |\n|---|---:|---:|---:|\n";
+  md += "The kernel checker (`fcv compare --check-oracles`) on the run that filled the tables above: the judge's "
+        "verdicts (the sign table of `exact`) against the sign table rebuilt and `findints-exact`'s n-contact "
+        "pencils on **every** quadruple, and against the rational reference `exact-gmp` (shares no code with the "
+        "others), the per-quadruple `exact`, `findints-exact` on the four contacts alone, `quickhull` and `lp` on " +
+        num(opt.oracle_sample) + " distinct quadruples spread evenly over the colex order. Any disagreement stops "
+        "the report (`fcv: BUG:`); the tests and `fcv fuzz` run the same checker on whole sets with subnormal, "
+        "tiny, huge and mixed exponents.\n\n";
+  md += "| Test object | all quadruples: judge = `findints-exact` pencils | spread quadruples | `exact-gmp` agrees | "
+        "`quickhull` agrees | `lp` agrees |\n|---|---:|---:|---:|---:|---:|\n";
   for (const auto& r : runs)
-    md += "| " + r.cmp.object + " | " + num(r.sample) + " | " + num(r.qh_agree) + " | " + num(r.gmp_agree) + " |\n";
+    md += "| " + r.cmp.object + " | " + num(r.batch_agree) + " | " + num(r.sample) + " | " + num(r.gmp_agree) + " | " +
+          num(r.qh_agree) + " | " + num(r.lp_agree) + " |\n";
   std::string md3;
   Json j3;
   if (!objects3d.empty()) {
@@ -359,8 +371,10 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
     j.key("oracle_check");
     j.begin_object();
     j.field("sample", r.sample);
+    j.field("all_quadruples_agree", r.batch_agree);
     j.field("quickhull_agrees", r.qh_agree);
     j.field("exact_gmp_agrees", r.gmp_agree);
+    j.field("lp_agrees", r.lp_agree);
     j.end_object();
     auto it = thesis().find(r.cmp.object);
     j.key("thesis");

@@ -14,7 +14,7 @@ struct ReportOptions {
   std::string corpus_label = "embedded corpus (corpus/2d)";
   bool timing = true;      // false: no times in the outputs, so two runs give the same bytes
   bool progress = true;
-  unsigned oracle_sample = 20000;  // quadruples per object on which quickhull and exact-gmp re-check exact
+  unsigned oracle_sample = 20000;  // --check-oracles on the report's run: quadruples per object for the per-quadruple paths (0: off)
   unsigned peer_sample = 20000;    // quadruples per object for the hull-based peers (0: no peer table)
   unsigned fuzz_count = 256;       // contact sets per degeneracy class in the fuzzing section (0: none)
   unsigned fuzz_count_3d = 16;     // the same for the spatial classes (with 3D objects; 0: none)

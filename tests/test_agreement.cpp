@@ -77,7 +77,7 @@ Contact circle_contact(SplitMix64& r) {  // centred at the origin: exact lines o
 TEST(Agreement, HundredThousandRandomQuadruples) {
   const auto objects = embedded_objects();
   SplitMix64 rng(424242);
-  std::uint64_t fc = 0, n_queries = 0;
+  std::uint64_t fc = 0, fc_by_generator[4] = {0, 0, 0, 0};
   const Method* ex = find_method("exact");
   const Method* gm = find_method("exact-gmp");
   const Method* qh = find_method("quickhull");
@@ -96,10 +96,18 @@ TEST(Agreement, HundredThousandRandomQuadruples) {
       ASSERT_EQ(e, gm->decide(cs, q)) << "generator " << g << " #" << i;
       ASSERT_EQ(e, qh->decide(cs, q)) << "generator " << g << " #" << i;
       fc += e;
-      ++n_queries;
+      fc_by_generator[g] += e;
     }
   }
-  EXPECT_EQ(n_queries, 100000u);
+  // the corpus, grid and random generators yield both verdicts: the agreement is not on one answer only (the
+  // near-concurrent circles are, as physics says of a frictionless disk, almost never FC: their count is printed)
+  for (int g = 0; g < 3; ++g) {
+    EXPECT_GT(fc_by_generator[g], 100u) << "generator " << g;
+    EXPECT_LT(fc_by_generator[g], 24900u) << "generator " << g;
+  }
+  std::printf("  FC per generator: corpus %llu, grid %llu, random %llu, circles %llu (of 25000 each)\n",
+              static_cast<unsigned long long>(fc_by_generator[0]), static_cast<unsigned long long>(fc_by_generator[1]),
+              static_cast<unsigned long long>(fc_by_generator[2]), static_cast<unsigned long long>(fc_by_generator[3]));
   EXPECT_GT(fc, 1000u);
   EXPECT_LT(fc, 99000u);
   std::printf("  100000 random quadruples, %llu FC: exact = exact-gmp = quickhull\n", static_cast<unsigned long long>(fc));
@@ -182,5 +190,28 @@ TEST(Agreement, SignTableEqualsRationalDeterminants) {
       cs.contacts.push_back(c);
     }
     check(cs, "sides+circle scale 2^" + std::to_string(std::ilogb(scale)));
+  }
+  // normals scaled too: each normal by its own 2^e, e from -1074 to 1023 (sides keep one bit-identical normal, so
+  // the equal-force rule meets products that underflow or are near the top), and single components made subnormal
+  // (mixed exponents within a normal). The pre-fix sign_cross2, which took an underflowed product for an exact 0,
+  // fails here.
+  for (int variant = 0; variant < 6; ++variant) {
+    ContactSet cs;
+    const double side_n[4][2] = {{0.6, 0.8}, {-0.6, -0.8}, {0.8, -0.6}, {0, 1}};
+    double side_scale[4];
+    for (auto& x : side_scale) x = std::ldexp(1.0, static_cast<int>(rng.below(2098)) - 1074);
+    for (int k = 0; k < 28; ++k) {
+      Contact c;
+      const int side = static_cast<int>(rng.below(4));
+      const auto& nn = side_n[side];
+      const double t = std::ldexp(static_cast<double>(rng.below(9)), -3);
+      const double sx = variant % 2 ? side_scale[side] : 1.0;
+      c.n = {nn[0] * sx, nn[1] * sx, 0};
+      if (c.n[0] == 0 && c.n[1] == 0) c.n = {0x1p-1074, 0, 0};
+      if (variant >= 2 && side == 3) c.n[0] = variant >= 4 ? -0x1p-1074 : 0x1p-1074 * (1 + variant);  // mixed
+      c.p = {nn[1] * t + nn[0], -nn[0] * t + nn[1], 0};
+      cs.contacts.push_back(c);
+    }
+    check(cs, "normals scaled, variant " + std::to_string(variant));
   }
 }

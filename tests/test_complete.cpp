@@ -5,6 +5,8 @@
 // misses as m doubles).
 #include <gtest/gtest.h>
 
+#include "python_checker.hpp"
+
 #include <cmath>
 
 #include "harness/compare.hpp"
@@ -42,11 +44,16 @@ std::vector<std::uint32_t> all(const ContactSet& cs) {
   return v;
 }
 
+// complete's verdict on the first four contacts; its certificate re-verified by scripts/check_certificates.py
 orc::Certificate decide(const ContactSet& cs) {
   const orc::CompleteOracle o(cs);
   const auto idx = all(cs);
   orc::Certificate c = o.decide(idx);
-  EXPECT_TRUE(o.valid(idx, c)) << orc::verdict_name(c.verdict);
+  if (cs.size() == 4) {
+    const auto pc = fcv::testing_support::python_check_certificates(cs, {Quad{0, 1, 2, 3}});
+    EXPECT_EQ(pc.status, 0) << orc::verdict_name(c.verdict) << ": " << pc.output;
+    EXPECT_EQ(pc.fc, c.verdict == orc::Verdict::FC ? 1u : 0u);
+  }
   return c;
 }
 
@@ -230,9 +237,8 @@ TEST(Complete, ExtremeExponentsNeitherCrashNorLie) {
       .add(0x1.4p+595, -0x1.2p+596, -0x1.8p+594, 0, 0x1p-532, 0);
   const orc::CompleteOracle o(b.cs);
   const auto c = o.decide(all(b.cs));
-  if (c.verdict != Verdict::Undecided) {
-    EXPECT_TRUE(o.valid(all(b.cs), c));
-  }
+  const auto pc = fcv::testing_support::python_check_certificates(b.cs, {Quad{0, 1, 2, 3}});
+  EXPECT_EQ(pc.status, 0) << pc.output;  // decided with a valid certificate, or undecided (counted, allowed)
 }
 
 TEST(Complete, BadlyScaledMarginalGraspFoundByTheFuzzer) {
@@ -254,7 +260,9 @@ TEST(Complete, BadlyScaledMarginalGraspFoundByTheFuzzer) {
   const std::vector<std::uint32_t> idx{0, 1, 2, 4};
   const orc::Certificate c = o.decide(idx);
   EXPECT_EQ(c.verdict, Verdict::NotFC);
-  EXPECT_TRUE(o.valid(idx, c));
+  const auto pc = fcv::testing_support::python_check_certificates(cs, {Quad{0, 1, 2, 4}});
+  EXPECT_EQ(pc.status, 0) << pc.output;
+  EXPECT_EQ(pc.not_fc, 1u);
   std::printf("[complete] fuzz marginal grasp: %s (stage %s); 8-edge pyramid at 256 bits + exact LP: %s\n",
               orc::verdict_name(c.verdict), c.stage.c_str(), linearized_fc(cs, idx, 8, true) ? "FC" : "not FC");
 }

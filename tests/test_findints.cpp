@@ -9,6 +9,7 @@
 #include <set>
 
 #include "exact/findints_exact.hpp"
+#include "exact/planar_fc_gmp.hpp"
 #include "exact/planar_fc_memo.hpp"
 #include "float/planar_float_method.hpp"
 #include "harness/embedded_corpus.hpp"
@@ -27,6 +28,13 @@ BitVec exact_all(const ContactSet& cs) {
 BitVec findints_exact_all(const ContactSet& cs) {
   BitVec b(quad_count(cs.size()));
   ex::findints_exact_all(cs, b, Progress{});
+  return b;
+}
+// The reference that shares nothing with findints-exact or exact (both read their signs from Orientations):
+// exact-gmp's rational cofactors, one quadruple at a time.
+BitVec rational_all(const ContactSet& cs) {
+  BitVec b(quad_count(cs.size()));
+  ex::planar_fc_gmp_all(cs, b, Progress{});
   return b;
 }
 std::string first_difference(const BitVec& a, const BitVec& b) {
@@ -79,6 +87,17 @@ TEST(RangeTree, MatchesBruteForceOnOpenBoxes) {
       EXPECT_GT(leaf_builds, 100);
     }
     EXPECT_GT(tree_builds, 100);
+  }
+}
+
+TEST(FindintsExact, EqualsRationalCofactorsOn40ContactSubsets) {
+  for (const auto& obj : embedded_objects()) {
+    ContactSet cs = obj;
+    cs.contacts.clear();
+    for (std::size_t i = 2; i < obj.size(); i += 5) cs.contacts.push_back(obj.contacts[i]);
+    const BitVec f = findints_exact_all(cs), g = rational_all(cs);
+    EXPECT_TRUE(f == g) << cs.object << ": first difference " << first_difference(g, f);
+    EXPECT_GT(g.count(), 0u) << cs.object;
   }
 }
 
@@ -137,9 +156,11 @@ TEST(FindintsExact, EqualsExactOnTenThousandRandomSets) {
     const int kind = it % 5 == 4 ? -1 : it % 4;
     for (int k = 0; k < n; ++k) cs.contacts.push_back(random_contact(rng, kind < 0 ? int(rng.below(4)) : kind));
     if (rng.below(4) == 0) cs.contacts.push_back(cs.contacts[rng.below(static_cast<std::uint32_t>(n))]);  // a repeat
-    const BitVec e = exact_all(cs), f = findints_exact_all(cs);
+    const BitVec e = exact_all(cs), f = findints_exact_all(cs), g = rational_all(cs);
     ASSERT_TRUE(e == f) << "set " << it << ": first difference " << first_difference(e, f) << "\n"
                         << format_contacts(cs);
+    ASSERT_TRUE(g == f) << "set " << it << ": findints-exact vs rational cofactors, first difference "
+                        << first_difference(g, f) << "\n" << format_contacts(cs);
     fc += e.count();
   }
   EXPECT_GT(fc, 10000u);
@@ -177,8 +198,9 @@ TEST(FindintsExact, HandBuiltDegeneracies) {
       std::vector<std::array<double, 4>> w;
       for (int i : order) w.push_back(v[static_cast<std::size_t>(i)]);
       const ContactSet cs = make_planar("h", w);
-      const BitVec e = exact_all(cs), f = findints_exact_all(cs);
+      const BitVec e = exact_all(cs), f = findints_exact_all(cs), g = rational_all(cs);
       ASSERT_TRUE(e == f) << name << ": first difference " << first_difference(e, f) << "\n" << format_contacts(cs);
+      ASSERT_TRUE(g == f) << name << ": vs rational cofactors, first difference " << first_difference(g, f);
       fc += e.count();
       ++perms;
     } while (std::next_permutation(order.begin(), order.end()) && perms < 5040);

@@ -41,14 +41,20 @@ TEST(Harness, CompareCountsMatchBruteForce) {
   for (std::size_t i = 0; i < 36; ++i) cs.contacts[i] = hex.contacts[i * 5 + 3];
   CompareOptions opt;
   opt.progress = false;
-  const CompareResult r = compare(cs, {"naive", "naive-corrected", "exact", "quickhull"}, opt);
+  // the judge is `exact` (its sign table); the brute force below judges with exact-gmp's rational cofactors, one
+  // quadruple at a time (no code shared with the table), so the oracle's own count is checked too
+  const CompareResult r = compare(cs, {"naive", "naive-corrected", "exact-gmp", "quickhull"}, opt);
   ASSERT_EQ(r.queries, quad_count(36));
-  const Method* ex = find_method("exact");
+  const Method* ref = find_method("exact-gmp");
+  std::uint64_t oracle_fc = 0;
+  for (std::uint64_t k = 0; k < r.queries; ++k) oracle_fc += ref->decide(cs, quad_unrank(k));
+  EXPECT_EQ(r.oracle_fc, oracle_fc);
+  EXPECT_GT(oracle_fc, 0u);
   for (const auto& m : r.methods) {
     std::uint64_t fc = 0, fp = 0, fn = 0;
     for (std::uint64_t k = 0; k < r.queries; ++k) {
       const Quad q = quad_unrank(k);
-      const bool said = m.method->decide(cs, q), truth = ex->decide(cs, q);
+      const bool said = m.method->decide(cs, q), truth = ref->decide(cs, q);
       fc += said;
       fp += said && !truth;
       fn += !said && truth;
@@ -61,7 +67,7 @@ TEST(Harness, CompareCountsMatchBruteForce) {
       EXPECT_EQ(m.fn_attr.input + m.fn_attr.rounding + m.fn_attr.algorithmic, fn);
     }
   }
-  // exact and quickhull: no faults; naive has the algorithmic flat-cone faults on a hexagon, naive-corrected none
+  // exact-gmp and quickhull: no faults; naive has the algorithmic flat-cone faults on a hexagon, naive-corrected none
   EXPECT_EQ(r.methods[2].faults(), 0u);
   EXPECT_EQ(r.methods[3].faults(), 0u);
   EXPECT_GT(r.methods[0].fp_attr.algorithmic, 0u);

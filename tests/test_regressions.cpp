@@ -3,6 +3,8 @@
 // asserted — a float method may get better or worse, the exact answer may not change.
 #include <gtest/gtest.h>
 
+#include "python_checker.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -39,7 +41,8 @@ TEST(Regressions, ExactVerdictsHold) {
       const orc::CompleteOracle oracle(cs);
       const orc::Certificate c = oracle.decide({0, 1, 2, 3});
       ASSERT_NE(c.verdict, orc::Verdict::Undecided) << f;
-      EXPECT_TRUE(oracle.valid({0, 1, 2, 3}, c)) << f;
+      const auto pc = testing_support::python_check_certificates(cs, {q});  // the independent checker
+      EXPECT_EQ(pc.status, 0) << f << ": " << pc.output;
       EXPECT_EQ(c.verdict == orc::Verdict::FC, expected) << f << " / complete";
       if (expected) {
         std::vector<std::uint8_t> st;
