@@ -197,7 +197,9 @@ TEST(Agreement, SignTableEqualsRationalDeterminants) {
   // fails here.
   for (int variant = 0; variant < 6; ++variant) {
     ContactSet cs;
-    const double side_n[4][2] = {{0.6, 0.8}, {-0.6, -0.8}, {0.8, -0.6}, {0, 1}};
+    // side 3's normal (0, 1) gets a subnormal x component in variants 2–5, and side 2's (0, −1/4) has none: their
+    // cross product is ∓2^-1074/4, which rounds to 0 (variants 4, 5: the pre-fix sign_cross2 took it for exact)
+    const double side_n[4][2] = {{0.6, 0.8}, {-0.6, -0.8}, {0, -0.25}, {0, 1}};
     double side_scale[4];
     for (auto& x : side_scale) x = std::ldexp(1.0, static_cast<int>(rng.below(2098)) - 1074);
     for (int k = 0; k < 28; ++k) {
@@ -208,7 +210,7 @@ TEST(Agreement, SignTableEqualsRationalDeterminants) {
       const double sx = variant % 2 ? side_scale[side] : 1.0;
       c.n = {nn[0] * sx, nn[1] * sx, 0};
       if (c.n[0] == 0 && c.n[1] == 0) c.n = {0x1p-1074, 0, 0};
-      if (variant >= 2 && side == 3) c.n[0] = variant >= 4 ? -0x1p-1074 : 0x1p-1074 * (1 + variant);  // mixed
+      if (variant >= 2 && side == 3) c.n[0] = variant >= 4 ? -0x1p-1074 : 0x1p-1074 * (variant - 1);  // mixed
       c.p = {nn[1] * t + nn[0], -nn[0] * t + nn[1], 0};
       cs.contacts.push_back(c);
     }
