@@ -2,7 +2,8 @@
 // through fuzz/generators.hpp's whole-set decoders (5–40 contacts: polygon sides with bit-identical normals,
 // concurrent pencils, parallel lines, repeats; subnormal, tiny, huge and mixed exponents), and `compare` runs on all
 // their quadruples with --check-oracles: the sign table, findints-exact's n-contact pencils, per-quadruple exact,
-// findints-exact, quickhull and lp against the rational reference exact-gmp (harness/oracle_check.hpp). Any
+// findints-exact, quickhull and lp against the rational reference exact-gmp (harness/oracle_check.hpp; the batch
+// paths on every quadruple, the reference on 4096 spread evenly, the oracles on 64). Any
 // disagreement between exact paths is a bug in fcv: the reproducer is printed and the target aborts.
 #include <cstdint>
 #include <cstdio>
@@ -21,7 +22,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   CompareOptions co;
   co.progress = false;
   co.check_oracles = true;
-  co.check.per_quad_budget = 64;  // quickhull, lp and findints-exact per quadruple on a spread of 64 quadruples
+  // the batch paths and the judge on every quadruple; exact-gmp and per-quadruple exact on a spread of 4096 (a whole
+  // C(40,4) = 91,390 of them costs seconds per input under the sanitizers); quickhull, lp, findints-exact on 64
+  co.check.reference_budget = 4096;
+  co.check.per_quad_budget = 64;
   const CompareResult r = compare(cs, {}, co);
   if (!r.check.ok()) {
     std::fprintf(stderr, "fcv fuzz: %s\nthe whole set:\n%s", r.check.bugs.at(0).c_str(), format_contacts(cs).c_str());

@@ -1,5 +1,6 @@
-// tests/test_regressions.cpp — every file of corpus/regressions/ (written by fcv shrink): the exact tiers must give
-// the expected exact verdict recorded in its header; the float methods' verdicts are recorded (printed), not
+// tests/test_regressions.cpp — every file of corpus/regressions/ (written by fcv shrink, or by hand for the exact
+// tier's own bugs): the exact tiers, per quadruple and through the batch paths, must give the expected exact verdict
+// recorded in its header; the float methods' verdicts are recorded (printed), not
 // asserted — a float method may get better or worse, the exact answer may not change.
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "harness/compare.hpp"
 #include "harness/registry.hpp"
 #include "model/contacts_io.hpp"
 #include "oracle/complete.hpp"
@@ -63,6 +65,13 @@ TEST(Regressions, ExactVerdictsHold) {
     }
     for (const char* name : {"exact", "exact-gmp", "quickhull", "lp", "findints-exact"})
       EXPECT_EQ(find_method(name)->decide(cs, q), expected) << f << " / " << name;
+    // and through the batch paths (sign table, findints-exact's pencils), with every exact path cross-checked
+    CompareOptions co;
+    co.progress = false;
+    co.check_oracles = true;
+    const CompareResult cr = compare(cs, {}, co);
+    EXPECT_EQ(cr.oracle_fc, expected ? 1u : 0u) << f << " / the sign table";
+    EXPECT_TRUE(cr.check.ok()) << f << ": " << (cr.check.bugs.empty() ? "" : cr.check.bugs[0]);
     std::string floats;
     for (const auto& m : registry())
       if (m.tier == Tier::Float && !m.spatial() && m.is_available())
