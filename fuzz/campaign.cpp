@@ -2,6 +2,7 @@
 #include "fuzz/campaign.hpp"
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <map>
 
@@ -9,6 +10,7 @@
 #include "fuzz/generators3d.hpp"
 #include "harness/compare.hpp"
 #include "harness/compare3d.hpp"
+#include "harness/python_peer.hpp"
 #include "harness/spatial.hpp"
 #include "harness/registry.hpp"
 #include "model/contacts_io.hpp"
@@ -29,6 +31,36 @@ class SplitWords : public WordSource {
 };
 
 double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+// scripts/check_certificates.py on one batch's certificates; its rejection is a FuzzBug. Without a runnable Python
+// the campaign says so once on stderr (the certificates are then checked by complete's own exact checks only).
+void certificate_check(const std::string& certs, const std::string& contacts, std::uint64_t undecided,
+                       const std::string& out, const std::string& cls) {
+  static const bool have_python = python_can_import("fractions");
+  if (!have_python) {
+    static bool said = false;
+    if (!said)
+      std::fprintf(stderr, "fcv fuzz: %s cannot run scripts/check_certificates.py: certificates not re-checked by it\n",
+                   peer_python().c_str());
+    said = true;
+    return;
+  }
+  const std::string cmd = shell_quote(peer_python()) + " " + shell_quote(peer_script("check_certificates.py")) + " " +
+                          shell_quote(certs) + " --contacts " + shell_quote(contacts) + " --quiet --max-undecided " +
+                          std::to_string(undecided) + " > " + shell_quote(out) + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::string said;
+    if (std::FILE* f = std::fopen(out.c_str(), "r")) {
+      char b[4096];
+      const std::size_t k = std::fread(b, 1, sizeof b, f);
+      said.assign(b, k);
+      std::fclose(f);
+    }
+    throw FuzzBug("scripts/check_certificates.py rejects complete's certificates on a batch of class " + cls + ":\n" +
+                  said);
+  }
+}
 }  // namespace
 
 std::vector<std::string> default_fuzz_methods(int dim) {
@@ -78,7 +110,15 @@ void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t b
     so.filters_exactly_everywhere = false;
     so.attribute_filters = false;  // the faithful filter's many faults would each cost a CORE::Expr evaluation
     so.keep_oracle = true;         // complete's verdicts and certificate stages, for the reproducers and checks
-    const SpatialCompareResult r = compare_spatial(cs, all_methods, so);
+    // complete's certificates go to a file that the independent checker (scripts/check_certificates.py: Python,
+    // exact rationals, no shared code) re-verifies below
+    PeerTempDir tmp("fuzz3d");
+    ContactSet on_file = cs;
+    on_file.file = tmp.file("set.contacts");
+    write_contacts_file(on_file.file, on_file, "fcv fuzz --dim 3 batch");
+    so.certificates = tmp.file("certs.json");
+    const SpatialCompareResult r = compare_spatial(on_file, all_methods, so);
+    certificate_check(so.certificates, on_file.file, r.oracle_undecided, tmp.file("check.txt"), tally.name);
     const std::vector<std::uint8_t>& st = r.oracle_status;
     std::map<Quad, bool> truth;
     for (std::size_t i = 0; i < sq.second.size(); ++i)

@@ -11,6 +11,10 @@
 // attributes them; a grasp the double code passes is not re-evaluated), and, on every eighth grasp certified not FC
 // with a strict certificate, the inscribed 8-edge pyramid at 256 bits decided by the exact LP (an inner
 // approximation) saying FC (not on marginal grasps: there the 256-bit edges can stick out of the cones by 1e-77). A filter's fault is a soundness violation only (FN).
+// Every certificate `complete` gives is also re-verified by scripts/check_certificates.py (Python, exact rationals,
+// no shared code): a rejection is a FuzzBug. dim 2: every small set is also run alone through the kernel checker
+// (harness/oracle_check.hpp, the batch paths included), and the whole-set classes (FuzzOptions::whole_count) run
+// whole sets of 5–40 contacts through it.
 #pragma once
 #include <cstdint>
 #include <stdexcept>
