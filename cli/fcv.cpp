@@ -3,7 +3,7 @@
 //   fcv enumerate FILE --method NAME --out OUT [--quiet]
 //   fcv classify FILE --method NAME --quads QFILE [--out OUT]
 //   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--fuzz-count-3d K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]
-//   fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--whole-sets K [--whole-max-contacts N]] [--json OUT] [--reproducers DIR] [--quiet]
+//   fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--whole-sets K [--whole-max-contacts N] [--whole-oracle-quads Q]] [--json OUT] [--reproducers DIR] [--quiet]
 //   fcv shrink FILE --method NAME [--out DIR]
 //   fcv methods
 // Bad input: one line `fcv: FILE:LINE: what is wrong`, exit status 2. Usage errors: `fcv: ...`, exit status 2.
@@ -43,7 +43,7 @@ const char* kUsage =
     "  fcv enumerate FILE --method NAME --out OUT [--quiet]\n"
     "  fcv classify FILE --method NAME --quads QFILE [--out OUT]\n"
     "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--fuzz-count-3d K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]\n"
-    "  fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--whole-sets K [--whole-max-contacts N]] [--json OUT] [--reproducers DIR] [--quiet]\n"
+    "  fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--whole-sets K [--whole-max-contacts N] [--whole-oracle-quads Q]] [--json OUT] [--reproducers DIR] [--quiet]\n"
     "  fcv shrink FILE --method NAME [--out DIR]\n"
     "  fcv methods\n";
 
@@ -365,7 +365,7 @@ int cmd_report(int argc, char** argv) {
 int cmd_fuzz(int argc, char** argv) {
   Args a = parse_args(argc, argv, 2,
                       {"--seconds", "--count", "--seed", "--json", "--methods", "--reproducers", "--dim", "--whole-sets",
-                       "--whole-max-contacts"},
+                       "--whole-max-contacts", "--whole-oracle-quads"},
                       {"--quiet"});
   if (!a.positional.empty()) throw UsageError("fuzz takes no positional arguments");
   fuzz::FuzzOptions fo;
@@ -385,6 +385,7 @@ int cmd_fuzz(int argc, char** argv) {
   a.whole("--whole-max-contacts", whole_max);
   if (whole_max < 5 || whole_max > 40) throw UsageError("--whole-max-contacts is 5 to 40");
   fuzz::set_whole_set_max_contacts(static_cast<int>(whole_max));
+  a.whole("--whole-oracle-quads", fo.whole_oracle_quads);
   fo.seconds = static_cast<double>(secs);
   fo.progress = !a.flag("--quiet");
   if (a.opts.count("--methods")) fo.methods = split_commas(a.opt("--methods"));

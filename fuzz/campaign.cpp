@@ -188,6 +188,24 @@ std::vector<std::string> whole_set_methods(const std::vector<std::string>& metho
 }
 
 namespace {
+// A planar method's faults on one compare, added to its class tally, with the first reproducers.
+void add_planar_tally(ClassTally& tally, const MethodResult& m, const ContactSet& set, const FuzzOptions& opt) {
+  for (auto& mt : tally.methods) {
+    if (mt.name != m.method->name) continue;
+    mt.false_positive += m.false_positive;
+    mt.false_negative += m.false_negative;
+    mt.hull_failed += m.hull_failed;
+    for (const auto& q : m.examples) {
+      if (mt.reproducers.size() >= opt.reproducers) break;
+      Reproducer rep;
+      for (auto i : q) rep.contacts.push_back(set.contacts[i]);
+      rep.exact = find_method("exact")->decide(set, q);
+      rep.said = !rep.exact;
+      mt.reproducers.push_back(rep);
+    }
+  }
+}
+
 // One whole set: compare on all its quadruples with every exact path cross-checked; a disagreement is a FuzzBug.
 void whole_set_run(const ContactSet& set, const std::vector<std::string>& methods, const FuzzOptions& opt,
                    ClassTally& tally, FuzzResult& res) {
@@ -195,7 +213,7 @@ void whole_set_run(const ContactSet& set, const std::vector<std::string>& method
   co.progress = false;
   co.max_examples = opt.reproducers;
   co.check_oracles = true;
-  co.check.per_quad_budget = 256;  // quickhull, lp, findints-exact per quadruple: a spread of 256 per set
+  co.check.per_quad_budget = opt.whole_oracle_quads;  // quickhull, lp, findints-exact per quadruple: a spread
   const CompareResult r = compare(set, methods, co);
   if (!r.check.ok())
     throw FuzzBug("exact paths disagree on a whole set of class " + tally.name + " (" + std::to_string(set.size()) +
@@ -204,20 +222,7 @@ void whole_set_run(const ContactSet& set, const std::vector<std::string>& method
   ++tally.sets;
   tally.queries += r.queries;
   tally.fc += r.oracle_fc;
-  for (const auto& m : r.methods)
-    for (auto& mt : tally.methods) {
-      if (mt.name != m.method->name) continue;
-      mt.false_positive += m.false_positive;
-      mt.false_negative += m.false_negative;
-      for (const auto& q : m.examples) {
-        if (mt.reproducers.size() >= opt.reproducers) break;
-        Reproducer rep;
-        for (auto i : q) rep.contacts.push_back(set.contacts[i]);
-        rep.exact = find_method("exact")->decide(set, q);
-        rep.said = !rep.exact;
-        mt.reproducers.push_back(rep);
-      }
-    }
+  for (const auto& m : r.methods) add_planar_tally(tally, m, set, opt);
 }
 }  // namespace
 
@@ -291,20 +296,7 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
           }
           continue;
         }
-        for (auto& mt : tally.methods) {
-          if (mt.name != m.method->name) continue;
-          mt.false_positive += m.false_positive;
-          mt.false_negative += m.false_negative;
-          mt.hull_failed += m.hull_failed;
-          for (const auto& q : m.examples) {
-            if (mt.reproducers.size() >= opt.reproducers) break;
-            Reproducer rep;
-            for (auto i : q) rep.contacts.push_back(all_sets.contacts[i]);
-            rep.exact = find_method("exact")->decide(all_sets, q);
-            rep.said = !rep.exact;
-            mt.reproducers.push_back(rep);
-          }
-        }
+        add_planar_tally(tally, m, all_sets, opt);
       }
       if (opt.seconds > 0 && now_s() - t0 >= opt.seconds) break;
     }
@@ -342,6 +334,55 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
   return res;
 }
 
+namespace {
+// One class of a campaign: its counts, and per method faults, ratio and reproducers.
+void class_json(Json& j, const ClassTally& c, int dim) {
+  j.begin_object();
+  j.field("name", c.name);
+  j.field("what", c.what);
+  j.field("sets", c.sets);
+  j.field("queries", c.queries);
+  j.field("fc", c.fc);
+  if (dim == 3) j.field("undecided", c.undecided);
+  j.key("methods");
+  j.begin_array();
+  for (const auto& m : c.methods) {
+    j.begin_object();
+    j.field("name", m.name);
+    j.field("faults", m.faults());
+    const std::uint64_t decided = c.queries - c.undecided;
+    j.field("fault_ratio", decided ? double(m.faults()) / double(decided) : 0.0);
+    j.field("false_positive", m.false_positive);
+    j.field("false_negative", m.false_negative);
+    j.field("hull_failed", m.hull_failed);
+    j.key("reproducers");
+    j.begin_array();
+    for (const auto& rep : m.reproducers) {
+      j.begin_object();
+      j.key("contacts");
+      j.begin_array();
+      for (const auto& k : rep.contacts) {
+        j.begin_array();
+        if (rep.dim == 3)
+          for (double x : {k.p[0], k.p[1], k.p[2], k.n[0], k.n[1], k.n[2]}) j.value(hexfloat(x));
+        else
+          for (double x : {k.p[0], k.p[1], k.n[0], k.n[1]}) j.value(hexfloat(x));
+        j.end_array();
+      }
+      j.end_array();
+      if (rep.dim == 3) j.field("mu", hexfloat(rep.mu));
+      j.field("exact", rep.exact ? "fc" : "not-fc");
+      j.field("said", rep.said ? "fc" : "not-fc");
+      j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+}
+}  // namespace
+
 void fuzz_json(Json& j, const FuzzResult& r, bool with_timing) {
   j.begin_object();
   j.field("seed", r.seed);
@@ -349,51 +390,7 @@ void fuzz_json(Json& j, const FuzzResult& r, bool with_timing) {
   if (with_timing) j.field("seconds", r.seconds);
   j.key("classes");
   j.begin_array();
-  for (const auto& c : r.classes) {
-    j.begin_object();
-    j.field("name", c.name);
-    j.field("what", c.what);
-    j.field("sets", c.sets);
-    j.field("queries", c.queries);
-    j.field("fc", c.fc);
-    if (r.dim == 3) j.field("undecided", c.undecided);
-    j.key("methods");
-    j.begin_array();
-    for (const auto& m : c.methods) {
-      j.begin_object();
-      j.field("name", m.name);
-      j.field("faults", m.faults());
-      const std::uint64_t decided = c.queries - c.undecided;
-      j.field("fault_ratio", decided ? double(m.faults()) / double(decided) : 0.0);
-      j.field("false_positive", m.false_positive);
-      j.field("false_negative", m.false_negative);
-      j.field("hull_failed", m.hull_failed);
-      j.key("reproducers");
-      j.begin_array();
-      for (const auto& rep : m.reproducers) {
-        j.begin_object();
-        j.key("contacts");
-        j.begin_array();
-        for (const auto& k : rep.contacts) {
-          j.begin_array();
-          if (rep.dim == 3)
-            for (double x : {k.p[0], k.p[1], k.p[2], k.n[0], k.n[1], k.n[2]}) j.value(hexfloat(x));
-          else
-            for (double x : {k.p[0], k.p[1], k.n[0], k.n[1]}) j.value(hexfloat(x));
-          j.end_array();
-        }
-        j.end_array();
-        if (rep.dim == 3) j.field("mu", hexfloat(rep.mu));
-        j.field("exact", rep.exact ? "fc" : "not-fc");
-        j.field("said", rep.said ? "fc" : "not-fc");
-        j.end_object();
-      }
-      j.end_array();
-      j.end_object();
-    }
-    j.end_array();
-    j.end_object();
-  }
+  for (const auto& c : r.classes) class_json(j, c, r.dim);
   j.end_array();
   if (!r.whole.empty()) {
     j.key("whole_sets");
@@ -401,56 +398,47 @@ void fuzz_json(Json& j, const FuzzResult& r, bool with_timing) {
     j.field("checked_decisions", r.whole_checked_paths);
     j.key("classes");
     j.begin_array();
-    for (const auto& c : r.whole) {
-      j.begin_object();
-      j.field("name", c.name);
-      j.field("what", c.what);
-      j.field("sets", c.sets);
-      j.field("queries", c.queries);
-      j.field("fc", c.fc);
-      j.key("methods");
-      j.begin_array();
-      for (const auto& m : c.methods) {
-        j.begin_object();
-        j.field("name", m.name);
-        j.field("faults", m.faults());
-        j.field("fault_ratio", c.queries ? double(m.faults()) / double(c.queries) : 0.0);
-        j.field("false_positive", m.false_positive);
-        j.field("false_negative", m.false_negative);
-        j.end_object();
-      }
-      j.end_array();
-      j.end_object();
-    }
+    for (const auto& c : r.whole) class_json(j, c, 2);
     j.end_array();
     j.end_object();
   }
   j.end_object();
 }
 
-std::string fuzz_table(const FuzzResult& r) {
+namespace {
+// The rows of one table of classes: name, (sets), queries, FC, (undecided), then each method's fault ratio (%) over
+// the decided queries.
+std::string class_rows(const std::vector<ClassTally>& classes, int dim, bool with_sets, int name_width) {
   std::string s;
   char b[256];
-  std::snprintf(b, sizeof b, "fcv fuzz: seed %llu, fault ratio (%%) per degeneracy class and method\n",
-                static_cast<unsigned long long>(r.seed));
+  std::snprintf(b, sizeof b, "%-*s", name_width, "class");
   s += b;
-  if (r.classes.empty()) return s;
-  std::snprintf(b, sizeof b, "%-20s %9s %9s", "class", "queries", "FC");
+  if (with_sets) {
+    std::snprintf(b, sizeof b, " %5s", "sets");
+    s += b;
+  }
+  std::snprintf(b, sizeof b, " %9s %9s", "queries", "FC");
   s += b;
-  if (r.dim == 3) {
+  if (dim == 3) {
     std::snprintf(b, sizeof b, " %9s", "undecided");
     s += b;
   }
-  for (const auto& m : r.classes[0].methods) {
+  for (const auto& m : classes[0].methods) {
     std::snprintf(b, sizeof b, " %15s", m.name.c_str());
     s += b;
   }
   s += "\n";
-  for (const auto& c : r.classes) {
-    std::snprintf(b, sizeof b, "%-20s %9llu %9llu", c.name.c_str(), static_cast<unsigned long long>(c.queries),
+  for (const auto& c : classes) {
+    std::snprintf(b, sizeof b, "%-*s", name_width, c.name.c_str());
+    s += b;
+    if (with_sets) {
+      std::snprintf(b, sizeof b, " %5llu", static_cast<unsigned long long>(c.sets));
+      s += b;
+    }
+    std::snprintf(b, sizeof b, " %9llu %9llu", static_cast<unsigned long long>(c.queries),
                   static_cast<unsigned long long>(c.fc));
     s += b;
-    if (r.dim == 3) {
+    if (dim == 3) {
       std::snprintf(b, sizeof b, " %9llu", static_cast<unsigned long long>(c.undecided));
       s += b;
     }
@@ -461,27 +449,25 @@ std::string fuzz_table(const FuzzResult& r) {
     }
     s += "\n";
   }
+  return s;
+}
+}  // namespace
+
+std::string fuzz_table(const FuzzResult& r) {
+  std::string s;
+  char b[256];
+  std::snprintf(b, sizeof b, "fcv fuzz: seed %llu, fault ratio (%%) per degeneracy class and method\n",
+                static_cast<unsigned long long>(r.seed));
+  s += b;
+  if (r.classes.empty()) return s;
+  s += class_rows(r.classes, r.dim, false, 20);
   if (!r.whole.empty()) {
     std::snprintf(b, sizeof b,
                   "whole contact sets (5-40 contacts, all quadruples; every exact path cross-checked: %llu decisions, "
-                  "no disagreement)\n%-24s %5s %10s %9s",
-                  static_cast<unsigned long long>(r.whole_checked_paths), "class", "sets", "queries", "FC");
+                  "no disagreement)\n",
+                  static_cast<unsigned long long>(r.whole_checked_paths));
     s += b;
-    for (const auto& m : r.whole[0].methods) {
-      std::snprintf(b, sizeof b, " %15s", m.name.c_str());
-      s += b;
-    }
-    s += "\n";
-    for (const auto& c : r.whole) {
-      std::snprintf(b, sizeof b, "%-24s %5llu %10llu %9llu", c.name.c_str(), static_cast<unsigned long long>(c.sets),
-                    static_cast<unsigned long long>(c.queries), static_cast<unsigned long long>(c.fc));
-      s += b;
-      for (const auto& m : c.methods) {
-        std::snprintf(b, sizeof b, " %15.4f", c.queries ? 100.0 * double(m.faults()) / double(c.queries) : 0.0);
-        s += b;
-      }
-      s += "\n";
-    }
+    s += class_rows(r.whole, 2, true, 24);
   }
   return s;
 }

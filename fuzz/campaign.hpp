@@ -38,6 +38,8 @@ struct FuzzOptions {
   // Each set is compared on all its quadruples through the batch paths with --check-oracles on (every exact path
   // against exact-gmp); the float methods with a whole-set run are tallied beside them.
   std::uint64_t whole_count = 0;
+  std::uint64_t whole_oracle_quads = 256;  // per whole set: quadruples (spread) also decided by quickhull, lp and
+                                           // findints-exact per quadruple (the slow paths; the others decide all)
 };
 
 struct Reproducer {

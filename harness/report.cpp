@@ -329,6 +329,18 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
   for (const auto& r : runs)
     md += "| " + r.cmp.object + " | " + num(r.batch_agree) + " | " + num(r.sample) + " | " + num(r.gmp_agree) + " | " +
           num(r.qh_agree) + " | " + num(r.lp_agree) + " |\n";
+  md += "\n## Tier statistics\n\n";
+  md += "Which stage decided each sign of the exact runs above (docs/exact-tier.md), as s2geometry's precision "
+        "tallies: the interval filter, the error-free equal-force rule, Mpzf (exact dyadic multiprecision), GMP "
+        "rationals; per object, for the judge `exact` (its sign table), `findints-exact` (its pencils and flags) and "
+        "the checker's runs.\n\n";
+  md += "| Test object | run | interval | error-free | Mpzf | GMP |\n|---|---|---:|---:|---:|---:|\n";
+  for (const auto& r : runs)
+    for (const auto& [name, c] : r.cmp.stages) {
+      if (name.rfind("exact on the float wrenches", 0) == 0) continue;
+      md += "| " + r.cmp.object + " | " + name + " | " + num(c.interval) + " | " + num(c.error_free) + " | " +
+            num(c.mpzf) + " | " + num(c.gmp) + " |\n";
+    }
   std::string md3;
   Json j3;
   if (!objects3d.empty()) {
