@@ -58,17 +58,25 @@ OracleCheck check_planar_oracles(const ContactSet& cs, const std::vector<Quad>* 
       BitVec all(total);
       ProgressPrinter pp("check: exact (sign table)", opt.progress);
       ex::planar_fc_exact_all(cs, all, pp.hook());
-      BitVec b(r.queries);
-      for (std::uint64_t i = 0; i < r.queries; ++i) b.set(i, all.get(rank_at(i)));
-      cols.push_back({"exact (sign table)", true, std::move(b), 0});
+      cols.push_back({"exact (sign table)", true, BitVec(), 0});
+      if (!qs) {
+        cols.back().bits = std::move(all);  // indexed by colex rank already
+      } else {
+        cols.back().bits = BitVec(r.queries);
+        for (std::uint64_t i = 0; i < r.queries; ++i) cols.back().bits.set(i, all.get(rank_at(i)));
+      }
     }
     {
       BitVec all(total);
       ProgressPrinter pp("check: findints-exact (pencils)", opt.progress);
       ex::findints_exact_all(cs, all, pp.hook());
-      BitVec b(r.queries);
-      for (std::uint64_t i = 0; i < r.queries; ++i) b.set(i, all.get(rank_at(i)));
-      cols.push_back({"findints-exact (pencils)", true, std::move(b), 0});
+      cols.push_back({"findints-exact (pencils)", true, BitVec(), 0});
+      if (!qs) {
+        cols.back().bits = std::move(all);  // indexed by colex rank already
+      } else {
+        cols.back().bits = BitVec(r.queries);
+        for (std::uint64_t i = 0; i < r.queries; ++i) cols.back().bits.set(i, all.get(rank_at(i)));
+      }
     }
   } else {
     r.notes.push_back("exact (sign table) and findints-exact (pencils) left out: C(n,4) = " + std::to_string(total) +
