@@ -54,30 +54,21 @@ OracleCheck check_planar_oracles(const ContactSet& cs, const std::vector<Quad>* 
   std::vector<Column> cols;
   cols.push_back({"judge (" + judge_name + ")", true, judge, 0});
   if (total <= kMaxBatchQuads) {
-    {
+    // a whole-set run, its bits read at the queries (moved when every quadruple is a query: colex ranks already)
+    auto batch = [&](const char* name, void (*run)(const ContactSet&, BitVec&, const Progress&)) {
       BitVec all(total);
-      ProgressPrinter pp("check: exact (sign table)", opt.progress);
-      ex::planar_fc_exact_all(cs, all, pp.hook());
-      cols.push_back({"exact (sign table)", true, BitVec(), 0});
+      ProgressPrinter pp(std::string("check: ") + name, opt.progress);
+      run(cs, all, pp.hook());
+      cols.push_back({name, true, BitVec(), 0});
       if (!qs) {
-        cols.back().bits = std::move(all);  // indexed by colex rank already
+        cols.back().bits = std::move(all);
       } else {
         cols.back().bits = BitVec(r.queries);
         for (std::uint64_t i = 0; i < r.queries; ++i) cols.back().bits.set(i, all.get(rank_at(i)));
       }
-    }
-    {
-      BitVec all(total);
-      ProgressPrinter pp("check: findints-exact (pencils)", opt.progress);
-      ex::findints_exact_all(cs, all, pp.hook());
-      cols.push_back({"findints-exact (pencils)", true, BitVec(), 0});
-      if (!qs) {
-        cols.back().bits = std::move(all);  // indexed by colex rank already
-      } else {
-        cols.back().bits = BitVec(r.queries);
-        for (std::uint64_t i = 0; i < r.queries; ++i) cols.back().bits.set(i, all.get(rank_at(i)));
-      }
-    }
+    };
+    batch("exact (sign table)", [](const ContactSet& c, BitVec& o, const Progress& p) { ex::planar_fc_exact_all(c, o, p); });
+    batch("findints-exact (pencils)", ex::findints_exact_all);
   } else {
     r.notes.push_back("exact (sign table) and findints-exact (pencils) left out: C(n,4) = " + std::to_string(total) +
                       " exceeds the all-quadruple limit");
