@@ -31,12 +31,10 @@ struct NscOutcome {
                        // sub-case that passed the last test
   // exact evaluation only: CORE::Expr failed on this grasp (its process ended: float/isolated_worker.hpp), so the
   // exact evaluation has no answer. It is reported as a pass — the filter rejects nothing it has not decided, which
-  // keeps a necessary condition sound — and counted apart (nsc_exact_undecided_count()).
+  // keeps a necessary condition sound — and counted apart (model/stage_tally.hpp: stage `undecided`).
   bool undecided = false;
 };
 
-// How many exact evaluations (of any contact set, in this process) CORE::Expr left undecided; monotone.
-std::uint64_t nsc_exact_undecided_count();
 
 NscOutcome nsc_filter_double(const ContactSet& cs, const Quad& q, NscVariant v);
 

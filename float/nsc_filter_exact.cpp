@@ -11,7 +11,6 @@
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 
@@ -150,7 +149,6 @@ void core_serve(const unsigned char* in, unsigned char* out) {
   const auto* b = reinterpret_cast<const unsigned char*>(&rp);
   std::copy(b, b + sizeof rp, out);
 }
-std::atomic<std::uint64_t> g_undecided{0};
 NscOutcome core_stage(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521) {
   thread_local IsolatedWorker worker(core_serve, sizeof(CoreRequest), sizeof(CoreReply));
   CoreRequest rq{};
@@ -163,7 +161,6 @@ NscOutcome core_stage(const ContactSet& cs, const Quad& q, NscVariant v, int* ti
   rq.fix_521 = fix_521 ? 1 : 0;
   CoreReply rp{};
   if (!worker.call(&rq, &rp)) {
-    g_undecided.fetch_add(1, std::memory_order_relaxed);
     stage_add(&StageTally::undecided);
     if (ties) *ties = 0;
     return NscOutcome{true, -1, "exact evaluation undecided (CORE::Expr failed)", true};
@@ -173,8 +170,6 @@ NscOutcome core_stage(const ContactSet& cs, const Quad& q, NscVariant v, int* ti
   return NscOutcome{rp.pass != 0, static_cast<std::int8_t>(rp.test), rp.branch};
 }
 }  // namespace
-
-std::uint64_t nsc_exact_undecided_count() { return g_undecided.load(std::memory_order_relaxed); }
 
 NscOutcome nsc_filter_exact_core(const ContactSet& cs, const Quad& q, NscVariant v, int* ties, bool fix_521) {
   return core_stage(scaled_four(cs, q), kFirstFour, v, ties, fix_521);

@@ -19,8 +19,6 @@
 namespace fcv::fuzz {
 
 namespace {
-const std::vector<std::string> kExactTiers = {"exact-gmp", "quickhull", "findints-exact"};
-
 class SplitWords : public WordSource {
  public:
   explicit SplitWords(std::uint64_t seed) : r_(seed) {}
@@ -231,8 +229,6 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
   res.seed = opt.seed;
   res.dim = opt.dim;
   const auto methods = opt.methods.empty() ? default_fuzz_methods(opt.dim) : opt.methods;
-  std::vector<std::string> all = methods;
-  all.insert(all.end(), kExactTiers.begin(), kExactTiers.end());
   const auto& classes = opt.dim == 3 ? spatial_generator_classes() : generator_classes();
   for (const auto& c : classes) {
     ClassTally t;
@@ -279,25 +275,12 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
       co.progress = false;
       co.quads = &quads;
       co.max_examples = opt.reproducers;
-      const CompareResult r = compare(all_sets, all, co);
+      // the exact paths are cross-checked set by set above (every quadruple of each set, batch paths included)
+      const CompareResult r = compare(all_sets, methods, co);
       tally.sets += batch;
       tally.queries += r.queries;
       tally.fc += r.oracle_fc;
-      for (const auto& m : r.methods) {
-        const bool exact_tier = m.method->tier != Tier::Float;
-        if (exact_tier) {
-          if (m.faults() != 0) {
-            const Quad q = m.examples.empty() ? Quad{} : m.examples[0];
-            ContactSet four;
-            four.object = "fuzz-bug";
-            for (auto i : q) four.contacts.push_back(all_sets.contacts[i]);
-            throw FuzzBug("exact paths disagree: " + m.method->name + " vs exact on class " + tally.name +
-                          ":\n" + format_contacts(four));
-          }
-          continue;
-        }
-        add_planar_tally(tally, m, all_sets, opt);
-      }
+      for (const auto& m : r.methods) add_planar_tally(tally, m, all_sets, opt);
       if (opt.seconds > 0 && now_s() - t0 >= opt.seconds) break;
     }
     if (opt.progress && !done) {

@@ -190,7 +190,8 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
   if (opt.check_oracles) {
     OracleCheckOptions co = opt.check;
     co.progress = opt.progress;
-    r.check = check_planar_oracles(cs, qs.sample, oracle, r.oracle->name, co);
+    // without a sample, the judge `exact` answered through its sign table (verdicts() → run_all)
+    r.check = check_planar_oracles(cs, qs.sample, oracle, r.oracle->name, co, !qs.sample && r.oracle->name == "exact");
     r.checked = true;
     note_stages("oracle check");
   }

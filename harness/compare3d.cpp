@@ -237,7 +237,6 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
       ProgressPrinter pp(m->name + " (evaluated exactly)", opt.progress);
       const double t0 = now_s();
       std::vector<std::uint8_t> ex(qs.size());
-      const std::uint64_t undecided0 = flt::nsc_exact_undecided_count();
       const StageCounts stages0 = stage_tally().read();
       {
         std::vector<std::thread> th;
@@ -248,7 +247,6 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
         for (auto& x : th) x.join();
       }
       pp.hook()(qs.size(), qs.size());
-      mr.exact_undecided = flt::nsc_exact_undecided_count() - undecided0;
       mr.exact_stages = stage_delta(stages0, stage_tally().read());
       mr.exact_seconds = now_s() - t0;
       for (std::size_t i = 0; i < qs.size(); ++i) {
@@ -335,7 +333,7 @@ void compare_spatial_json(Json& j, const SpatialCompareResult& r, bool with_timi
         j.begin_object();
         j.field("disagreements_with_float", m.float_vs_exact);
         j.field("soundness_violations", m.exact_soundness_violations);
-        j.field("undecided", m.exact_undecided);
+        j.field("undecided", m.exact_stages.undecided);
         j.key("stages");
         stages_json(j, m.exact_stages);
         j.key("specificity");
@@ -426,7 +424,7 @@ std::string compare_spatial_table(const SpatialCompareResult& r) {
                     "disagreements %llu, undecided %llu\n",
                     (unsigned long long)m.exact_soundness_violations,
                     r.oracle_not_fc ? double(m.exact_rejected_not_fc) / double(r.oracle_not_fc) : 0.0,
-                    (unsigned long long)m.float_vs_exact, (unsigned long long)m.exact_undecided);
+                    (unsigned long long)m.float_vs_exact, (unsigned long long)m.exact_stages.undecided);
       s += b;
       for (const auto& [k, v] : m.exact_violations_by_branch)
         s += "  exact violation at " + k + ": " + std::to_string(v) + "\n";

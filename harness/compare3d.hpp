@@ -55,8 +55,8 @@ struct SpatialMethodResult {
   bool evaluated_exactly = false;
   double exact_seconds = 0;
   std::uint64_t float_vs_exact = 0, exact_soundness_violations = 0, exact_rejected_not_fc = 0;
-  std::uint64_t exact_undecided = 0;  // exact evaluations CORE::Expr could not finish (answered as a pass)
-  StageCounts exact_stages;            // which stage decided each exact evaluation (interval run, CORE, undecided)
+  StageCounts exact_stages;  // which stage decided each exact evaluation: interval run, CORE, or undecided (CORE
+                             // could not finish: answered as a pass)
   std::map<std::string, std::uint64_t> violations_by_branch, exact_violations_by_branch;
   double seconds = 0;
   std::vector<Quad> examples;

@@ -28,7 +28,8 @@ struct Column {
 }  // namespace
 
 OracleCheck check_planar_oracles(const ContactSet& cs, const std::vector<Quad>* qs, const BitVec& judge,
-                                 const std::string& judge_name, const OracleCheckOptions& opt) {
+                                 const std::string& judge_name, const OracleCheckOptions& opt,
+                                 bool judge_is_sign_table) {
   OracleCheck r;
   const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
   const std::uint64_t total = quad_count(n);
@@ -67,7 +68,11 @@ OracleCheck check_planar_oracles(const ContactSet& cs, const std::vector<Quad>* 
         for (std::uint64_t i = 0; i < r.queries; ++i) cols.back().bits.set(i, all.get(rank_at(i)));
       }
     };
-    batch("exact (sign table)", [](const ContactSet& c, BitVec& o, const Progress& p) { ex::planar_fc_exact_all(c, o, p); });
+    if (judge_is_sign_table)
+      r.notes.push_back("exact (sign table): the judge's verdicts are the sign table's; not run a second time");
+    else
+      batch("exact (sign table)",
+            [](const ContactSet& c, BitVec& o, const Progress& p) { ex::planar_fc_exact_all(c, o, p); });
     batch("findints-exact (pencils)", ex::findints_exact_all);
   } else {
     r.notes.push_back("exact (sign table) and findints-exact (pencils) left out: C(n,4) = " + std::to_string(total) +

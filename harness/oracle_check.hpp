@@ -47,9 +47,12 @@ struct OracleCheck {
 };
 
 // qs: the queries (null: every quadruple, index = colex rank); judge: the verdicts compare used, indexed the same way;
-// judge_name: which method produced them.
+// judge_name: which method produced them. judge_is_sign_table: they are the sign table's own bits on every quadruple
+// (compare with the judge `exact` and no sample), so the table is not rebuilt: a second run of the same
+// deterministic code could not disagree with the first.
 OracleCheck check_planar_oracles(const ContactSet& cs, const std::vector<Quad>* qs, const BitVec& judge,
-                                 const std::string& judge_name, const OracleCheckOptions& opt = {});
+                                 const std::string& judge_name, const OracleCheckOptions& opt = {},
+                                 bool judge_is_sign_table = false);
 
 void oracle_check_json(Json& j, const OracleCheck& c);
 std::string oracle_check_text(const OracleCheck& c);

@@ -91,7 +91,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
     CompareOptions co;
     co.progress = opt.progress;
     // the kernel checker on the report's own run: the judge's bits (the sign table that fills the tables) against
-    // the sign table rebuilt and findints-exact's pencils on every quadruple, and against exact-gmp, per-quadruple
+    // findints-exact's pencils on every quadruple, and against exact-gmp, per-quadruple
     // exact, findints-exact, quickhull and lp on `oracle_sample` distinct quadruples spread over the colex order
     co.check_oracles = opt.oracle_sample > 0;
     co.check.reference_budget = opt.oracle_sample;
@@ -318,7 +318,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
   }
   md += "\n## Oracle cross-check\n\n";
   md += "The kernel checker (`fcv compare --check-oracles`) on the run that filled the tables above: the judge's "
-        "verdicts (the sign table of `exact`) against the sign table rebuilt and `findints-exact`'s n-contact "
+        "verdicts (the sign table of `exact`) against `findints-exact`'s n-contact "
         "pencils on **every** quadruple, and against the rational reference `exact-gmp` (shares no code with the "
         "others), the per-quadruple `exact`, `findints-exact` on the four contacts alone, `quickhull` and `lp` on " +
         num(opt.oracle_sample) + " distinct quadruples spread evenly over the colex order. Any disagreement stops "

@@ -190,7 +190,7 @@ TEST(ExactTier, CoreFailureIsUndecidedNotFatal) {
   std::filesystem::create_directories(dir);
   const auto old = std::filesystem::current_path();
   std::filesystem::current_path(dir);
-  const std::uint64_t before = flt::nsc_exact_undecided_count();
+  const std::uint64_t before = stage_tally().read().undecided;
   std::uint64_t undecided = 0, decided = 0;
   for (std::uint64_t r = 0; r < quad_count(cs.size()); ++r) {
     const Quad q = quad_unrank(r);
@@ -205,7 +205,7 @@ TEST(ExactTier, CoreFailureIsUndecidedNotFatal) {
   std::filesystem::current_path(old);
   EXPECT_GT(undecided, 0u) << "the set no longer makes CORE fail: pick another reproducer";
   EXPECT_GT(decided, 0u);
-  EXPECT_EQ(flt::nsc_exact_undecided_count() - before, undecided);
+  EXPECT_EQ(stage_tally().read().undecided - before, undecided);
   EXPECT_FALSE(std::filesystem::exists(dir / "Core_Diagnostics"));
   EXPECT_TRUE(std::filesystem::is_empty(dir));
   std::filesystem::remove_all(dir);

@@ -22,7 +22,9 @@ def test_check_oracles_on_the_underflow_regression(fcv, tmp_path):
     c = j['oracle_check']
     assert c['disagreements'] == 0 and c['queries'] == 1 and c['reference'] == 'exact-gmp'
     names = [p['name'] for p in c['paths']]
-    for want in ('judge (exact)', 'exact (sign table)', 'findints-exact (pencils)', 'exact (per quadruple)',
+    # the judge's bits are the sign table's here (judge exact, no sample): the table is not run a second time
+    assert any(n.startswith('exact (sign table): the judge') for n in c['notes'])
+    for want in ('judge (exact)', 'findints-exact (pencils)', 'exact (per quadruple)',
                  'findints-exact (per quadruple)', 'quickhull', 'lp', 'exact-gmp (rational reference)'):
         assert want in names
     assert all(p['decided'] == 1 and p['disagreements'] == 0 for p in c['paths'])
