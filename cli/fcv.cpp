@@ -1,8 +1,8 @@
 // cli/fcv.cpp — the `fcv` executable (DESIGN.md §5).
-//   fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--check-oracles] [--quiet]
+//   fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--check-oracles] [--geometry EXACT] [--quiet]
 //   fcv enumerate FILE --method NAME --out OUT [--quiet]
 //   fcv classify FILE --method NAME --quads QFILE [--out OUT]
-//   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--fuzz-count-3d K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]
+//   fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--fuzz-count-3d K] [--full] [--table1-n N] [--spatial-sample K] [--exact-corpus DIR] [--quiet]
 //   fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--whole-sets K [--whole-max-contacts N] [--whole-oracle-quads Q]] [--json OUT] [--reproducers DIR] [--quiet]
 //   fcv shrink FILE --method NAME [--out DIR]
 //   fcv methods
@@ -39,10 +39,10 @@ struct UsageError : std::runtime_error {
 
 const char* kUsage =
     "usage:\n"
-    "  fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--check-oracles] [--quiet]\n"
+    "  fcv compare FILE --methods a,b,c [--oracle NAME] [--json OUT] [--sample K [--seed S]] [--certificates OUT] [--check-oracles] [--geometry EXACT] [--quiet]\n"
     "  fcv enumerate FILE --method NAME --out OUT [--quiet]\n"
     "  fcv classify FILE --method NAME --quads QFILE [--out OUT]\n"
-    "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--fuzz-count-3d K] [--full] [--table1-n N] [--spatial-sample K] [--quiet]\n"
+    "  fcv report [--corpus DIR] [--out DIR] [--no-timing] [--sample K] [--peer-sample K] [--fuzz-count K] [--fuzz-count-3d K] [--full] [--table1-n N] [--spatial-sample K] [--exact-corpus DIR] [--quiet]\n"
     "  fcv fuzz [--dim 2|3] [--seconds S | --count K] [--seed N] [--methods a,b] [--whole-sets K [--whole-max-contacts N] [--whole-oracle-quads Q]] [--json OUT] [--reproducers DIR] [--quiet]\n"
     "  fcv shrink FILE --method NAME [--out DIR]\n"
     "  fcv methods\n";
@@ -121,7 +121,7 @@ ContactSet one_file(const Args& a) {
 }
 
 int cmd_compare(int argc, char** argv) {
-  Args a = parse_args(argc, argv, 2, {"--methods", "--oracle", "--json", "--sample", "--seed", "--certificates"},
+  Args a = parse_args(argc, argv, 2, {"--methods", "--oracle", "--json", "--sample", "--seed", "--certificates", "--geometry"},
                       {"--quiet", "--check-oracles"});
   const bool check = a.flag("--check-oracles");
   ContactSet cs = one_file(a);
@@ -167,6 +167,11 @@ int cmd_compare(int argc, char** argv) {
   co.oracle = a.opt("--oracle", "exact");
   co.progress = !a.flag("--quiet");
   co.check_oracles = check;
+  ContactSet geometry;
+  if (a.opts.count("--geometry")) {
+    geometry = read_contacts_file(a.opt("--geometry"));
+    co.geometry = &geometry;
+  }
   CompareResult r = compare(cs, methods, co);
   std::fputs(compare_table(r).c_str(), stdout);
   if (a.opts.count("--json")) {
@@ -314,7 +319,7 @@ int cmd_classify(int argc, char** argv) {
 int cmd_report(int argc, char** argv) {
   Args a = parse_args(argc, argv, 2,
                       {"--corpus", "--out", "--sample", "--peer-sample", "--fuzz-count", "--fuzz-count-3d", "--table1-n",
-                       "--spatial-sample"},
+                       "--spatial-sample", "--exact-corpus"},
                       {"--no-timing", "--quiet", "--full"});
   if (!a.positional.empty()) throw UsageError("report takes no positional arguments");
   ReportOptions ro;
@@ -330,6 +335,20 @@ int cmd_report(int argc, char** argv) {
   a.whole("--spatial-sample", ro.spatial_sample);
   if (ro.table1_n < 4) throw UsageError("--table1-n needs at least 4 contacts");
   std::vector<ContactSet> objects, objects3d;
+  std::vector<ExactVariant> exact2d;
+  if (a.opts.count("--exact-corpus")) {
+    const std::string dir = a.opt("--exact-corpus");
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) throw InputError(dir, 0, "cannot read directory");
+    exact2d = exact_objects_in(dir);
+    for (const auto& v : exact2d)
+      if (v.exact.dim != 2 || v.exact.mu != 0.0 || v.unit.dim != 2 || v.unit.mu != 0.0 ||
+          v.unit.size() != v.exact.size())
+        throw InputError(v.unit.file, 0, "an exact-geometry pair must be planar frictionless with equal counts (" +
+                                             v.exact.file + ")");
+  } else if (!a.opts.count("--corpus")) {
+    exact2d = embedded_exact_objects();
+  }
   if (a.opts.count("--corpus")) {
     const std::string dir = a.opt("--corpus");
     std::vector<std::string> files;
@@ -357,7 +376,7 @@ int cmd_report(int argc, char** argv) {
     objects3d = embedded_objects_3d();
   }
   std::filesystem::create_directories(ro.out_dir);
-  run_report(objects, objects3d, ro);
+  run_report(objects, objects3d, ro, exact2d);
   std::fprintf(stderr, "fcv: wrote %s/report.md and %s/report.json\n", ro.out_dir.c_str(), ro.out_dir.c_str());
   return 0;
 }

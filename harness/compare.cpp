@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "exact/planar_boundary.hpp"
 #include "exact/planar_fc_memo.hpp"
 #include "harness/progress.hpp"
 #include "model/sample.hpp"
@@ -196,6 +197,38 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
     note_stages("oracle check");
   }
 
+  // The third reference: the oracle on the object's exact geometry, and its boundary grasps.
+  BitVec truth, hull;
+  if (opt.geometry) {
+    const ContactSet& g = *opt.geometry;
+    if (g.dim != cs.dim || g.size() != cs.size() || g.mu != cs.mu)
+      throw std::invalid_argument("the exact geometry " + g.file + " must have the dim, mu and count of " + cs.file +
+                                  " (contact i of one is contact i of the other)");
+    GeometryReference& gr = r.geometry;
+    gr.present = true;
+    gr.file = g.file;
+    gr.object = g.object;
+    const double t0 = now_s();
+    bool same = true;
+    for (std::size_t i = 0; i < cs.size() && same; ++i)
+      same = cs.contacts[i].p == g.contacts[i].p && cs.contacts[i].n == g.contacts[i].n;
+    truth = same ? oracle : verdicts(*r.oracle, g, qs, nullptr, opt.progress, nullptr, nullptr);
+    if (!same) note_stages(r.oracle->name + " on the exact geometry");
+    hull = BitVec(qs.count);
+    if (qs.sample) {
+      for (std::uint64_t i = 0; i < qs.count; ++i) hull.set(i, ex::planar_in_hull(g, qs.at(i)));
+    } else {
+      ProgressPrinter pp("boundary grasps of the exact geometry", opt.progress);
+      ex::planar_in_hull_all(g, hull, pp.hook());
+    }
+    note_stages("boundary grasps of the exact geometry");
+    gr.fc = truth.count();
+    gr.boundary = hull.count_and_not(truth);
+    gr.input_false_positive = oracle.count_and_not(truth);
+    gr.input_false_negative = truth.count_and_not(oracle);
+    gr.seconds = now_s() - t0;
+  }
+
   std::map<std::vector<double>, BitVec> fw_cache;  // exact verdicts on a given set of float wrenches
   for (const Method* m : ms) {
     MethodResult mr;
@@ -208,6 +241,13 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
     mr.fc = v.count();
     mr.false_positive = v.count_and_not(oracle);
     mr.false_negative = oracle.count_and_not(v);
+    if (opt.geometry) {
+      mr.geo_false_positive = v.count_and_not(truth);
+      mr.geo_false_negative = truth.count_and_not(v);
+      const auto &vw = v.words(), &tw = truth.words(), &hw = hull.words();
+      for (std::size_t i = 0; i < vw.size(); ++i)
+        mr.geo_boundary_fc += static_cast<std::uint64_t>(__builtin_popcountll(vw[i] & hw[i] & ~tw[i]));
+    }
 
     const BitVec* fw = nullptr;
     if (m->float_ops) {
@@ -353,11 +393,36 @@ void compare_json(Json& j, const CompareResult& r, bool with_timing) {
                                        : 0.0);
       j.end_object();
     }
+    if (r.geometry.present) {
+      j.key("geometry_reference");
+      j.begin_object();
+      j.field("false_positive", m.geo_false_positive);
+      j.field("false_negative", m.geo_false_negative);
+      j.field("fault_ratio", r.queries ? static_cast<double>(m.geo_faults()) / static_cast<double>(r.queries) : 0.0);
+      j.field("boundary_false_positive", m.geo_boundary_fc);
+      j.end_object();
+    }
     j.key("examples");
     json_quads(j, m.examples);
     j.end_object();
   }
   j.end_array();
+  if (r.geometry.present) {
+    const GeometryReference& g = r.geometry;
+    j.key("geometry");
+    j.begin_object();
+    j.field("file", g.file);
+    j.field("object", g.object);
+    j.field("fc", g.fc);
+    j.field("boundary", g.boundary);
+    j.field("input_false_positive", g.input_false_positive);
+    j.field("input_false_negative", g.input_false_negative);
+    j.field("input_fault_ratio", r.queries ? static_cast<double>(g.input_false_positive + g.input_false_negative) /
+                                                 static_cast<double>(r.queries)
+                                           : 0.0);
+    if (with_timing) j.field("seconds", g.seconds);
+    j.end_object();
+  }
   if (r.checked) {
     j.key("oracle_check");
     oracle_check_json(j, r.check);
@@ -412,6 +477,27 @@ std::string compare_table(const CompareResult& r) {
                   pct(r.queries ? double(m.faults()) / double(r.queries) : 0.0).c_str(), m.seconds, failed.c_str(),
                   attr.c_str());
     s += b;
+  }
+  if (r.geometry.present) {
+    const GeometryReference& g = r.geometry;
+    std::snprintf(b, sizeof b,
+                  "exact geometry %s (object %s): %llu FC, %llu boundary grasps; the oracle on %s against it: FP %llu, "
+                  "FN %llu (input faults: rounding of the file's data alone)\n",
+                  g.file.c_str(), g.object.c_str(), (unsigned long long)g.fc, (unsigned long long)g.boundary,
+                  r.file.c_str(), (unsigned long long)g.input_false_positive,
+                  (unsigned long long)g.input_false_negative);
+    s += b;
+    std::snprintf(b, sizeof b, "%-18s %12s %10s %10s %12s %14s\n", "vs exact geometry", "fc", "FP", "FN", "fault %",
+                  "boundary FP");
+    s += b;
+    for (const auto& m : r.methods) {
+      std::snprintf(b, sizeof b, "%-18s %12llu %10llu %10llu %12s %14llu\n", m.method->name.c_str(),
+                    (unsigned long long)m.fc, (unsigned long long)m.geo_false_positive,
+                    (unsigned long long)m.geo_false_negative,
+                    pct(r.queries ? double(m.geo_faults()) / double(r.queries) : 0.0).c_str(),
+                    (unsigned long long)m.geo_boundary_fc);
+      s += b;
+    }
   }
   if (r.checked) s += oracle_check_text(r.check);
   for (const auto& [name, c] : r.stages) {

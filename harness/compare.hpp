@@ -38,6 +38,21 @@ struct MethodResult {
   std::uint64_t hull_failed = 0;      // quadruples whose hull computation failed (answered as the peer's rule says)
   std::uint64_t hull_failed_fc = 0;   // of which the oracle says FC (these are false negatives)
   std::uint64_t faults() const { return false_positive + false_negative; }
+  // against the third reference (CompareOptions::geometry): the oracle's verdict on the object's exact geometry
+  std::uint64_t geo_false_positive = 0, geo_false_negative = 0;
+  std::uint64_t geo_boundary_fc = 0;  // of the FP: boundary grasps of the exact geometry said FC
+  std::uint64_t geo_faults() const { return geo_false_positive + geo_false_negative; }
+};
+
+// The third reference of docs/exact-geometry.md: the oracle on an exact-geometry contact set of the same object at
+// the same parameters (same n, dim and mu; contact i of one is contact i of the other).
+struct GeometryReference {
+  bool present = false;
+  std::string file, object;
+  std::uint64_t fc = 0;        // the physical truth: FC quadruples of the exact geometry
+  std::uint64_t boundary = 0;  // quadruples with the origin on the boundary of the wrench hull (equilibrium, not FC)
+  std::uint64_t input_false_positive = 0, input_false_negative = 0;  // the oracle on the compared file vs the truth
+  double seconds = 0;
 };
 
 struct CompareOptions {
@@ -49,6 +64,8 @@ struct CompareOptions {
   const std::vector<Quad>* quads = nullptr;  // explicit quadruples (fuzzing: many small sets concatenated)
   bool check_oracles = false;  // run every exact path on the queries too (harness/oracle_check.hpp)
   OracleCheckOptions check;
+  // the object's exact geometry (docs/exact-geometry.md): every method is also judged against the oracle on it
+  const ContactSet* geometry = nullptr;
 };
 
 struct CompareResult {
@@ -64,6 +81,7 @@ struct CompareResult {
   std::vector<MethodResult> methods;
   bool checked = false;  // CompareOptions::check_oracles
   OracleCheck check;
+  GeometryReference geometry;
   // which stage decided the signs of each exact run (model/stage_tally.hpp), by run: the oracle and every exact or
   // oracle method by name, "exact on the float wrenches of M", "oracle check"; runs that computed no sign are absent
   std::vector<std::pair<std::string, StageCounts>> stages;

@@ -1,6 +1,9 @@
 // harness/embedded_corpus.cpp — the compiled-in corpus files, parsed (see embedded_corpus.hpp).
 #include "harness/embedded_corpus.hpp"
 
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
 #include <string_view>
 
 #include "model/contacts_io.hpp"
@@ -18,6 +21,28 @@ std::vector<ContactSet> objects_under(std::string_view dir) {
 
 std::vector<ContactSet> embedded_objects() { return objects_under("corpus/2d/"); }
 std::vector<ContactSet> embedded_objects_3d() { return objects_under("corpus/3d/"); }
+
+std::vector<ExactVariant> embedded_exact_objects() {
+  std::vector<ExactVariant> v;
+  for (auto& e : objects_under("corpus/2d-exact/")) {
+    if (e.file.rfind("corpus/2d-exact/unit/", 0) == 0) continue;
+    const std::string twin = "corpus/2d-exact/unit/" + e.file.substr(std::string("corpus/2d-exact/").size());
+    auto u = objects_under(twin);
+    if (u.size() != 1) throw std::logic_error("embedded corpus: no twin " + twin);
+    v.push_back({std::move(e), std::move(u[0])});
+  }
+  return v;
+}
+
+std::vector<ExactVariant> exact_objects_in(const std::string& dir) {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".contacts") files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  std::vector<ExactVariant> v;
+  for (const auto& f : files) v.push_back({read_contacts_file(dir + "/" + f), read_contacts_file(dir + "/unit/" + f)});
+  return v;
+}
 
 std::vector<std::pair<std::string, std::string>> embedded_regressions() {
   std::vector<std::pair<std::string, std::string>> v;

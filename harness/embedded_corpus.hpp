@@ -9,15 +9,23 @@
 
 namespace fcv {
 struct EmbeddedFile {
-  const char* name;  // "corpus/2d/NAME.contacts", "corpus/regressions/…", "corpus/3d/NAME.contacts"
+  const char* name;  // "corpus/2d/NAME.contacts", "corpus/2d-exact/[unit/]NAME.contacts", "corpus/regressions/…", …
   const char* data;
   std::size_t size;
 };
-const std::vector<EmbeddedFile>& embedded_corpus();  // corpus/2d/*, corpus/regressions/*, corpus/3d/*
+const std::vector<EmbeddedFile>& embedded_corpus();  // corpus/2d/*, 2d-exact/*, 2d-exact/unit/*, regressions/*, 3d/*
 // The ten corpus/2d objects, parsed.
 std::vector<ContactSet> embedded_objects();
 // The six corpus/3d objects, parsed.
 std::vector<ContactSet> embedded_objects_3d();
+// An exact-geometry object (docs/exact-geometry.md) and its twin at the same parameters with rounded unit normals.
+struct ExactVariant {
+  ContactSet exact, unit;
+};
+// corpus/2d-exact/NAME.contacts with corpus/2d-exact/unit/NAME.contacts, parsed, by name.
+std::vector<ExactVariant> embedded_exact_objects();
+// The same pairs from DIR/NAME.contacts and DIR/unit/NAME.contacts (read_contacts_file's errors).
+std::vector<ExactVariant> exact_objects_in(const std::string& dir);
 // The corpus/regressions files: (name, text).
 std::vector<std::pair<std::string, std::string>> embedded_regressions();
 }  // namespace fcv

@@ -82,8 +82,98 @@ struct ObjectRun {
 
 }  // namespace
 
+namespace {
+
+// The third reference (docs/exact-geometry.md): one exact-geometry object, judged on itself and on its unit-normal
+// twin; `rounded` is the corpus/2d run of the same object, when there is one.
+struct ExactRun {
+  std::string name;  // the corpus/2d object's name
+  CompareResult exact, unit;
+  const ObjectRun* rounded = nullptr;
+};
+
+std::string base_name(const std::string& object) {  // circle-exact -> circle
+  const std::string suffix = "-exact";
+  return object.size() > suffix.size() && object.compare(object.size() - suffix.size(), suffix.size(), suffix) == 0
+             ? object.substr(0, object.size() - suffix.size())
+             : object;
+}
+
+const std::vector<std::string> kFloatMethods = {"findints", "findints-corrected", "naive", "naive-fma",
+                                                "naive-corrected", "qd"};
+
+std::string exact_geometry_section(const std::vector<ExactRun>& xs) {
+  auto m = [](const CompareResult& r, const std::string& name) -> const MethodResult& {
+    for (const auto& x : r.methods)
+      if (x.method->name == name) return x;
+    throw std::logic_error("report: no method " + name);
+  };
+  std::string head;
+  for (const auto& f : kFloatMethods) head += " `" + f + "` |";
+  std::string rule;
+  for (std::size_t i = 0; i < kFloatMethods.size(); ++i) rule += "---:|";
+  std::string md = "\n## The third reference: the object's exact geometry\n\n";
+  md += "Each object below is the exact-geometry variant of the corpus object of the same name "
+        "(`corpus/2d-exact/`, docs/exact-geometry.md): every contact point lies exactly on the stored boundary and "
+        "every normal is exactly the inward normal direction there (not unit length), checked in rational arithmetic. "
+        "On such a file the judge's verdict is the physical truth. The same points with their normals divided by "
+        "their length and rounded to nearest (`corpus/2d-exact/unit/`, what a planner storing unit normals holds) "
+        "are the *twin*: the judge on the twin differs from the truth only through the rounding of the normals, "
+        "counted as **input faults**. Fault ratio (%) = faults / queries (C(" + num(xs.at(0).exact.n) + ",4) = " +
+        num(xs.at(0).exact.queries) + " per object), against the truth. The superellipse has no exact variant: |x/a|⁴ + |y/b|⁴ = 1 has no rational point but its four vertices "
+        "(Fermat, n = 4).\n\n";
+  md += "### On the exact geometry\n\n| object | FC (the truth) | boundary grasps |" + head +
+        "\n|---|---:|---:|" + rule + "\n";
+  for (const auto& x : xs) {
+    md += "| " + x.name + " | " + num(x.exact.oracle_fc) + " | " + num(x.exact.geometry.boundary) + " |";
+    for (const auto& f : kFloatMethods) md += " " + pct(m(x.exact, f).geo_faults(), x.exact.queries) + " |";
+    md += "\n";
+  }
+  md += "\n### On the unit-normal twin, against the truth\n\n| object | FC, rounded corpus (corpus/2d) | FC, twin "
+        "(judge) | input faults (%) |" + head + "\n|---|---:|---:|---:|" + rule + "\n";
+  for (const auto& x : xs) {
+    const GeometryReference& g = x.unit.geometry;
+    md += "| " + x.name + " | " + (x.rounded ? num(x.rounded->cmp.oracle_fc) : std::string("—")) + " | " +
+          num(x.unit.oracle_fc) + " | " + pct(g.input_false_positive + g.input_false_negative, x.unit.queries) + " |";
+    for (const auto& f : kFloatMethods) md += " " + pct(m(x.unit, f).geo_faults(), x.unit.queries) + " |";
+    md += "\n";
+  }
+  md += "\n### Boundary grasps: FC said where the truth is equilibrium without closure (exact geometry)\n\n"
+        "A boundary grasp has the origin on the boundary of the hull of its four wrenches (exactly: "
+        "`exact/planar_boundary.hpp`): its wrenches balance but do not close — parallel sides, lines of action "
+        "through one point. Counts of the FC answers each method gives on them, on the exact file.\n\n"
+        "| object | boundary grasps |" + head + "\n|---|---:|" + rule + "\n";
+  for (const auto& x : xs) {
+    md += "| " + x.name + " | " + num(x.exact.geometry.boundary) + " |";
+    for (const auto& f : kFloatMethods) md += " " + num(m(x.exact, f).geo_boundary_fc) + " |";
+    md += "\n";
+  }
+  // what the numbers show, from the numbers
+  md += "\n";
+  for (const auto& x : xs) {
+    if (x.name != "circle" && x.name != "donut") continue;
+    md += "**" + x.name + "**: the exact geometry has " + num(x.exact.oracle_fc) + " FC grasps and " +
+          num(x.exact.geometry.boundary) + " boundary grasps of " + num(x.exact.queries) +
+          "; with unit normals rounded, the judge finds " + num(x.unit.oracle_fc) + " FC grasps" +
+          (x.rounded ? " (the rounded corpus object, other points: " + num(x.rounded->cmp.oracle_fc) + ")" : "") +
+          ". ";
+  }
+  md += "A frictionless disk (or annulus) cannot be immobilised: every line of action passes through the centre, "
+        "so the wrenches of any four contacts lie in one plane and nothing resists a rotation about the centre. "
+        "Every FC grasp the judge finds on a rounded circle or donut is rounding residue of the unit normals, and "
+        "the thesis' rows (a) and (c) (8.2 M grasps each) count such residue: their fault ratios measure how well "
+        "a float test reproduces the rounding of its input, not the object. Against the physical truth every FC "
+        "answer on these objects is a false positive, and those on boundary grasps are the equilibria a tolerant "
+        "test accepts. On the polygons the exact variants keep the shapes' exact coincidences (parallel opposite "
+        "sides, contacts sharing one normal), so their boundary grasps are real, and the input-fault column shows "
+        "what rounding unit normals alone does to them.\n";
+  return md;
+}
+
+}  // namespace
+
 std::string run_report(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d,
-                       const ReportOptions& opt) {
+                       const ReportOptions& opt, const std::vector<ExactVariant>& exact2d) {
   std::vector<ObjectRun> runs;
   for (std::size_t oi = 0; oi < objects.size(); ++oi) {
     const ContactSet& cs = objects[oi];
@@ -121,6 +211,28 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
       }
     }
     runs.push_back(std::move(run));
+  }
+  runs.shrink_to_fit();  // ExactRun points into it
+  std::vector<ExactRun> xruns;
+  for (const auto& v : exact2d) {
+    ExactRun x;
+    x.name = base_name(v.exact.object);
+    if (opt.progress) std::fprintf(stderr, "fcv report: %s (exact geometry and its unit-normal twin)\n",
+                                   v.exact.object.c_str());
+    CompareOptions co;
+    co.progress = opt.progress;
+    co.geometry = &v.exact;
+    co.check_oracles = opt.oracle_sample > 0;  // the exact paths on exactly degenerate data
+    co.check.reference_budget = opt.oracle_sample;
+    co.check.per_quad_budget = opt.oracle_sample;
+    x.exact = compare(v.exact, kMethods, co);
+    if (x.exact.checked && !x.exact.check.ok())
+      throw std::runtime_error("BUG: exact paths disagree on " + v.exact.object + ": " + x.exact.check.bugs.at(0));
+    co.check_oracles = false;
+    x.unit = compare(v.unit, kMethods, co);
+    for (const auto& r : runs)
+      if (r.cmp.object == x.name && r.cmp.n == x.exact.n) x.rounded = &r;  // other points, same count
+    xruns.push_back(std::move(x));
   }
 
   // ---------- report.md ----------
@@ -196,6 +308,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
         "quadruples; the thesis' circle (probably centred at the origin, judged on float wrenches) shows far fewer "
         "faults.\n\n";
   md += "## Table 4.3 — the rectangle tilted by 45° (thesis Fig. 4.5)\n\n" + fault_table(true) + "\n";
+  if (!xruns.empty()) md += exact_geometry_section(xruns) + "\n";
 
   md += "## Faults in detail\n\n";
   md += "FP: the method says FC, `exact` says not. FN: the reverse. Attribution of each fault (DESIGN.md §3): "
@@ -329,18 +442,34 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
   for (const auto& r : runs)
     md += "| " + r.cmp.object + " | " + num(r.batch_agree) + " | " + num(r.sample) + " | " + num(r.gmp_agree) + " | " +
           num(r.qh_agree) + " | " + num(r.lp_agree) + " |\n";
+  for (const auto& x : xruns) {
+    if (!x.exact.checked) continue;
+    std::uint64_t agree[4] = {0, 0, 0, 0};
+    for (const auto& p : x.exact.check.paths) {
+      const std::uint64_t a = p.decided - p.disagreements;
+      if (p.name == "findints-exact (pencils)") agree[0] = a;
+      if (p.name.rfind("exact-gmp", 0) == 0) agree[1] = a;
+      if (p.name == "quickhull") agree[2] = a;
+      if (p.name == "lp") agree[3] = a;
+    }
+    md += "| " + x.exact.object + " | " + num(agree[0]) + " | " + num(x.exact.check.reference_decided) + " | " +
+          num(agree[1]) + " | " + num(agree[2]) + " | " + num(agree[3]) + " |\n";
+  }
   md += "\n## Tier statistics\n\n";
   md += "Which stage decided each sign of the exact runs above (docs/exact-tier.md), as s2geometry's precision "
         "tallies: the interval filter, the error-free equal-force rule, Mpzf (exact dyadic multiprecision), GMP "
         "rationals; per object, for the judge `exact` (its sign table), `findints-exact` (its pencils and flags) and "
         "the checker's runs.\n\n";
   md += "| Test object | run | interval | error-free | Mpzf | GMP |\n|---|---|---:|---:|---:|---:|\n";
-  for (const auto& r : runs)
-    for (const auto& [name, c] : r.cmp.stages) {
+  auto stage_rows = [&](const CompareResult& cmp) {
+    for (const auto& [name, c] : cmp.stages) {
       if (name.rfind("exact on the float wrenches", 0) == 0) continue;
-      md += "| " + r.cmp.object + " | " + name + " | " + num(c.interval) + " | " + num(c.error_free) + " | " +
+      md += "| " + cmp.object + " | " + name + " | " + num(c.interval) + " | " + num(c.error_free) + " | " +
             num(c.mpzf) + " | " + num(c.gmp) + " |\n";
     }
+  };
+  for (const auto& r : runs) stage_rows(r.cmp);
+  for (const auto& x : xruns) stage_rows(x.exact);
   std::string md3;
   Json j3;
   if (!objects3d.empty()) {
@@ -404,6 +533,23 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
     j.end_object();
   }
   j.end_array();
+  if (!xruns.empty()) {
+    j.key("exact_geometry");
+    j.begin_array();
+    for (const auto& x : xruns) {
+      j.begin_object();
+      j.field("object", x.name);
+      j.key("rounded_corpus_fc");
+      if (x.rounded) j.value(x.rounded->cmp.oracle_fc);
+      else j.null();
+      j.key("exact");
+      compare_json(j, x.exact, opt.timing);
+      j.key("unit_normals");
+      compare_json(j, x.unit, opt.timing);
+      j.end_object();
+    }
+    j.end_array();
+  }
   if (opt.fuzz_count) {
     j.key("fuzz");
     fuzz::fuzz_json(j, fz, opt.timing);
