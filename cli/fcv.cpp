@@ -127,6 +127,9 @@ int cmd_compare(int argc, char** argv) {
   ContactSet cs = one_file(a);
   const auto methods = split_commas(a.need("--methods"));
   if (methods.empty()) throw UsageError("--methods needs at least one method");
+  ContactSet geometry;
+  if (a.opts.count("--geometry")) geometry = read_contacts_file(a.opt("--geometry"));
+  const ContactSet* geo = a.opts.count("--geometry") ? &geometry : nullptr;
   if (cs.dim == 3) {
     SpatialOptions so;
     a.whole("--sample", so.sample);
@@ -135,6 +138,7 @@ int cmd_compare(int argc, char** argv) {
     so.progress = !a.flag("--quiet");
     so.certificates = a.opt("--certificates");
     so.check_oracles = check;
+    so.geometry = geo;
     SpatialCompareResult r = compare_spatial(cs, methods, so);
     std::fputs(compare_spatial_table(r).c_str(), stdout);
     if (a.opts.count("--json")) {
@@ -167,11 +171,7 @@ int cmd_compare(int argc, char** argv) {
   co.oracle = a.opt("--oracle", "exact");
   co.progress = !a.flag("--quiet");
   co.check_oracles = check;
-  ContactSet geometry;
-  if (a.opts.count("--geometry")) {
-    geometry = read_contacts_file(a.opt("--geometry"));
-    co.geometry = &geometry;
-  }
+  co.geometry = geo;
   CompareResult r = compare(cs, methods, co);
   std::fputs(compare_table(r).c_str(), stdout);
   if (a.opts.count("--json")) {
@@ -335,19 +335,22 @@ int cmd_report(int argc, char** argv) {
   a.whole("--spatial-sample", ro.spatial_sample);
   if (ro.table1_n < 4) throw UsageError("--table1-n needs at least 4 contacts");
   std::vector<ContactSet> objects, objects3d;
-  std::vector<ExactVariant> exact2d;
+  std::vector<ExactVariant> exact2d, exact3d;
   if (a.opts.count("--exact-corpus")) {
     const std::string dir = a.opt("--exact-corpus");
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) throw InputError(dir, 0, "cannot read directory");
-    exact2d = exact_objects_in(dir);
-    for (const auto& v : exact2d)
-      if (v.exact.dim != 2 || v.exact.mu != 0.0 || v.unit.dim != 2 || v.unit.mu != 0.0 ||
-          v.unit.size() != v.exact.size())
-        throw InputError(v.unit.file, 0, "an exact-geometry pair must be planar frictionless with equal counts (" +
-                                             v.exact.file + ")");
+    for (auto& v : exact_objects_in(dir)) {
+      const bool planar = v.exact.dim == 2 && v.exact.mu == 0.0;
+      if (v.unit.dim != v.exact.dim || v.unit.mu != v.exact.mu || v.unit.size() != v.exact.size() ||
+          (v.exact.dim == 2 && !planar))
+        throw InputError(v.unit.file, 0, "must be the twin of " + v.exact.file +
+                                             " (same dim, mu and count; planar ones frictionless)");
+      (planar ? exact2d : exact3d).push_back(std::move(v));
+    }
   } else if (!a.opts.count("--corpus")) {
     exact2d = embedded_exact_objects();
+    exact3d = embedded_exact_objects_3d();
   }
   if (a.opts.count("--corpus")) {
     const std::string dir = a.opt("--corpus");
@@ -376,7 +379,7 @@ int cmd_report(int argc, char** argv) {
     objects3d = embedded_objects_3d();
   }
   std::filesystem::create_directories(ro.out_dir);
-  run_report(objects, objects3d, ro, exact2d);
+  run_report(objects, objects3d, ro, exact2d, exact3d);
   std::fprintf(stderr, "fcv: wrote %s/report.md and %s/report.json\n", ro.out_dir.c_str(), ro.out_dir.c_str());
   return 0;
 }

@@ -347,6 +347,57 @@ void compare_json_head(Json& j, const CompareHead& h) {
   j.field("oracle_fc", h.oracle_fc);
 }
 
+std::string geometry_reference_text(const GeometryReference& g, const std::string& file, std::uint64_t queries,
+                                    const std::vector<GeometryRow>& rows) {
+  std::string s;
+  char b[768];
+  std::snprintf(b, sizeof b,
+                "exact geometry %s (object %s): %llu FC, %llu boundary grasps, %llu undecided; the oracle on %s "
+                "against it: FP %llu, FN %llu (input faults: rounding of the file's data alone)\n",
+                g.file.c_str(), g.object.c_str(), (unsigned long long)g.fc, (unsigned long long)g.boundary,
+                (unsigned long long)g.undecided, file.c_str(), (unsigned long long)g.input_false_positive,
+                (unsigned long long)g.input_false_negative);
+  s += b;
+  std::snprintf(b, sizeof b, "%-26s %12s %10s %10s %12s %14s\n", "vs exact geometry", "fc", "FP", "FN", "fault %",
+                "boundary FP");
+  s += b;
+  for (const auto& m : rows) {
+    std::snprintf(b, sizeof b, "%-26s %12llu %10llu %10llu %12s %14llu\n", m.name.c_str(), (unsigned long long)m.fc,
+                  (unsigned long long)m.fp, (unsigned long long)m.fn,
+                  pct(queries ? double(m.faults) / double(queries) : 0.0).c_str(), (unsigned long long)m.boundary_fc);
+    s += b;
+  }
+  return s;
+}
+
+void geometry_reference_json(Json& j, const GeometryReference& g, std::uint64_t queries, bool with_timing) {
+  j.key("geometry");
+  j.begin_object();
+  j.field("file", g.file);
+  j.field("object", g.object);
+  j.field("fc", g.fc);
+  j.field("boundary", g.boundary);
+  j.field("undecided", g.undecided);
+  j.field("input_false_positive", g.input_false_positive);
+  j.field("input_false_negative", g.input_false_negative);
+  j.field("input_fault_ratio",
+          queries ? static_cast<double>(g.input_false_positive + g.input_false_negative) / static_cast<double>(queries)
+                  : 0.0);
+  if (with_timing) j.field("seconds", g.seconds);
+  j.end_object();
+}
+
+void geometry_method_json(Json& j, std::uint64_t fp, std::uint64_t fn, std::uint64_t faults, std::uint64_t queries,
+                          std::uint64_t boundary_fc) {
+  j.key("geometry_reference");
+  j.begin_object();
+  j.field("false_positive", fp);
+  j.field("false_negative", fn);
+  j.field("fault_ratio", queries ? static_cast<double>(faults) / static_cast<double>(queries) : 0.0);
+  j.field("boundary_false_positive", boundary_fc);
+  j.end_object();
+}
+
 void compare_json(Json& j, const CompareResult& r, bool with_timing) {
   j.begin_object();
   compare_json_head(j, {r.file, r.object, r.dim, r.n, r.mu, r.queries, r.sampled, r.seed, r.oracle, r.oracle_fc});
@@ -393,36 +444,14 @@ void compare_json(Json& j, const CompareResult& r, bool with_timing) {
                                        : 0.0);
       j.end_object();
     }
-    if (r.geometry.present) {
-      j.key("geometry_reference");
-      j.begin_object();
-      j.field("false_positive", m.geo_false_positive);
-      j.field("false_negative", m.geo_false_negative);
-      j.field("fault_ratio", r.queries ? static_cast<double>(m.geo_faults()) / static_cast<double>(r.queries) : 0.0);
-      j.field("boundary_false_positive", m.geo_boundary_fc);
-      j.end_object();
-    }
+    if (r.geometry.present)
+      geometry_method_json(j, m.geo_false_positive, m.geo_false_negative, m.geo_faults(), r.queries, m.geo_boundary_fc);
     j.key("examples");
     json_quads(j, m.examples);
     j.end_object();
   }
   j.end_array();
-  if (r.geometry.present) {
-    const GeometryReference& g = r.geometry;
-    j.key("geometry");
-    j.begin_object();
-    j.field("file", g.file);
-    j.field("object", g.object);
-    j.field("fc", g.fc);
-    j.field("boundary", g.boundary);
-    j.field("input_false_positive", g.input_false_positive);
-    j.field("input_false_negative", g.input_false_negative);
-    j.field("input_fault_ratio", r.queries ? static_cast<double>(g.input_false_positive + g.input_false_negative) /
-                                                 static_cast<double>(r.queries)
-                                           : 0.0);
-    if (with_timing) j.field("seconds", g.seconds);
-    j.end_object();
-  }
+  if (r.geometry.present) geometry_reference_json(j, r.geometry, r.queries, with_timing);
   if (r.checked) {
     j.key("oracle_check");
     oracle_check_json(j, r.check);
@@ -479,25 +508,11 @@ std::string compare_table(const CompareResult& r) {
     s += b;
   }
   if (r.geometry.present) {
-    const GeometryReference& g = r.geometry;
-    std::snprintf(b, sizeof b,
-                  "exact geometry %s (object %s): %llu FC, %llu boundary grasps; the oracle on %s against it: FP %llu, "
-                  "FN %llu (input faults: rounding of the file's data alone)\n",
-                  g.file.c_str(), g.object.c_str(), (unsigned long long)g.fc, (unsigned long long)g.boundary,
-                  r.file.c_str(), (unsigned long long)g.input_false_positive,
-                  (unsigned long long)g.input_false_negative);
-    s += b;
-    std::snprintf(b, sizeof b, "%-18s %12s %10s %10s %12s %14s\n", "vs exact geometry", "fc", "FP", "FN", "fault %",
-                  "boundary FP");
-    s += b;
-    for (const auto& m : r.methods) {
-      std::snprintf(b, sizeof b, "%-18s %12llu %10llu %10llu %12s %14llu\n", m.method->name.c_str(),
-                    (unsigned long long)m.fc, (unsigned long long)m.geo_false_positive,
-                    (unsigned long long)m.geo_false_negative,
-                    pct(r.queries ? double(m.geo_faults()) / double(r.queries) : 0.0).c_str(),
-                    (unsigned long long)m.geo_boundary_fc);
-      s += b;
-    }
+    std::vector<GeometryRow> rows;
+    for (const auto& m : r.methods)
+      rows.push_back({m.method->name, m.fc, m.geo_false_positive, m.geo_false_negative, m.geo_faults(),
+                      m.geo_boundary_fc});
+    s += geometry_reference_text(r.geometry, r.file, r.queries, rows);
   }
   if (r.checked) s += oracle_check_text(r.check);
   for (const auto& [name, c] : r.stages) {

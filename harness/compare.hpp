@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/geometry_reference.hpp"
 #include "harness/json.hpp"
 #include "harness/oracle_check.hpp"
 #include "model/stage_tally.hpp"
@@ -42,17 +43,6 @@ struct MethodResult {
   std::uint64_t geo_false_positive = 0, geo_false_negative = 0;
   std::uint64_t geo_boundary_fc = 0;  // of the FP: boundary grasps of the exact geometry said FC
   std::uint64_t geo_faults() const { return geo_false_positive + geo_false_negative; }
-};
-
-// The third reference of docs/exact-geometry.md: the oracle on an exact-geometry contact set of the same object at
-// the same parameters (same n, dim and mu; contact i of one is contact i of the other).
-struct GeometryReference {
-  bool present = false;
-  std::string file, object;
-  std::uint64_t fc = 0;        // the physical truth: FC quadruples of the exact geometry
-  std::uint64_t boundary = 0;  // quadruples with the origin on the boundary of the wrench hull (equilibrium, not FC)
-  std::uint64_t input_false_positive = 0, input_false_negative = 0;  // the oracle on the compared file vs the truth
-  double seconds = 0;
 };
 
 struct CompareOptions {

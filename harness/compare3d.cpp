@@ -157,6 +157,50 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
     else ++r.oracle_undecided;
   }
 
+  // The third reference: the oracle on the object's exact geometry.
+  std::vector<std::uint8_t> gtruth;
+  std::vector<bool> marginal;
+  if (opt.geometry) {
+    const ContactSet& g = *opt.geometry;
+    if (g.dim != cs.dim || g.size() != cs.size() || g.mu != cs.mu)
+      throw std::invalid_argument("the exact geometry " + g.file + " must have the dim, mu and count of " + cs.file +
+                                  " (contact i of one is contact i of the other)");
+    GeometryReference& gr = r.geometry;
+    gr.present = true;
+    gr.file = g.file;
+    gr.object = g.object;
+    const double t0 = now_s();
+    ProgressPrinter pp(r.oracle->name + " on the exact geometry", opt.progress);
+    std::vector<Quad> chunk;
+    std::vector<std::uint8_t> st;
+    std::vector<orc::Certificate> cv;
+    for (std::size_t i0 = 0; i0 < qs.size(); i0 += kChunk) {
+      const std::size_t i1 = std::min(qs.size(), i0 + kChunk);
+      chunk.assign(qs.begin() + static_cast<std::ptrdiff_t>(i0), qs.begin() + static_cast<std::ptrdiff_t>(i1));
+      if (r.oracle->name == "complete") {
+        orc::complete_status_batch(g, chunk, st, &cv, opt.oracle_max_bits);
+        for (std::size_t i = 0; i < chunk.size(); ++i) marginal.push_back(cv[i].stage == "marginal");
+      } else {
+        r.oracle->status_batch(g, chunk, st);
+        marginal.resize(i1, false);
+      }
+      gtruth.insert(gtruth.end(), st.begin(), st.end());
+      pp.hook()(i1, qs.size());
+    }
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      if (gtruth[i] == 2) {
+        ++gr.undecided;
+        continue;
+      }
+      gr.fc += gtruth[i] == 1;
+      gr.boundary += gtruth[i] == 0 && marginal[i];
+      if (truth[i] == 2) continue;  // the file's own oracle undecided: neither an input fault nor not
+      gr.input_false_positive += truth[i] == 1 && gtruth[i] == 0;
+      gr.input_false_negative += truth[i] == 0 && gtruth[i] == 1;
+    }
+    gr.seconds = now_s() - t0;
+  }
+
   if (opt.check_oracles && r.oracle->name == "complete") {
     r.checked = true;
     std::vector<std::size_t> fc;
@@ -231,6 +275,16 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
       faults.push_back(i);
     }
     mr.filter = filter;
+    if (opt.geometry)
+      for (std::size_t i = 0; i < qs.size(); ++i) {
+        if (gtruth[i] == 2) continue;
+        const bool fc = said[i] == 1, t = gtruth[i] == 1;
+        if (fc && !t) {
+          ++mr.geo_false_positive;
+          if (marginal[i]) ++mr.geo_boundary_fc;
+        }
+        if (!fc && t) ++mr.geo_false_negative;
+      }
     if (filter && m->exact_eval && opt.filters_exactly_everywhere) {
       // the same algorithm evaluated exactly, on every query
       mr.evaluated_exactly = true;
@@ -365,11 +419,14 @@ void compare_spatial_json(Json& j, const SpatialCompareResult& r, bool with_timi
     }
     if (with_timing) j.field("seconds", m.seconds);
     else j.key("seconds"), j.null();
+    if (r.geometry.present)
+      geometry_method_json(j, m.geo_false_positive, m.geo_false_negative, m.geo_faults(), r.queries, m.geo_boundary_fc);
     j.key("examples");
     json_quads(j, m.examples);
     j.end_object();
   }
   j.end_array();
+  if (r.geometry.present) geometry_reference_json(j, r.geometry, r.queries, with_timing);
   j.end_object();
 }
 
@@ -437,6 +494,13 @@ std::string compare_spatial_table(const SpatialCompareResult& r) {
                   (unsigned long long)r.check_fc_grasps, (unsigned long long)r.check_evaluated,
                   (unsigned long long)r.check_violations, (unsigned long long)r.check_undecided);
     s += b;
+  }
+  if (r.geometry.present) {
+    std::vector<GeometryRow> rows;
+    for (const auto& m : r.methods)
+      rows.push_back({m.method->name, m.fc, m.geo_false_positive, m.geo_false_negative, m.geo_faults(),
+                      m.geo_boundary_fc});
+    s += geometry_reference_text(r.geometry, r.file, r.queries, rows);
   }
   return s;
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/geometry_reference.hpp"
 #include "harness/json.hpp"
 #include "model/stage_tally.hpp"
 #include "harness/registry.hpp"
@@ -39,6 +40,8 @@ struct SpatialOptions {
   // check_budget spread evenly); a rejection is a bug in fcv (SpatialCompareResult::check_bugs).
   bool check_oracles = false;
   std::uint64_t check_budget = 20000;
+  // the object's exact geometry (docs/exact-geometry.md): every method is also judged against the oracle on it
+  const ContactSet* geometry = nullptr;
 };
 
 struct SpatialMethodResult {
@@ -61,6 +64,9 @@ struct SpatialMethodResult {
   double seconds = 0;
   std::vector<Quad> examples;
   bool filter = false;
+  // against the exact geometry (on the grasps it decides; a filter's faults are its rejections of FC grasps)
+  std::uint64_t geo_false_positive = 0, geo_false_negative = 0, geo_boundary_fc = 0;
+  std::uint64_t geo_faults() const { return filter ? geo_false_negative : geo_false_positive + geo_false_negative; }
   // A filter (necessary condition) errs only by rejecting an FC grasp; its false positives are its job.
   std::uint64_t faults() const { return filter ? false_negative : false_positive + false_negative; }
 };
@@ -84,6 +90,7 @@ struct SpatialCompareResult {
   bool checked = false;
   std::uint64_t check_fc_grasps = 0, check_evaluated = 0, check_undecided = 0, check_violations = 0;
   std::vector<std::string> check_bugs;
+  GeometryReference geometry;
 };
 
 // Throws std::invalid_argument for unknown/unavailable methods or input the methods do not take.

@@ -22,17 +22,22 @@ std::vector<ContactSet> objects_under(std::string_view dir) {
 std::vector<ContactSet> embedded_objects() { return objects_under("corpus/2d/"); }
 std::vector<ContactSet> embedded_objects_3d() { return objects_under("corpus/3d/"); }
 
-std::vector<ExactVariant> embedded_exact_objects() {
+namespace {
+std::vector<ExactVariant> exact_pairs_under(const std::string& dir) {
   std::vector<ExactVariant> v;
-  for (auto& e : objects_under("corpus/2d-exact/")) {
-    if (e.file.rfind("corpus/2d-exact/unit/", 0) == 0) continue;
-    const std::string twin = "corpus/2d-exact/unit/" + e.file.substr(std::string("corpus/2d-exact/").size());
+  for (auto& e : objects_under(dir)) {
+    if (e.file.rfind(dir + "unit/", 0) == 0) continue;
+    const std::string twin = dir + "unit/" + e.file.substr(dir.size());
     auto u = objects_under(twin);
     if (u.size() != 1) throw std::logic_error("embedded corpus: no twin " + twin);
     v.push_back({std::move(e), std::move(u[0])});
   }
   return v;
 }
+}  // namespace
+
+std::vector<ExactVariant> embedded_exact_objects() { return exact_pairs_under("corpus/2d-exact/"); }
+std::vector<ExactVariant> embedded_exact_objects_3d() { return exact_pairs_under("corpus/3d-exact/"); }
 
 std::vector<ExactVariant> exact_objects_in(const std::string& dir) {
   std::vector<std::string> files;

@@ -24,6 +24,8 @@ struct ExactVariant {
 };
 // corpus/2d-exact/NAME.contacts with corpus/2d-exact/unit/NAME.contacts, parsed, by name.
 std::vector<ExactVariant> embedded_exact_objects();
+// The same for corpus/3d-exact.
+std::vector<ExactVariant> embedded_exact_objects_3d();
 // The same pairs from DIR/NAME.contacts and DIR/unit/NAME.contacts (read_contacts_file's errors).
 std::vector<ExactVariant> exact_objects_in(const std::string& dir);
 // The corpus/regressions files: (name, text).

@@ -173,7 +173,8 @@ std::string exact_geometry_section(const std::vector<ExactRun>& xs) {
 }  // namespace
 
 std::string run_report(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d,
-                       const ReportOptions& opt, const std::vector<ExactVariant>& exact2d) {
+                       const ReportOptions& opt, const std::vector<ExactVariant>& exact2d,
+                       const std::vector<ExactVariant>& exact3d) {
   std::vector<ObjectRun> runs;
   for (std::size_t oi = 0; oi < objects.size(); ++oi) {
     const ContactSet& cs = objects[oi];
@@ -478,6 +479,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
     o3.progress = opt.progress;
     o3.table1_n = opt.table1_n;
     o3.spatial_sample = opt.spatial_sample;
+    o3.exact = exact3d;
     report_3d(objects3d, o3, md3, j3);
     md += md3;
   }

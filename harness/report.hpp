@@ -24,9 +24,11 @@ struct ReportOptions {
 
 // Writes OUT/report.md and OUT/report.json; returns the report.md text. objects: planar frictionless sets (the
 // thesis' tables); objects3d: spatial frictional sets (the 3D sections; none when empty); exact2d: exact-geometry
-// variants (docs/exact-geometry.md) with their unit-normal twins, for the third reference (none when empty).
+// variants (docs/exact-geometry.md) with their unit-normal twins, for the third reference (none when empty);
+// exact3d: the same for the solids (with objects3d only).
 std::string run_report(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d,
-                       const ReportOptions& opt, const std::vector<ExactVariant>& exact2d = {});
+                       const ReportOptions& opt, const std::vector<ExactVariant>& exact2d = {},
+                       const std::vector<ExactVariant>& exact3d = {});
 
 
 

@@ -53,6 +53,81 @@ struct Table1Row {
   double unfiltered = 0, filter_seconds = 0, complete_on_passes = 0;
   std::uint64_t passes = 0, fc_kept = 0;
 };
+// The third reference in 3D: each exact-geometry solid and its unit-normal twin, judged against `complete` on the
+// exact solid, on the same fixed-seed grasps.
+void third_reference_3d(const Report3DOptions& opt, std::vector<std::string> ms, std::string& md, Json& j) {
+  ms.push_back("nsc-filter");
+  ms.push_back("nsc-filter-corrected");
+  struct Pair {
+    SpatialCompareResult exact, unit;
+  };
+  std::vector<Pair> xs;
+  for (std::size_t oi = 0; oi < opt.exact.size(); ++oi) {
+    const ExactVariant& v = opt.exact[oi];
+    if (opt.progress) std::fprintf(stderr, "fcv report: 3D %s (exact geometry and its twin)\n", v.exact.object.c_str());
+    SpatialOptions so;
+    so.progress = opt.progress;
+    so.sample = opt.spatial_sample;
+    so.seed = 0x3e0ULL + oi;
+    so.geometry = &v.exact;
+    so.filters_exactly_everywhere = false;  // CORE on exactly degenerate data: seconds per grasp (fcv fuzz's reason)
+    xs.push_back({compare_spatial(v.exact, ms, so), compare_spatial(v.unit, ms, so)});
+  }
+  std::string head, rule;
+  for (const auto& name : ms)
+    if (name != "complete") head += " `" + name + "` |", rule += "---:|";
+  md += "\n## 3D: the third reference, the solid's exact geometry\n\n";
+  md += "The exact-geometry variants of the solids (`corpus/3d-exact/`, docs/exact-geometry.md): points exactly on a "
+        "face (or the sphere, the cylinder's side or a cap), normals exactly the inward normal direction, not unit; "
+        "`complete` on them is the physical truth. The *twin* (`corpus/3d-exact/unit/`) holds the same points with "
+        "unit normals rounded to nearest. " + num(opt.spatial_sample) + " fixed-seed grasps per solid, the same for "
+        "both files; fault % = faults / grasps against the truth (a filter's faults: its rejections of FC grasps). "
+        "*Marginal*: grasps the truth rejects only with a weak certificate (a direction v with v·w ≤ 0 on every cone "
+        "and = 0 on some: no strict separation; `complete`'s stage \"marginal\") — the 3D boundary grasps.\n\n";
+  md += "| solid | truth FC / not / undecided | marginal | twin: FC (judge) | input faults (%) | file |" + head +
+        "\n|---|---|---:|---:|---:|---|" + rule + "\n";
+  for (const auto& x : xs) {
+    const GeometryReference& g = x.unit.geometry;
+    for (int which = 0; which < 2; ++which) {
+      const SpatialCompareResult& r = which ? x.unit : x.exact;
+      md += "| " + (which ? std::string(" ") : x.exact.object) + " | " +
+            (which ? std::string(" ") : num(g.fc) + " / " + num(r.queries - g.fc - g.undecided) + " / " +
+                                            num(g.undecided)) +
+            " | " + (which ? std::string(" ") : num(g.boundary)) + " | " +
+            (which ? num(x.unit.oracle_fc) : std::string(" ")) + " | " +
+            (which ? pct(g.input_false_positive + g.input_false_negative, r.queries) : std::string(" ")) + " | " +
+            (which ? "twin" : "exact") + " |";
+      for (const auto& m : r.methods)
+        if (m.method->name != "complete") md += " " + pct(m.geo_faults(), r.queries) + " |";
+      md += "\n";
+    }
+  }
+  std::uint64_t input = 0, grasps = 0;
+  std::map<std::string, std::uint64_t> on_marginal;
+  for (const auto& x : xs) {
+    input += x.unit.geometry.input_false_positive + x.unit.geometry.input_false_negative;
+    grasps += x.unit.queries;
+    for (const auto& m : x.exact.methods) on_marginal[m.method->name] += m.geo_boundary_fc;
+  }
+  md += "\nInput faults (the judge on the twin against the truth), all solids: " + num(input) + " of " + num(grasps) +
+        " grasps. FC answers on marginal grasps of the exact files (each a false positive a tolerant test makes):";
+  for (const auto& name : ms)
+    if (name != "complete") md += " `" + name + "` " + num(on_marginal[name]) + ";";
+  md.back() = '.';
+  md += "\n";
+  j.key("exact_geometry");
+  j.begin_array();
+  for (const auto& x : xs) {
+    j.begin_object();
+    j.key("exact");
+    compare_spatial_json(j, x.exact, opt.timing);
+    j.key("unit_normals");
+    compare_spatial_json(j, x.unit, opt.timing);
+    j.end_object();
+  }
+  j.end_array();
+}
+
 }  // namespace
 
 void report_3d(const std::vector<ContactSet>& objects, const Report3DOptions& opt, std::string& md, Json& j) {
@@ -101,6 +176,8 @@ void report_3d(const std::vector<ContactSet>& objects, const Report3DOptions& op
     j.begin_array();
     for (const auto& r : lin) compare_spatial_json(j, r, opt.timing);
     j.end_array();
+
+    if (!opt.exact.empty()) third_reference_3d(opt, ms, md, j);
   }
 
   // ---- seed 000, Table 1 ----

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/embedded_corpus.hpp"
 #include "harness/json.hpp"
 #include "model/contacts.hpp"
 
@@ -16,6 +17,9 @@ struct Report3DOptions {
   bool progress = true;
   unsigned table1_n = 30;          // contacts per object for Table 1 (100: the paper's, all contacts)
   unsigned spatial_sample = 1000;  // grasps per object for the linearized / socp table (0: none)
+  // exact-geometry solids with their unit-normal twins (docs/exact-geometry.md): the third reference, on the same
+  // number of grasps per object as the linearized table (none when empty or spatial_sample is 0)
+  std::vector<ExactVariant> exact;
 };
 
 // Appends the sections to md and writes the "spatial" value (an object) into j.
