@@ -124,4 +124,5 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
   target_link_libraries(test_fuzz_spatial PRIVATE fcv_fuzzlib)  # the 3D decoders of the libFuzzer target (fuzz/)
   target_link_libraries(test_exact_tier PRIVATE fcv_fuzzlib)    # the whole-set decoders (fuzz/generators.hpp)
+  target_link_libraries(test_exact_geometry PRIVATE fcv_fuzzlib)  # the exact-geometry fuzz classes
 endif()

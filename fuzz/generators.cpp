@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "harness/embedded_corpus.hpp"
+
 namespace fcv::fuzz {
 
 std::uint64_t ByteWords::next() {
@@ -262,6 +264,45 @@ ContactSet whole_normals(WordSource& s) { return whole_set(s, 2, "whole-scaled-n
 ContactSet whole_mixed(WordSource& s) { return whole_set(s, 3, "whole-mixed-exponents"); }
 ContactSet whole_all(WordSource& s) { return whole_set(s, 4, "whole-all"); }
 
+// Start from an exact-geometry corpus object (corpus/2d-exact: points exactly on the boundary, exact normals, so
+// its degeneracies are true ones) and nudge one coordinate of one contact by K ulps (K = 0: the object as stored).
+// 4–7 contacts: half the time a run of consecutive ones (sorted by boundary parameter: often one side), else any.
+template <int K>
+ContactSet exact_geometry(WordSource& s) {
+  static const std::vector<ContactSet> objs = [] {
+    std::vector<ContactSet> v;
+    for (auto& x : embedded_exact_objects()) v.push_back(std::move(x.exact));
+    return v;
+  }();
+  const ContactSet& o = objs[s.below(static_cast<std::uint32_t>(objs.size()))];
+  const auto n = static_cast<std::uint32_t>(o.size());
+  const int k = 4 + s.range(0, 3);
+  std::vector<std::uint32_t> idx;
+  if (s.below(2)) {
+    const std::uint32_t first = s.below(n);
+    for (int i = 0; i < k; ++i) idx.push_back((first + static_cast<std::uint32_t>(i)) % n);
+  } else {
+    while (idx.size() < static_cast<std::size_t>(k)) {
+      const std::uint32_t i = s.below(n);
+      if (std::find(idx.begin(), idx.end(), i) == idx.end()) idx.push_back(i);
+    }
+  }
+  std::sort(idx.begin(), idx.end());
+  std::vector<Contact> v;
+  for (auto i : idx) v.push_back(o.contacts[i]);
+  if (K > 0) {
+    Contact& c = v[s.below(static_cast<std::uint32_t>(v.size()))];
+    const std::uint32_t which = s.below(4);
+    double* coord = which < 2 ? &c.p[which] : &c.n[which - 2];
+    *coord = nudge(*coord, s.below(2) ? K : -K);
+    if (c.n[0] == 0 && c.n[1] == 0) c.n[0] = 1;
+  }
+  ContactSet cs = finish(v, "exact-geometry");
+  cs.object = o.object;
+  return cs;
+}
+
+
 }  // namespace
 
 void set_whole_set_max_contacts(int n) { g_whole_max = std::max(5, std::min(40, n)); }
@@ -293,6 +334,11 @@ const std::vector<GeneratorClass>& generator_classes() {
       {"opposite-normals", "antipodal pairs with exactly opposite normals", opposite_normals},
       {"exponents", "coordinates with tiny and huge exponents", exponents},
       {"rational-rotation", "a square rotated by a rational angle, rounded", rational_rotation},
+      {"exact-geometry", "4-7 contacts of a corpus/2d-exact object, as stored (true degeneracy)", exact_geometry<0>},
+      {"exact-geometry-1ulp", "the same, one coordinate of one contact nudged by 1 ulp", exact_geometry<1>},
+      {"exact-geometry-2ulp", "the same, nudged by 2 ulps", exact_geometry<2>},
+      {"exact-geometry-3ulp", "the same, nudged by 3 ulps", exact_geometry<3>},
+      {"exact-geometry-4ulp", "the same, nudged by 4 ulps", exact_geometry<4>},
   };
   return g;
 }

@@ -37,7 +37,9 @@ struct GeneratorClass {
 };
 
 // The classes, in a fixed order: nudged-exact, concurrent, parallel-sides, mirrored-repeated, opposite-normals,
-// exponents, rational-rotation.
+// exponents, rational-rotation, then exact-geometry (contacts of a corpus/2d-exact object, docs/exact-geometry.md)
+// and exact-geometry-Kulp for K = 1…4 (one coordinate nudged by K ulps: how fast verdicts fall apart next to true
+// degeneracy).
 const std::vector<GeneratorClass>& generator_classes();
 
 // First word picks the class (libFuzzer), the rest decode the set.

@@ -14,7 +14,7 @@ import sys
 import zipfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-CLASSES = 7  # fuzz/generators.cpp: generator_classes()
+CLASSES = 12  # fuzz/generators.cpp: generator_classes()
 SPATIAL_CLASSES = 7  # fuzz/generators3d.cpp: spatial_generator_classes()
 WHOLE_CLASSES = 5  # fuzz/generators.cpp: whole_set_classes()
 CONCURRENT, MIRRORED = 1, 3  # their indices

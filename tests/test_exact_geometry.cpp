@@ -4,11 +4,16 @@
 // geometry reference. The counts are checked against rational Carathéodory in tests/python/test_exact_geometry.py.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "exact/planar_boundary.hpp"
 #include "exact/planar_fc_memo.hpp"
 #include "harness/compare.hpp"
 #include "harness/embedded_corpus.hpp"
+#include "fuzz/generators.hpp"
 #include "model/contacts_io.hpp"
+#include "model/sample.hpp"
 
 using namespace fcv;
 
@@ -100,5 +105,57 @@ TEST(ExactGeometry, CompareGeometryReference) {
     other.contacts.pop_back();
     co.geometry = &other;
     EXPECT_THROW(compare(x.unit, {"naive"}, co), std::invalid_argument);
+  }
+}
+
+namespace {
+struct Words : fuzz::WordSource {
+  SplitMix64 rng{12345};
+  std::uint64_t next() override { return rng.next(); }
+};
+int ulps_apart(double a, double b) {
+  int k = 0;
+  while (a != b && k < 10) a = std::nextafter(a, b), ++k;
+  return a == b ? k : -1;
+}
+}  // namespace
+
+// The fuzz classes exact-geometry and exact-geometry-Kulp: contacts of a corpus/2d-exact object, and then exactly
+// one coordinate of one contact K ulps away from the stored one.
+TEST(ExactGeometry, FuzzClassesNudgeOneCoordinateByKUlps) {
+  const auto xs = embedded_exact_objects();
+  const auto& classes = fuzz::generator_classes();
+  for (int K = 0; K <= 4; ++K) {
+    const std::string name = K ? "exact-geometry-" + std::to_string(K) + "ulp" : "exact-geometry";
+    auto it = std::find_if(classes.begin(), classes.end(), [&](const auto& c) { return name == c.name; });
+    ASSERT_NE(it, classes.end()) << name;
+    Words w;
+    for (int rep = 0; rep < 200; ++rep) {
+      const ContactSet cs = it->make(w);
+      ASSERT_GE(cs.size(), 4u);
+      ASSERT_LE(cs.size(), 7u);
+      const ContactSet* src = nullptr;
+      for (const auto& x : xs)
+        if (x.exact.object == cs.object) src = &x.exact;
+      ASSERT_NE(src, nullptr) << cs.object;
+      int changed = 0, by = 0;
+      for (const auto& c : cs.contacts) {
+        // a stored contact equal to c, or else one that differs in exactly one coordinate
+        bool found = false;
+        int best = 5, d_best = -1;
+        for (const auto& s : src->contacts) {
+          const double a[4] = {c.p[0], c.p[1], c.n[0], c.n[1]}, b[4] = {s.p[0], s.p[1], s.n[0], s.n[1]};
+          int diff = 0, d = 0;
+          for (int i = 0; i < 4; ++i)
+            if (a[i] != b[i]) ++diff, d = ulps_apart(a[i], b[i]);
+          if (diff < best && (diff == 0 || d > 0)) best = diff, d_best = d;
+        }
+        found = best <= 1;
+        if (best == 1) ++changed, by = d_best;
+        ASSERT_TRUE(found) << name << " rep " << rep;
+      }
+      EXPECT_EQ(changed, K ? 1 : 0) << name << " rep " << rep;
+      if (K) EXPECT_EQ(by, K) << name << " rep " << rep;
+    }
   }
 }

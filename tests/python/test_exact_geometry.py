@@ -243,3 +243,63 @@ def test_report_third_reference_section(fcv, small_exact, tmp_path):
         assert x['exact']['oracle_check']['disagreements'] == 0
         row = '| %s | %s |' % (name, '{:,}'.format(x['exact']['oracle_fc']))
         assert row in md, row
+
+
+# ---- 3D ----
+
+EXACT3D = ROOT / 'corpus' / '3d-exact'
+NAMES_3D = ['cube', 'cylinder', 'l-prism', 'polyhedron-18', 'sphere', 'tetrahedron']
+
+
+def test_regenerated_exact_corpus_3d_is_byte_identical(tmp_path):
+    subprocess.run([sys.executable, str(SCRIPTS / 'gen_corpus_3d_exact.py'), str(tmp_path)], check=True)
+    for sub in ('', 'unit'):
+        stored = sorted(p.name for p in (EXACT3D / sub).glob('*.contacts'))
+        assert stored == sorted(n + '.contacts' for n in NAMES_3D)
+        assert stored == sorted(p.name for p in (tmp_path / sub).glob('*.contacts'))
+        for name in stored:
+            assert (EXACT3D / sub / name).read_bytes() == (tmp_path / sub / name).read_bytes(), (sub, name)
+
+
+def test_every_exact_3d_file_passes_the_rational_check():
+    files = sorted(EXACT3D.glob('*.contacts'))
+    assert len(files) == len(NAMES_3D)
+    r = check(*files)
+    assert r.returncode == 0, r.stdout + r.stderr
+    for f in files:
+        assert len(rows_of(f.read_text())) == 100
+
+
+@pytest.mark.parametrize('name', NAMES_3D)
+@pytest.mark.parametrize('what', ['point', 'normal'])
+def test_a_one_ulp_mutation_fails_the_3d_check(tmp_path, name, what):
+    text = (EXACT3D / (name + '.contacts')).read_text()
+    lines = text.split('\n')
+    no, tok = rows_of(text)[41]
+    n = [abs(float.fromhex(t)) for t in tok[3:]]
+    big, small = max(range(3), key=lambda i: n[i]), min(range(3), key=lambda i: n[i])
+    i = big if what == 'point' else 3 + small
+    tok[i] = nudge(tok[i])
+    lines[no - 1] = ' '.join(tok)
+    bad = tmp_path / (name + '.contacts')
+    bad.write_text('\n'.join(lines))
+    r = check(bad)
+    assert r.returncode == 1
+    assert r.stdout.startswith('%s:%d: contact 41: ' % (bad, no)), r.stdout
+    assert ('normal' in r.stdout) == (what == 'normal'), r.stdout
+
+
+def test_3d_geometry_reference(fcv, tmp_path):
+    out = tmp_path / 'c.json'
+    r = run(fcv, 'compare', EXACT3D / 'unit' / 'cube.contacts', '--methods', 'nsc-filter,linearized-4', '--geometry',
+            EXACT3D / 'cube.contacts', '--sample', '300', '--json', out, '--quiet')
+    assert r.returncode == 0, r.stderr
+    j = json.loads(out.read_text())
+    g = j['geometry']
+    assert g['object'] == 'cube-exact' and g['fc'] + g['undecided'] <= 300
+    # the cube's unit normals are exact (axis-parallel): the twin's judge is the truth
+    assert g['input_false_positive'] == g['input_false_negative'] == 0 and j['oracle_fc'] == g['fc']
+    for m in j['methods']:
+        ref = m['geometry_reference']
+        assert ref['false_positive'] == m['false_positive'] and ref['false_negative'] == m['false_negative']
+        assert ref['boundary_false_positive'] <= ref['false_positive']
