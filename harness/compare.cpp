@@ -201,13 +201,8 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
   BitVec truth, hull;
   if (opt.geometry) {
     const ContactSet& g = *opt.geometry;
-    if (g.dim != cs.dim || g.size() != cs.size() || g.mu != cs.mu)
-      throw std::invalid_argument("the exact geometry " + g.file + " must have the dim, mu and count of " + cs.file +
-                                  " (contact i of one is contact i of the other)");
     GeometryReference& gr = r.geometry;
-    gr.present = true;
-    gr.file = g.file;
-    gr.object = g.object;
+    gr = open_geometry_reference(cs, g);
     const double t0 = now_s();
     bool same = true;
     for (std::size_t i = 0; i < cs.size() && same; ++i)
@@ -345,6 +340,17 @@ void compare_json_head(Json& j, const CompareHead& h) {
   }
   j.field("oracle", h.oracle->name);
   j.field("oracle_fc", h.oracle_fc);
+}
+
+GeometryReference open_geometry_reference(const ContactSet& cs, const ContactSet& g) {
+  if (g.dim != cs.dim || g.size() != cs.size() || g.mu != cs.mu)
+    throw std::invalid_argument("the exact geometry " + g.file + " must have the dim, mu and count of " + cs.file +
+                                " (contact i of one is contact i of the other)");
+  GeometryReference gr;
+  gr.present = true;
+  gr.file = g.file;
+  gr.object = g.object;
+  return gr;
 }
 
 std::string geometry_reference_text(const GeometryReference& g, const std::string& file, std::uint64_t queries,

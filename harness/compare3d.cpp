@@ -65,6 +65,32 @@ std::vector<std::uint8_t> statuses(const Method& m, const ContactSet& cs, const 
   *seconds = now_s() - t0;
   return all;
 }
+// The oracle's status on every query, chunk by chunk, with progress; for `complete`, note(i, certificate) sees each
+// query's certificate (others: note is not called).
+template <class Note>
+std::vector<std::uint8_t> oracle_statuses(const Method& oracle, const ContactSet& cs, const std::vector<Quad>& qs,
+                                          int max_bits, const std::string& label, bool progress, Note&& note) {
+  ProgressPrinter pp(label, progress);
+  std::vector<std::uint8_t> all;
+  all.reserve(qs.size());
+  std::vector<Quad> chunk;
+  std::vector<std::uint8_t> st;
+  std::vector<orc::Certificate> cv;
+  for (std::size_t i0 = 0; i0 < qs.size(); i0 += kChunk) {
+    const std::size_t i1 = std::min(qs.size(), i0 + kChunk);
+    chunk.assign(qs.begin() + static_cast<std::ptrdiff_t>(i0), qs.begin() + static_cast<std::ptrdiff_t>(i1));
+    if (oracle.name == "complete") {
+      orc::complete_status_batch(cs, chunk, st, &cv, max_bits);
+      for (std::size_t i = 0; i < chunk.size(); ++i) note(i0 + i, cv[i]);
+    } else {
+      oracle.status_batch(cs, chunk, st);
+    }
+    all.insert(all.end(), st.begin(), st.end());
+    pp.hook()(i1, qs.size());
+  }
+  return all;
+}
+
 }  // namespace
 
 SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std::string>& names,
@@ -123,27 +149,13 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
              }()
           << "},\"mu\":\"" << rational_string(exact_q(cs.mu)) << "\",\"certificates\":[";
     }
-    ProgressPrinter pp(r.oracle->name, opt.progress);
     const double t0 = now_s();
-    std::vector<Quad> chunk;
-    std::vector<std::uint8_t> st;
-    std::vector<orc::Certificate> cv;
-    for (std::size_t i0 = 0; i0 < qs.size(); i0 += kChunk) {
-      const std::size_t i1 = std::min(qs.size(), i0 + kChunk);
-      chunk.assign(qs.begin() + static_cast<std::ptrdiff_t>(i0), qs.begin() + static_cast<std::ptrdiff_t>(i1));
-      if (r.oracle->name == "complete") {
-        orc::complete_status_batch(cs, chunk, st, &cv, opt.oracle_max_bits);
-        for (std::size_t i = 0; i < chunk.size(); ++i) {
-          ++r.stages[cv[i].stage];
-          if (certs) write_certificate(out, first, chunk[i], cv[i]);
-          if (opt.keep_oracle) r.oracle_stage.push_back(cv[i].stage);
-        }
-      } else {
-        r.oracle->status_batch(cs, chunk, st);
-      }
-      truth.insert(truth.end(), st.begin(), st.end());
-      pp.hook()(i1, qs.size());
-    }
+    truth = oracle_statuses(*r.oracle, cs, qs, opt.oracle_max_bits, r.oracle->name, opt.progress,
+                            [&](std::size_t i, const orc::Certificate& c) {
+                              ++r.stages[c.stage];
+                              if (certs) write_certificate(out, first, qs[i], c);
+                              if (opt.keep_oracle) r.oracle_stage.push_back(c.stage);
+                            });
     r.oracle_seconds = now_s() - t0;
     if (certs) {
       out << "\n]}\n";
@@ -162,31 +174,13 @@ SpatialCompareResult compare_spatial(const ContactSet& cs, const std::vector<std
   std::vector<bool> marginal;
   if (opt.geometry) {
     const ContactSet& g = *opt.geometry;
-    if (g.dim != cs.dim || g.size() != cs.size() || g.mu != cs.mu)
-      throw std::invalid_argument("the exact geometry " + g.file + " must have the dim, mu and count of " + cs.file +
-                                  " (contact i of one is contact i of the other)");
     GeometryReference& gr = r.geometry;
-    gr.present = true;
-    gr.file = g.file;
-    gr.object = g.object;
+    gr = open_geometry_reference(cs, g);
     const double t0 = now_s();
-    ProgressPrinter pp(r.oracle->name + " on the exact geometry", opt.progress);
-    std::vector<Quad> chunk;
-    std::vector<std::uint8_t> st;
-    std::vector<orc::Certificate> cv;
-    for (std::size_t i0 = 0; i0 < qs.size(); i0 += kChunk) {
-      const std::size_t i1 = std::min(qs.size(), i0 + kChunk);
-      chunk.assign(qs.begin() + static_cast<std::ptrdiff_t>(i0), qs.begin() + static_cast<std::ptrdiff_t>(i1));
-      if (r.oracle->name == "complete") {
-        orc::complete_status_batch(g, chunk, st, &cv, opt.oracle_max_bits);
-        for (std::size_t i = 0; i < chunk.size(); ++i) marginal.push_back(cv[i].stage == "marginal");
-      } else {
-        r.oracle->status_batch(g, chunk, st);
-        marginal.resize(i1, false);
-      }
-      gtruth.insert(gtruth.end(), st.begin(), st.end());
-      pp.hook()(i1, qs.size());
-    }
+    marginal.assign(qs.size(), false);
+    gtruth = oracle_statuses(*r.oracle, g, qs, opt.oracle_max_bits, r.oracle->name + " on the exact geometry",
+                             opt.progress,
+                             [&](std::size_t i, const orc::Certificate& c) { marginal[i] = c.stage == "marginal"; });
     for (std::size_t i = 0; i < qs.size(); ++i) {
       if (gtruth[i] == 2) {
         ++gr.undecided;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "harness/json.hpp"
+#include "model/contacts.hpp"
 
 namespace fcv {
 
@@ -24,6 +25,9 @@ struct GeometryReference {
   double seconds = 0;
 };
 
+// A reference for comparing cs against the exact geometry g (present, file, object); throws std::invalid_argument
+// unless g has the dim, mu and count of cs.
+GeometryReference open_geometry_reference(const ContactSet& cs, const ContactSet& g);
 // The compare table's lines for the third reference, one row per method.
 struct GeometryRow {
   std::string name;

@@ -164,9 +164,18 @@ std::string exact_geometry_section(const std::vector<ExactRun>& xs) {
         "the thesis' rows (a) and (c) (8.2 M grasps each) count such residue: their fault ratios measure how well "
         "a float test reproduces the rounding of its input, not the object. Against the physical truth every FC "
         "answer on these objects is a false positive, and those on boundary grasps are the equilibria a tolerant "
-        "test accepts. On the polygons the exact variants keep the shapes' exact coincidences (parallel opposite "
-        "sides, contacts sharing one normal), so their boundary grasps are real, and the input-fault column shows "
-        "what rounding unit normals alone does to them.\n";
+        "test accepts.";
+  std::string touched;
+  for (const auto& x : xs) {
+    if (x.name == "circle" || x.name == "donut") continue;
+    const GeometryReference& g = x.unit.geometry;
+    if (g.input_false_positive + g.input_false_negative == 0) continue;
+    touched += (touched.empty() ? "" : ", ") + x.name + " " + num(g.input_false_positive + g.input_false_negative);
+  }
+  md += " On the other objects rounding the unit normals changes " +
+        (touched.empty() ? std::string("no verdict") : "the verdicts of " + touched + " quadruples") +
+        ", so there the faults against the truth are the methods' own; the exact variants keep the shapes' exact "
+        "coincidences (parallel opposite sides, contacts sharing one normal), and their boundary grasps are real.\n";
   return md;
 }
 

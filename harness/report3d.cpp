@@ -110,9 +110,11 @@ void third_reference_3d(const Report3DOptions& opt, std::vector<std::string> ms,
     for (const auto& m : x.exact.methods) on_marginal[m.method->name] += m.geo_boundary_fc;
   }
   md += "\nInput faults (the judge on the twin against the truth), all solids: " + num(input) + " of " + num(grasps) +
-        " grasps. FC answers on marginal grasps of the exact files (each a false positive a tolerant test makes):";
+        " grasps. FC answers on marginal grasps of the exact files (each a false positive a tolerant test makes; the "
+        "filters, necessary conditions, are not listed: passing a grasp is not their error):";
   for (const auto& name : ms)
-    if (name != "complete") md += " `" + name + "` " + num(on_marginal[name]) + ";";
+    if (name != "complete" && find_method(name)->contract != Contract::Necessary)
+      md += " `" + name + "` " + num(on_marginal[name]) + ";";
   md.back() = '.';
   md += "\n";
   j.key("exact_geometry");

@@ -26,6 +26,8 @@ usage: check_exact_geometry.py FILE...   exit 0 if every file passes; 1 with one
 import sys
 from fractions import Fraction as F
 
+from corpus_common import cross, dot, sub, vector_area
+
 
 class GeometryError(ValueError):
     pass
@@ -42,16 +44,6 @@ def cross2(ax, ay, bx, by):
     return ax * by - ay * bx
 
 
-def cross3(a, b):
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
-
-def dot(a, b):
-    return sum(x * y for x, y in zip(a, b))
-
-
-def sub(a, b):
-    return tuple(x - y for x, y in zip(a, b))
 
 
 def along(n, v):
@@ -61,7 +53,7 @@ def along(n, v):
     if len(n) == 2:
         par = cross2(n[0], n[1], v[0], v[1]) == 0
     else:
-        par = cross3(n, v) == (0, 0, 0)
+        par = cross(n, v) == (0, 0, 0)
     return par and dot(n, v) > 0
 
 
@@ -110,14 +102,6 @@ def inside_polygon_2d(q, p):
     return odd
 
 
-def newell(poly):
-    s = (0, 0, 0)
-    for k in range(len(poly)):
-        c = cross3(poly[k], poly[(k + 1) % len(poly)])
-        s = (s[0] + c[0], s[1] + c[1], s[2] + c[2])
-    return s
-
-
 def inward_normal(geometry, p):
     """The inward normal direction of the object at p; raises GeometryError when p is not exactly on the boundary
     (or is on an edge or a vertex, where the normal is not defined)."""
@@ -162,7 +146,7 @@ def inward_normal(geometry, p):
     verts, faces = g
     for face in faces:
         poly = [verts[i] for i in face]
-        out = newell(poly)
+        out = vector_area(poly)
         if dot(out, sub(p, poly[0])) != 0:
             continue
         drop = max(range(3), key=lambda i: abs(out[i]))

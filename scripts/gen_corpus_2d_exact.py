@@ -54,7 +54,7 @@ import mpmath
 from mpmath import mp, mpf
 
 import check_exact_geometry
-from corpus_common import dbl, hexa
+from corpus_common import circle_lattice, dbl, exact_double, fmpf, generator_args, hexa
 
 mp.prec = 256
 N = 200
@@ -63,33 +63,10 @@ GRID = 24  # polygon vertices on the 2^-GRID grid
 TBITS = 27  # t = (2k + 1) / 2^TBITS
 
 
-def fmpf(q):
-    """A Fraction as an mpf (to working precision)."""
-    return mpf(q.numerator) / q.denominator
-
-
-def exact_double(q, what):
-    """q (a Fraction) as the double equal to it; fails loudly when q is not a double."""
-    x = float(q)
-    if F(x) != q:
-        raise ValueError('%s = %s is not a double' % (what, q))
-    return x
-
-
 @functools.lru_cache(maxsize=None)
 def lattice(R):
-    """Every integer point of X^2 + Y^2 = R^2, sorted by angle in [0, 2pi) (angles in mpmath)."""
-    pts = []
-    for X in range(-R, R + 1):
-        y2 = R * R - X * X
-        Y = math.isqrt(y2)
-        if Y * Y == y2:
-            pts.append((X, Y))
-            if Y:
-                pts.append((X, -Y))
-    ang = [(mpmath.atan2(Y, X) % (2 * mp.pi), X, Y) for X, Y in pts]
-    ang.sort()
-    return ang
+    """Every integer point of X^2 + Y^2 = R^2 as (angle in [0, 2pi), X, Y), sorted by angle (angles in mpmath)."""
+    return sorted((mpmath.atan2(Y, X) % (2 * mp.pi), X, Y) for X, Y in circle_lattice(R))
 
 
 def nearest_free(points, taken, theta):
@@ -104,13 +81,16 @@ def nearest_free(points, taken, theta):
 
 # ---- samplers: sample(rng) -> (param, px, py, nx, ny), Fractions; every one draws as corpus/2d's does ----
 
-def circle_exact(cx, cy, R, m):
+def curve_exact(R, m, alpha=1, beta=1, cx=F(0), cy=F(0)):
+    """The circle (alpha = beta = 1) or ellipse x = cx + alpha X / 2^m, y = cy + beta Y / 2^m over the integer points
+    of X^2 + Y^2 = R^2. -(x / A^2, y / B^2) with A = alpha R / 2^m, B = beta R / 2^m (the inward gradient direction) is a
+    positive multiple of -(beta X, alpha Y): that is the normal (centre - point for the circle)."""
     pts, taken, s = lattice(R), set(), F(1, 2 ** m)
 
     def sample(rng):
         u = mpf(rng.random())
         a, X, Y = nearest_free(pts, taken, 2 * mp.pi * u)
-        return (float(a), cx + X * s, cy + Y * s, -X * s, -Y * s)
+        return (float(a), cx + alpha * X * s, cy + beta * Y * s, -beta * X * s, -alpha * Y * s)
     return sample
 
 
@@ -129,18 +109,6 @@ def donut_exact(R, m):
             return (float(a), X * s, Y * s, -X * s, -Y * s)
         s = F(1, 2 ** (m + 1))
         return (1 + float(a), X * s, Y * s, X * s, Y * s)
-    return sample
-
-
-def ellipse_exact(R, alpha, beta, m):
-    pts, taken, s = lattice(R), set(), F(1, 2 ** m)
-
-    def sample(rng):
-        u = mpf(rng.random())
-        a, X, Y = nearest_free(pts, taken, 2 * mp.pi * u)
-        # x = alpha X s, y = beta Y s; -(x / A^2, y / B^2) with A = alpha R s, B = beta R s is a positive multiple
-        # of -(beta X, alpha Y)
-        return (float(a), alpha * X * s, beta * Y * s, -beta * X * s, -alpha * Y * s)
     return sample
 
 
@@ -211,11 +179,11 @@ def objects():
     out = [
         ('circle', 0, 'Circle of radius R/2^21, R = 1575425 = 5^2*29*41*53 (0.75121), centre (1/10, -7/100) rounded '
          'to the 2^-21 grid; points: the 540 integer points of X^2 + Y^2 = R^2, scaled; normal = centre - point.',
-         ('circle', ccx, ccy, F(1575425, 2 ** 21) ** 2), circle_exact(ccx, ccy, 1575425, 21)),
+         ('circle', ccx, ccy, F(1575425, 2 ** 21) ** 2), curve_exact(1575425, 21, cx=ccx, cy=ccy)),
         ('ellipse', 1, 'Ellipse x = 9X/2^24, y = 5Y/2^24 over the 972 integer points of X^2 + Y^2 = R^2, R = 1676285 '
          '= 5*13*17*37*41: semi-axes 9R/2^24 = 0.89923, 5R/2^24 = 0.49957; normal = -(5X, 9Y)/2^24, the exact '
          'inward gradient direction.',
-         ('ellipse', F(9 * 1676285, 2 ** 24) ** 2, F(5 * 1676285, 2 ** 24) ** 2), ellipse_exact(1676285, 9, 5, 24)),
+         ('ellipse', F(9 * 1676285, 2 ** 24) ** 2, F(5 * 1676285, 2 ** 24) ** 2), curve_exact(1676285, 24, alpha=9, beta=5)),
         ('donut', 2, 'Annulus centred at the origin, radii R/2^21 and R/2^22, R = 1887925 = 5^2*13*37*157 (0.90023 '
          'and 0.45011); points on each: its 540 integer points, scaled; normals: centre - point (outer), point - '
          'centre (the hole); boundary chosen by length.',
@@ -285,27 +253,12 @@ def render(name, index, definition, geometry, sampler, unit, count=N):
 
 def main(argv):
     here = os.path.dirname(os.path.abspath(__file__))
-    args = argv[1:]
-    count = N
-    if '--count' in args:
-        k = args.index('--count')
-        if k + 1 >= len(args) or not args[k + 1].isdigit() or not 4 <= int(args[k + 1]) <= 540:
-            sys.stderr.write('gen_corpus_2d_exact.py: --count needs a whole number in 4..540\n')
-            return 2
-        count = int(args[k + 1])
-        del args[k:k + 2]
-    if len(args) > 1 or (args and args[0].startswith('-')):
-        sys.stderr.write('usage: gen_corpus_2d_exact.py [OUTDIR] [--count N]\n')
-        return 2
-    out = args[0] if args else os.path.join(here, '..', 'corpus', '2d-exact')
-    os.makedirs(os.path.join(out, 'unit'), exist_ok=True)
-    for name, index, definition, geometry, sampler in objects():
-        for unit in (False, True):
-            # the same draws for both files: a fresh sampler per file (the lattice samplers remember taken points)
-            s = [o for o in objects() if o[0] == name][0][4] if unit else sampler
-            path = os.path.join(out, 'unit', name + '.contacts') if unit else os.path.join(out, name + '.contacts')
+    out, count = generator_args(argv, 'gen_corpus_2d_exact.py', os.path.join(here, '..', 'corpus', '2d-exact'), 540, N)
+    for unit in (False, True):
+        for name, index, definition, geometry, sampler in objects():  # fresh samplers per file (they remember)
+            path = os.path.join(out, 'unit' if unit else '', name + '.contacts')
             with open(path, 'w', encoding='utf-8', newline='\n') as f:
-                f.write(render(name, index, definition, geometry, s, unit, count))
+                f.write(render(name, index, definition, geometry, sampler, unit, count))
     return 0
 
 

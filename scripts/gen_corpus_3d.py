@@ -36,7 +36,7 @@ from fractions import Fraction
 import mpmath
 from mpmath import mp, mpf
 
-from corpus_common import dbl, hexa
+from corpus_common import cross, dbl, dot, hexa, sub, vector_area
 
 mp.prec = 256
 N = 100
@@ -61,30 +61,6 @@ class SplitMix64:
 
     def unit(self):
         return mpmath.ldexp(mpf(self.next() >> 11), -53)  # in [0, 1), a multiple of 2^-53
-
-
-# ---------------------------------------------------------------------------------------------------------------
-# Exact vector helpers (work on Fractions and on mpf alike)
-
-def sub(a, b):
-    return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
-
-
-def dot(a, b):
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
-def cross(a, b):
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
-
-def vector_area(poly):
-    """Newell: sum of v_i x v_(i+1); for a planar polygon, twice its area times its unit normal (right-hand rule)."""
-    s = (0, 0, 0)
-    for k in range(len(poly)):
-        c = cross(poly[k], poly[(k + 1) % len(poly)])
-        s = (s[0] + c[0], s[1] + c[1], s[2] + c[2])
-    return s
 
 
 def to_mpf(q):

@@ -40,24 +40,14 @@ import mpmath
 from mpmath import mp, mpf
 
 import check_exact_geometry
-from corpus_common import dbl, hexa
-from gen_corpus_3d import MESHES, MU, SEED, SplitMix64, cross, dot, read_off, sub, vector_area
+from corpus_common import (circle_lattice, cross, dbl, dot, exact_double, fmpf, generator_args, hexa, sub,
+                           vector_area)
+from gen_corpus_3d import MESHES, MU, SEED, SplitMix64, read_off
 
 mp.prec = 256
 N = 100
 GRID = 24
 ABITS = 26
-
-
-def fmpf(q):
-    return mpf(q.numerator) / q.denominator
-
-
-def exact_double(q, what):
-    x = float(q)
-    if F(x) != q:
-        raise ValueError('%s = %s is not a double' % (what, q))
-    return x
 
 
 def on_grid(q, bits):
@@ -136,19 +126,6 @@ def lattice3(R):
     return pts
 
 
-@functools.lru_cache(maxsize=None)
-def lattice2(R):
-    pts = []
-    for X in range(-R, R + 1):
-        y2 = R * R - X * X
-        Y = math.isqrt(y2)
-        if Y * Y == y2:
-            pts.append((X, Y))
-            if Y:
-                pts.append((X, -Y))
-    return pts
-
-
 def nearest_free(pts, taken, d):
     """The point of pts (integer tuples) with the largest dot product with direction d (floats), not yet taken;
     ties broken by the point itself (deterministic)."""
@@ -182,7 +159,7 @@ def cylinder_exact(R, m, z0, z1):
             z = grid_draw(rng, z0, z1, 27)
             if z == z0:
                 z += F(1, 2 ** 27)  # strictly between the caps
-            X, Y = nearest_free(lattice2(R), taken, (float(mpmath.cos(t)), float(mpmath.sin(t))))
+            X, Y = nearest_free(circle_lattice(R), taken, (float(mpmath.cos(t)), float(mpmath.sin(t))))
             return (X * s, Y * s, z), (-X * s, -Y * s, F(0))
         top = pick < side + cap
         rr = F(R, 2 ** m)
@@ -269,23 +246,10 @@ def render(index, name, definition, geometry, sampler, unit, count):
 
 def main(argv):
     here = os.path.dirname(os.path.abspath(__file__))
-    args = argv[1:]
-    count = N
-    if '--count' in args:
-        k = args.index('--count')
-        if k + 1 >= len(args) or not args[k + 1].isdigit() or not 4 <= int(args[k + 1]) <= 100:
-            sys.stderr.write('gen_corpus_3d_exact.py: --count needs a whole number in 4..100\n')
-            return 2
-        count = int(args[k + 1])
-        del args[k:k + 2]
-    if len(args) > 1 or (args and args[0].startswith('-')):
-        sys.stderr.write('usage: gen_corpus_3d_exact.py [OUTDIR] [--count N]\n')
-        return 2
-    out = args[0] if args else os.path.join(here, '..', 'corpus', '3d-exact')
-    os.makedirs(os.path.join(out, 'unit'), exist_ok=True)
+    out, count = generator_args(argv, 'gen_corpus_3d_exact.py', os.path.join(here, '..', 'corpus', '3d-exact'), 100, N)
     for unit in (False, True):
         for index, (name, definition, geometry, sampler) in enumerate(objects()):  # fresh samplers per pass
-            path = os.path.join(out, 'unit', name + '.contacts') if unit else os.path.join(out, name + '.contacts')
+            path = os.path.join(out, 'unit' if unit else '', name + '.contacts')
             with open(path, 'w', encoding='utf-8', newline='\n') as f:
                 f.write(render(index, name, definition, geometry, sampler, unit, count))
     return 0

@@ -246,7 +246,8 @@ def test_fuzz_json_contract_and_determinism(fcv, tmp_path):
     assert da['seed'] == 5
     names = [c['name'] for c in da['classes']]
     assert names == ['nudged-exact', 'concurrent', 'parallel-sides', 'mirrored-repeated', 'opposite-normals',
-                     'exponents', 'rational-rotation']
+                     'exponents', 'rational-rotation', 'exact-geometry', 'exact-geometry-1ulp', 'exact-geometry-2ulp',
+                     'exact-geometry-3ulp', 'exact-geometry-4ulp']
     for c in da['classes']:
         assert c['queries'] > 0
         for m in c['methods']:

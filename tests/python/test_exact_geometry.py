@@ -17,6 +17,10 @@ SCRIPTS = ROOT / 'scripts'
 EXACT2D = ROOT / 'corpus' / '2d-exact'
 NAMES_2D = ['circle', 'donut', 'ellipse', 'hexagon', 'l-shape', 'random-polygon', 'rectangle', 'rectangle-tilted',
             'star']
+EXACT3D = ROOT / 'corpus' / '3d-exact'
+NAMES_3D = ['cube', 'cylinder', 'l-prism', 'polyhedron-18', 'sphere', 'tetrahedron']
+# (generator, stored directory, object names, contacts per file)
+CORPORA = [('gen_corpus_2d_exact.py', EXACT2D, NAMES_2D, 200), ('gen_corpus_3d_exact.py', EXACT3D, NAMES_3D, 100)]
 
 
 def rows_of(text):
@@ -37,23 +41,25 @@ def check(*paths):
     return run(sys.executable, SCRIPTS / 'check_exact_geometry.py', *paths)
 
 
-def test_regenerated_exact_corpus_is_byte_identical(tmp_path):
-    subprocess.run([sys.executable, str(SCRIPTS / 'gen_corpus_2d_exact.py'), str(tmp_path)], check=True)
+@pytest.mark.parametrize('script,stored,names,count', CORPORA)
+def test_regenerated_exact_corpus_is_byte_identical(tmp_path, script, stored, names, count):
+    subprocess.run([sys.executable, str(SCRIPTS / script), str(tmp_path)], check=True)
     for sub in ('', 'unit'):
-        stored = sorted(p.name for p in (EXACT2D / sub).glob('*.contacts'))
-        assert stored == sorted(n + '.contacts' for n in NAMES_2D)
-        assert stored == sorted(p.name for p in (tmp_path / sub).glob('*.contacts'))
-        for name in stored:
-            assert (EXACT2D / sub / name).read_bytes() == (tmp_path / sub / name).read_bytes(), (sub, name)
+        files = sorted(p.name for p in (stored / sub).glob('*.contacts'))
+        assert files == sorted(n + '.contacts' for n in names)
+        assert files == sorted(p.name for p in (tmp_path / sub).glob('*.contacts'))
+        for name in files:
+            assert (stored / sub / name).read_bytes() == (tmp_path / sub / name).read_bytes(), (sub, name)
 
 
-def test_every_exact_file_passes_the_rational_check():
-    files = sorted(EXACT2D.glob('*.contacts'))
-    assert len(files) == len(NAMES_2D)
+@pytest.mark.parametrize('script,stored,names,count', CORPORA)
+def test_every_exact_file_passes_the_rational_check(script, stored, names, count):
+    files = sorted(stored.glob('*.contacts'))
+    assert len(files) == len(names)
     r = check(*files)
     assert r.returncode == 0, r.stdout + r.stderr
     for f in files:
-        assert len(rows_of(f.read_text())) == 200
+        assert len(rows_of(f.read_text())) == count
 
 
 def nudge(tok, k=1):
@@ -63,19 +69,21 @@ def nudge(tok, k=1):
     return x.hex()
 
 
-@pytest.mark.parametrize('name', NAMES_2D)
+@pytest.mark.parametrize('path', [EXACT2D / (n + '.contacts') for n in NAMES_2D] +
+                         [EXACT3D / (n + '.contacts') for n in NAMES_3D], ids=lambda p: p.parent.name + '/' + p.stem)
 @pytest.mark.parametrize('what', ['point', 'normal'])
-def test_a_one_ulp_mutation_fails_the_check(tmp_path, name, what):
-    text = (EXACT2D / (name + '.contacts')).read_text()
+def test_a_one_ulp_mutation_fails_the_check(tmp_path, path, what):
+    text = path.read_text()
     lines = text.split('\n')
     no, tok = rows_of(text)[37]
-    n = [abs(float.fromhex(t)) for t in tok[2:]]
-    # a point moves off the boundary along its normal's larger component (one ulp along a side stays on it);
-    # a normal turns by one ulp in its smaller component (0 becomes the smallest subnormal)
-    i = (0 if n[0] >= n[1] else 1) if what == 'point' else (2 if n[0] <= n[1] else 3)
+    dim = len(tok) // 2
+    n = [abs(float.fromhex(t)) for t in tok[dim:]]
+    # a point moves off the boundary along its normal's largest component (one ulp along a side stays on it);
+    # a normal turns by one ulp in its smallest component (0 becomes the smallest subnormal)
+    i = max(range(dim), key=lambda k: n[k]) if what == 'point' else dim + min(range(dim), key=lambda k: n[k])
     tok[i] = nudge(tok[i])
     lines[no - 1] = ' '.join(tok)
-    bad = tmp_path / (name + '.contacts')
+    bad = tmp_path / path.name
     bad.write_text('\n'.join(lines))
     r = check(bad)
     assert r.returncode == 1
@@ -96,7 +104,7 @@ def test_a_mutated_vertex_fails_the_check(tmp_path):
     assert r.returncode == 1 and ': contact ' in r.stdout, r.stdout
 
 
-def test_the_unit_normal_twins_hold_the_same_points_and_fail_where_normals_round():
+def test_the_unit_normal_twins_hold_the_same_points_and_fail_where_normals_round(tmp_path):
     failing = []
     for name in NAMES_2D:
         e, u = rows_of((EXACT2D / (name + '.contacts')).read_text()), rows_of((EXACT2D / 'unit' / (name + '.contacts')).read_text())
@@ -108,11 +116,10 @@ def test_the_unit_normal_twins_hold_the_same_points_and_fail_where_normals_round
         text = (EXACT2D / (name + '.contacts')).read_text()
         geometry = [l for l in text.splitlines() if l.startswith('# geometry ')][0]
         twin = geometry + '\n' + (EXACT2D / 'unit' / (name + '.contacts')).read_text()
-        p = pathlib.Path('/tmp') / ('fcv-twin-%s.contacts' % name)
+        p = tmp_path / ('twin-%s.contacts' % name)
         p.write_text(twin)
         if check(p).returncode != 0:
             failing.append(name)
-        p.unlink()
     # rounding a unit normal keeps its direction only when both components round alike (axis-parallel or 45 degrees)
     assert failing == ['circle', 'donut', 'ellipse', 'hexagon', 'random-polygon', 'star']
 
@@ -245,50 +252,6 @@ def test_report_third_reference_section(fcv, small_exact, tmp_path):
         assert row in md, row
 
 
-# ---- 3D ----
-
-EXACT3D = ROOT / 'corpus' / '3d-exact'
-NAMES_3D = ['cube', 'cylinder', 'l-prism', 'polyhedron-18', 'sphere', 'tetrahedron']
-
-
-def test_regenerated_exact_corpus_3d_is_byte_identical(tmp_path):
-    subprocess.run([sys.executable, str(SCRIPTS / 'gen_corpus_3d_exact.py'), str(tmp_path)], check=True)
-    for sub in ('', 'unit'):
-        stored = sorted(p.name for p in (EXACT3D / sub).glob('*.contacts'))
-        assert stored == sorted(n + '.contacts' for n in NAMES_3D)
-        assert stored == sorted(p.name for p in (tmp_path / sub).glob('*.contacts'))
-        for name in stored:
-            assert (EXACT3D / sub / name).read_bytes() == (tmp_path / sub / name).read_bytes(), (sub, name)
-
-
-def test_every_exact_3d_file_passes_the_rational_check():
-    files = sorted(EXACT3D.glob('*.contacts'))
-    assert len(files) == len(NAMES_3D)
-    r = check(*files)
-    assert r.returncode == 0, r.stdout + r.stderr
-    for f in files:
-        assert len(rows_of(f.read_text())) == 100
-
-
-@pytest.mark.parametrize('name', NAMES_3D)
-@pytest.mark.parametrize('what', ['point', 'normal'])
-def test_a_one_ulp_mutation_fails_the_3d_check(tmp_path, name, what):
-    text = (EXACT3D / (name + '.contacts')).read_text()
-    lines = text.split('\n')
-    no, tok = rows_of(text)[41]
-    n = [abs(float.fromhex(t)) for t in tok[3:]]
-    big, small = max(range(3), key=lambda i: n[i]), min(range(3), key=lambda i: n[i])
-    i = big if what == 'point' else 3 + small
-    tok[i] = nudge(tok[i])
-    lines[no - 1] = ' '.join(tok)
-    bad = tmp_path / (name + '.contacts')
-    bad.write_text('\n'.join(lines))
-    r = check(bad)
-    assert r.returncode == 1
-    assert r.stdout.startswith('%s:%d: contact 41: ' % (bad, no)), r.stdout
-    assert ('normal' in r.stdout) == (what == 'normal'), r.stdout
-
-
 def test_3d_geometry_reference(fcv, tmp_path):
     out = tmp_path / 'c.json'
     r = run(fcv, 'compare', EXACT3D / 'unit' / 'cube.contacts', '--methods', 'nsc-filter,linearized-4', '--geometry',
@@ -303,3 +266,24 @@ def test_3d_geometry_reference(fcv, tmp_path):
         ref = m['geometry_reference']
         assert ref['false_positive'] == m['false_positive'] and ref['false_negative'] == m['false_negative']
         assert ref['boundary_false_positive'] <= ref['false_positive']
+
+
+def test_report_3d_third_reference_section(fcv, tmp_path):
+    ex = tmp_path / 'ex'
+    subprocess.run([sys.executable, str(SCRIPTS / 'gen_corpus_3d_exact.py'), str(ex), '--count', '8'], check=True)
+    corpus = tmp_path / 'corpus'
+    corpus.mkdir()
+    (corpus / 'cube.contacts').write_text((ex / 'unit' / 'cube.contacts').read_text())
+    o = tmp_path / 'o'
+    r = run(fcv, 'report', '--corpus', corpus, '--exact-corpus', ex, '--out', o, '--no-timing', '--table1-n', '6',
+            '--spatial-sample', '40', '--fuzz-count-3d', '0', '--quiet')
+    assert r.returncode == 0, r.stderr
+    md = (o / 'report.md').read_text()
+    assert "## 3D: the third reference, the solid's exact geometry" in md
+    j = json.loads((o / 'report.json').read_text())
+    xs = j['spatial']['exact_geometry']
+    assert sorted(x['exact']['input']['object'] for x in xs) == sorted(n + '-exact' for n in NAMES_3D)
+    for x in xs:
+        g = x['unit_normals']['geometry']
+        assert g['fc'] == x['exact']['geometry']['fc'] == x['exact']['oracle_fc']
+        assert x['exact']['queries'] == x['unit_normals']['queries'] == 40
