@@ -282,9 +282,10 @@ ContactSet exact_geometry(WordSource& s) {
     const std::uint32_t first = s.below(n);
     for (int i = 0; i < k; ++i) idx.push_back((first + static_cast<std::uint32_t>(i)) % n);
   } else {
-    while (idx.size() < static_cast<std::size_t>(k)) {
-      const std::uint32_t i = s.below(n);
-      if (std::find(idx.begin(), idx.end(), i) == idx.end()) idx.push_back(i);
+    while (idx.size() < static_cast<std::size_t>(k)) {  // a taken index moves to the next free one: words that
+      std::uint32_t i = s.below(n);                       // run out (libFuzzer: zeros) still end the loop
+      while (std::find(idx.begin(), idx.end(), i) != idx.end()) i = (i + 1) % n;
+      idx.push_back(i);
     }
   }
   std::sort(idx.begin(), idx.end());

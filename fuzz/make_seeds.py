@@ -81,8 +81,8 @@ def main(out):
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out / 'fuzz_contacts_parser_seed_corpus.zip', 'w') as z:
-        for p in sorted((ROOT / 'corpus').rglob('*.contacts')):
-            put(z, p.name, p.read_bytes())
+        for p in sorted((ROOT / 'corpus').rglob('*.contacts')):  # names unique: 2d/circle, 2d-exact/unit/circle, …
+            put(z, p.relative_to(ROOT / 'corpus').as_posix().replace('/', '_'), p.read_bytes())
     with zipfile.ZipFile(out / 'fuzz_planar_differential_seed_corpus.zip', 'w') as z:
         rng = random.Random(20261213)
         for c in range(CLASSES):

@@ -159,3 +159,14 @@ TEST(ExactGeometry, FuzzClassesNudgeOneCoordinateByKUlps) {
     }
   }
 }
+
+// libFuzzer's words run out (zeros from then on): every planar class must still decode, in bounded time. The
+// exact-geometry classes once looped forever drawing distinct contact indices from a stream of zeros.
+TEST(ExactGeometry, EveryPlanarClassDecodesFromExhaustedWords) {
+  const std::uint8_t few[3] = {1, 2, 3};
+  for (const auto& c : fuzz::generator_classes()) {
+    fuzz::ByteWords none(nullptr, 0), short_input(few, sizeof few);
+    EXPECT_GE(c.make(none).size(), 4u) << c.name;
+    EXPECT_GE(c.make(short_input).size(), 4u) << c.name;
+  }
+}
