@@ -36,7 +36,7 @@ from fractions import Fraction
 import mpmath
 from mpmath import mp, mpf
 
-from corpus_common import cross, dbl, dot, hexa, sub, vector_area
+from corpus_common import cross, dbl, dot, hexa, pick, sub, vector_area
 
 mp.prec = 256
 N = 100
@@ -234,12 +234,7 @@ def polyhedron_sampler(verts, faces):
     total = sum(face[0] for face in prepared)
 
     def sample(rng):
-        u = rng.unit() * total
-        acc = mpf(0)
-        for k, face in enumerate(prepared):
-            if u < acc + face[0] or k == len(prepared) - 1:
-                break
-            acc += face[0]
+        face = prepared[pick(rng.unit() * total, [f[0] for f in prepared])]
         _, v0, e1, e2, n, q, (amin, amax, bmin, bmax) = face
         while True:
             a = amin + rng.unit() * (amax - amin)
