@@ -21,36 +21,58 @@ find_path(GMP_INCLUDE gmpxx.h REQUIRED)
 
 set(FCV_PYTHON "${CMAKE_SOURCE_DIR}/.venv/bin/python" CACHE FILEPATH "Python with the scripts' requirements")
 
-# model/: contacts, wrenches, file I/O, exact conversions. Depends on nothing of ours.
-add_library(fcv_model STATIC model/contacts_io.cpp model/simd.cpp model/box_masks_avx2.cpp model/box_masks_avx512.cpp)
-target_include_directories(fcv_model PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(fcv_model PUBLIC ${GMPXX_LIB} ${GMP_LIB})
-
-# float/: faithful float implementations, one file per method.
-add_library(fcv_float STATIC float/naive.cpp float/naive_corrected.cpp float/naive_ld.cpp float/naive_fma.cpp
-            float/findints.cpp float/findints_corrected.cpp float/findints_simd.cpp float/findints_simd512.cpp float/angle.cpp float/qd.cpp float/qhull_peer.cpp float/qhull_graspit.cpp
-            float/qhull_openrave.cpp float/qhull_simox.cpp float/qhull6_8.cpp float/nsc_filter.cpp float/nsc_filter_mpfr.cpp float/nsc_filter_exact.cpp
-            float/isolated_worker.cpp)
+# The rooms of the house (docs/architecture.md), bottom to top; each library links only the rooms below it, and
+# tests/python/test_layout.py checks every #include against the same order.
 find_library(QHULL_R_LIB qhull_r REQUIRED)
 find_library(MPFR_LIB mpfr REQUIRED)
-target_link_libraries(fcv_float PUBLIC fcv_model ${QHULL_R_LIB} CGAL::CGAL ${MPFR_LIB})
-set_source_files_properties(float/naive_fma.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
-# The FINDINTS vector kernels and box masks: AVX2 / AVX-512 instructions (chosen at run time). Contraction stays
-# off there as everywhere, so no FMA is emitted (ctest no_fma_outside_naive_fma checks the object code).
-set_source_files_properties(float/findints_simd.cpp model/box_masks_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
-set_source_files_properties(float/findints_simd512.cpp model/box_masks_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
-
-# exact/: exact counterparts (never calls float/).
-add_library(fcv_exact STATIC exact/planar_fc_gmp.cpp exact/planar_fc_memo.cpp exact/findints_exact.cpp
-            exact/planar_boundary.cpp)
-target_link_libraries(fcv_exact PUBLIC fcv_model CGAL::CGAL)
-
-# oracle/: independent ground truth (model/ and CGAL only).
-add_library(fcv_oracle STATIC oracle/quickhull.cpp oracle/positive_span_lp.cpp oracle/complete.cpp)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_library(MPFR_LIB mpfr REQUIRED)
-target_link_libraries(fcv_oracle PUBLIC fcv_model CGAL::CGAL Threads::Threads Eigen3::Eigen ${MPFR_LIB})
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# support/: the one clock and the one parallel loop (oneTBB). Depends on nothing of ours.
+add_library(fcv_support STATIC support/parallel.cpp)
+target_include_directories(fcv_support PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(fcv_support PUBLIC TBB::tbb Threads::Threads)
+
+# model/: contacts, wrenches, quadruple ranks, the method descriptor, file I/O, exact conversions.
+add_library(fcv_model STATIC model/contacts_io.cpp model/method.cpp)
+target_link_libraries(fcv_model PUBLIC fcv_support ${GMPXX_LIB} ${GMP_LIB})
+
+# algo/: the papers' algorithms as templates on the scalar, and the FINDINTS machinery (range tree, box masks,
+# vector kernels).
+add_library(fcv_algo STATIC algo/simd.cpp algo/box_masks_avx2.cpp algo/box_masks_avx512.cpp algo/findints_simd.cpp
+            algo/findints_simd512.cpp algo/angle.cpp)
+target_link_libraries(fcv_algo PUBLIC fcv_model)
+# The FINDINTS vector kernels and box masks: AVX2 / AVX-512 instructions (chosen at run time). Contraction stays
+# off there as everywhere, so no FMA is emitted (ctest no_fma_outside_naive_fma checks the object code).
+set_source_files_properties(algo/findints_simd.cpp algo/box_masks_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+set_source_files_properties(algo/findints_simd512.cpp algo/box_masks_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+
+# float/: faithful float instantiations, one file per method.
+add_library(fcv_float STATIC float/naive.cpp float/naive_corrected.cpp float/naive_ld.cpp float/naive_fma.cpp
+            float/findints.cpp float/findints_corrected.cpp float/qd.cpp float/nsc_filter.cpp float/nsc_filter_mpfr.cpp)
+target_link_libraries(fcv_float PUBLIC fcv_algo CGAL::CGAL ${MPFR_LIB})
+set_source_files_properties(float/naive_fma.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
+
+# exact/: the same algorithms evaluated exactly, and the exact deciders (never float/).
+add_library(fcv_exact STATIC exact/planar_fc_gmp.cpp exact/planar_fc_memo.cpp exact/findints_exact.cpp
+            exact/planar_boundary.cpp exact/naive_exactly.cpp exact/qd_exactly.cpp exact/facet_rule_exactly.cpp
+            exact/nsc_filter_exact.cpp exact/isolated_worker.cpp)
+target_link_libraries(fcv_exact PUBLIC fcv_algo CGAL::CGAL ${MPFR_LIB})
+
+# oracle/: independent ground truth (model/, support/ and CGAL only).
+add_library(fcv_oracle STATIC oracle/quickhull.cpp oracle/positive_span_lp.cpp oracle/complete.cpp)
+target_link_libraries(fcv_oracle PUBLIC fcv_model CGAL::CGAL Eigen3::Eigen ${MPFR_LIB})
+
+# peers/: what other libraries do (qhull as GraspIt!/OpenRAVE/Simox call it, scipy and cvxpy through Python, the
+# linearized friction cones).
+add_library(fcv_peers STATIC peers/qhull_peer.cpp peers/qhull_graspit.cpp peers/qhull_openrave.cpp
+            peers/qhull_simox.cpp peers/qhull6_8.cpp peers/linearized.cpp peers/scipy_hull.cpp peers/socp.cpp
+            peers/python_peer.cpp)
+target_link_libraries(fcv_peers PUBLIC fcv_float fcv_exact fcv_oracle ${QHULL_R_LIB})
+target_compile_definitions(fcv_peers PRIVATE FCV_DEFAULT_PYTHON="${FCV_PYTHON}"
+                           FCV_DEFAULT_SCRIPTS="${CMAKE_SOURCE_DIR}/scripts")
 
 # The embedded corpus: corpus/2d, corpus/2d-exact and 3d-exact (with unit/), corpus/regressions and corpus/3d compiled into the binary, so `fcv report` runs
 # anywhere.
@@ -81,21 +103,28 @@ endforeach()
 string(APPEND _emb "}  // namespace\nconst std::vector<EmbeddedFile>& embedded_corpus() {\n  static const std::vector<EmbeddedFile> v = {\n${_tab}  };\n  return v;\n}\n}  // namespace fcv\n")
 file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp CONTENT "${_emb}")
 
-# harness/: registry, side-by-side runner, fault classification, report.
-add_library(fcv_harness STATIC harness/registry.cpp harness/spatial.cpp harness/compare3d.cpp harness/report3d.cpp harness/compare.cpp harness/oracle_check.cpp harness/progress.cpp harness/scipy_peer.cpp
-            harness/socp_peer.cpp harness/python_peer.cpp
-            harness/embedded_corpus.cpp
-            ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)
-target_link_libraries(fcv_harness PUBLIC fcv_float fcv_exact fcv_oracle)
-target_compile_definitions(fcv_harness PRIVATE FCV_DEFAULT_PYTHON="${FCV_PYTHON}"
-                           FCV_DEFAULT_SCRIPTS="${CMAKE_SOURCE_DIR}/scripts")
+# harness/: the registry, the one comparison, fault classification, JSON, the embedded corpus.
+add_library(fcv_harness STATIC harness/registry.cpp harness/compare.cpp harness/compare_render.cpp
+            harness/queries.cpp harness/geometry_reference.cpp harness/oracle_check.cpp harness/progress.cpp
+            harness/embedded_corpus.cpp ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)
+target_link_libraries(fcv_harness PUBLIC fcv_peers)
 
 # fuzz/: degeneracy generators, the fcv fuzz campaign, the shrinker (libFuzzer targets: fuzz/build.sh).
 add_library(fcv_fuzzlib STATIC fuzz/generators.cpp fuzz/generators3d.cpp fuzz/campaign.cpp fuzz/shrink.cpp)
 target_link_libraries(fcv_fuzzlib PUBLIC fcv_harness)
 
-# The default campaign (fcv report) sits above fuzz/: it includes a fuzzing section.
-add_library(fcv_report STATIC harness/report.cpp)
+# report/: the default campaign, computed into a result and rendered (above fuzz/: it includes a fuzzing section).
+# The prose of the report: report/templates/report.md.in, embedded like the corpus.
+file(READ ${CMAKE_SOURCE_DIR}/report/templates/report.md.in _tmpl HEX)
+string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," _tmpl "${_tmpl}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/report/templates/report.md.in)
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/report_template.cpp CONTENT
+     "// generated by CMake from report/templates/report.md.in — do not edit\nnamespace fcv::report {\nnamespace {\nconst unsigned char d[] = {${_tmpl}0};\n}  // namespace\nextern const char* const kReportTemplate;\nconst char* const kReportTemplate = reinterpret_cast<const char*>(d);\n}  // namespace fcv::report\n")
+# GCC 12 reports -Wrestrict on "literal" + std::string chains that are correct (GCC bug 105329).
+add_library(fcv_report STATIC report/report.cpp report/compute.cpp report/compute3d.cpp report/render_markdown.cpp
+            report/render_markdown3d.cpp report/render_exact_geometry.cpp report/render_json.cpp report/template.cpp
+            ${CMAKE_BINARY_DIR}/generated/report_template.cpp)
+target_compile_options(fcv_report PRIVATE -Wno-restrict)
 target_link_libraries(fcv_report PUBLIC fcv_fuzzlib)
 
 # libFuzzer targets (fuzz/build.sh configures a separate clang build with sanitizers and turns this on).
@@ -110,8 +139,8 @@ if(FCV_FUZZ_TARGETS)
   endforeach()
 endif()
 
-add_executable(fcv cli/fcv.cpp)
-target_link_libraries(fcv PRIVATE fcv_report)
+add_executable(fcv cli/fcv.cpp cli/cmd_compare.cpp cli/cmd_enumerate.cpp cli/cmd_report.cpp cli/cmd_fuzz.cpp)
+target_link_libraries(fcv PRIVATE fcv_report CLI11::CLI11)
 
 # bench/: printed ratios, never asserted.
 add_executable(fcv_bench_exact bench/bench_exact_vs_naive.cpp)
@@ -128,4 +157,5 @@ if(BUILD_TESTING)
   target_link_libraries(test_fuzz_spatial PRIVATE fcv_fuzzlib)  # the 3D decoders of the libFuzzer target (fuzz/)
   target_link_libraries(test_exact_tier PRIVATE fcv_fuzzlib)    # the whole-set decoders (fuzz/generators.hpp)
   target_link_libraries(test_exact_geometry PRIVATE fcv_fuzzlib)  # the exact-geometry fuzz classes
+  target_link_libraries(test_toy_method PRIVATE fcv_report)      # compare, fuzz and the report
 endif()

@@ -12,15 +12,16 @@
 #include <map>
 #include <string>
 
+#include "support/clock.hpp"
 #include "harness/compare.hpp"
 #include "harness/embedded_corpus.hpp"
-#include "harness/socp_peer.hpp"
+#include "peers/socp.hpp"
 #include "oracle/complete.hpp"
 
 using namespace fcv;
 
 namespace {
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double now() { return now_s(); }  // support/clock.hpp
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -71,7 +72,7 @@ int main(int argc, char** argv) {
       const auto c = o.decide({q[0], q[1], q[2], q[3]});
       tc.push_back(now() - t0);
       verdict.push_back(static_cast<std::uint8_t>(c.verdict));
-      undecided += c.verdict == orc::Verdict::Undecided;
+      undecided += c.verdict == Verdict::Undecided;
     }
     std::vector<double> tw, ts;
     std::uint64_t differ = 0;

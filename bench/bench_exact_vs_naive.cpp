@@ -10,9 +10,10 @@
 #include <cstring>
 #include <string>
 
+#include "support/clock.hpp"
 #include "exact/planar_fc_gmp.hpp"
 #include "exact/planar_fc_memo.hpp"
-#include "float/planar_float_method.hpp"
+#include "harness/registry.hpp"
 #include "harness/embedded_corpus.hpp"
 #include "model/contacts_io.hpp"
 #include "model/wrench.hpp"
@@ -20,7 +21,7 @@
 using namespace fcv;
 
 namespace {
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double now() { return now_s(); }  // support/clock.hpp
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -53,7 +54,7 @@ int main(int argc, char** argv) {
   for (int r = 0; r < reps; ++r) {
     BitVec a(q), b(q);
     double t0 = now();
-    flt::naive.run_all(cs, a, Progress{});
+    (*find_method("naive")).decide_all(cs, a, Progress{});
     double t1 = now();
     ex::SignTable table(exact_wrench_exprs(cs));
     double t2 = now();

@@ -14,8 +14,9 @@
 #include <map>
 #include <string>
 
+#include "support/clock.hpp"
 #include "exact/findints_exact.hpp"
-#include "float/planar_float_method.hpp"
+#include "harness/registry.hpp"
 #include "harness/embedded_corpus.hpp"
 #include "model/contacts_io.hpp"
 #include "model/sample.hpp"
@@ -23,7 +24,7 @@
 using namespace fcv;
 
 namespace {
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double now() { return now_s(); }  // support/clock.hpp
 
 
 template <class F>
@@ -84,13 +85,13 @@ int main(int argc, char** argv) {
         cs = subsample(objects[oi], n, 1000 + oi);
       }
       BitVec b(quad_count(cs.size()));
-      const double tn = best_of(reps, [&] { flt::naive.run_all(cs, b, Progress{}); });
-      const double tf = best_of(reps, [&] { flt::findints.run_all(cs, b, Progress{}); });
+      const double tn = best_of(reps, [&] { (*find_method("naive")).decide_all(cs, b, Progress{}); });
+      const double tf = best_of(reps, [&] { (*find_method("findints")).decide_all(cs, b, Progress{}); });
       const double tx = best_of(reps, [&] { ex::findints_exact_all(cs, b, Progress{}); });
       // streamed: the enumerators' own output (a sink that counts and checksums), no bit vector
       std::uint64_t sum = 0;
       QuadSink sink{[](void* c, const Quad& q) { *static_cast<std::uint64_t*>(c) += q[0] ^ (q[3] << 8); }, &sum};
-      const double tfs = best_of(reps, [&] { flt::findints.enumerate(cs, sink, Progress{}); });
+      const double tfs = best_of(reps, [&] { (*find_method("findints")).enumerate(cs, sink, Progress{}); });
       const double txs = best_of(reps, [&] { ex::findints_exact_stream(cs, sink, Progress{}); });
       t_naive[n].push_back(tn);
       t_fi[n].push_back(tf);

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "support/clock.hpp"
 #include "float/nsc_filter.hpp"
 #include "harness/compare.hpp"
 #include "harness/embedded_corpus.hpp"
@@ -17,7 +18,7 @@
 using namespace fcv;
 
 namespace {
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double now() { return now_s(); }  // support/clock.hpp
 }  // namespace
 
 int main(int argc, char** argv) {

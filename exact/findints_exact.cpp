@@ -12,8 +12,9 @@
 #include <vector>
 
 #include "exact/planar_fc_memo.hpp"
+#include "model/filtered.hpp"
 #include "model/stage_tally.hpp"
-#include "model/box_search.hpp"
+#include "algo/box_search.hpp"
 #include "model/wrench.hpp"
 
 namespace fcv::ex {
@@ -88,16 +89,8 @@ class Engine {
       };
       // sign det(w_c, w_x, w_y) = sign w_y · (w_c × w_x)
       auto det = [&](std::uint32_t x, std::uint32_t y) {
-        int sg;
-        {
-          CGAL::Protect_FPU_rounding<true> guard;
-          sg = orient.filtered_sign(cr[x], y);
-        }
-        if (sg != 2) {
-          stage_add(&StageTally::interval);
-          return sg;
-        }
-        return orient.exact_sign(c, x, y, stats);
+        return filtered([&] { return certain_sign(orient.filtered_sign(cr[x], y)); },
+                        [&] { return orient.exact_sign(c, x, y, stats); }, nullptr);
       };
       order.clear();
       {
@@ -184,22 +177,25 @@ class Engine {
     const int hab = h(a, b);
     if (hab == 0) return;  // w_b ∥ w_a: every point is on the f'_y axis
     const std::uint32_t pab = pos(a, b), pba = pos(b, a), ga = groups_[a], gb = groups_[b];
-    undecided_.clear();
-    std::uint64_t filtered = 0;
+    undecided_.clear();  // the contacts whose flag the filter decides: not on the axis
+    for (std::uint32_t q = b + 1; q < n_; ++q) {
+      if (pos(a, q) == pab || h(a, q) == 0) flags_[q] = 3;  // det(w_a, w_b, w_q) = 0: on the axis
+      else undecided_.push_back(q);
+    }
+    I norm_a, norm_b;
     {
       CGAL::Protect_FPU_rounding<true> guard;
-      const I norm_a = CGAL::sqrt(gram_i(a, a)), norm_b = CGAL::sqrt(gram_i(b, b));
-      for (std::uint32_t q = b + 1; q < n_; ++q) {
-        if (pos(a, q) == pab || h(a, q) == 0) { flags_[q] = 3; continue; }  // det(w_a, w_b, w_q) = 0: on the axis
-        const int f = flag_filtered(a, b, q, norm_a, norm_b);
-        flags_[q] = static_cast<std::int8_t>(f);
-        ++filtered;
-        if (f == 2) undecided_.push_back(q);
-      }
+      norm_a = CGAL::sqrt(gram_i(a, a)), norm_b = CGAL::sqrt(gram_i(b, b));
     }
-    stage_add(&StageTally::interval, filtered - undecided_.size());
-    stage_add(&StageTally::mpzf, undecided_.size());
-    for (std::uint32_t q : undecided_) flags_[q] = static_cast<std::int8_t>(flag_exact(a, b, q));
+    filtered_batch(
+        undecided_.size(),
+        [&](std::uint64_t k) {
+          const std::uint32_t q = undecided_[k];
+          flags_[q] = static_cast<std::int8_t>(flag_filtered(a, b, q, norm_a, norm_b));
+          return flags_[q] != 2;
+        },
+        [&](std::uint64_t k) { flags_[undecided_[k]] = static_cast<std::int8_t>(flag_exact(a, b, undecided_[k])); },
+        &StageTally::mpzf);
     // Buckets (0 L−, 1 R−, 2 L+, 3 R+, 4 L0, 5 R0, 6 on the axis) with two integer coordinates per point, in which
     // every comparison FINDINTS makes is a comparison of numbers. The cyclic ranks of q's lines about w_a and w_b,
     // counted from the axis line span(w_a, w_b):
@@ -304,4 +300,21 @@ bool findints_exact_decide(const ContactSet& cs, const Quad& q) {
   return found;
 }
 
+bool findints_faithful_exactly(const ContactSet& cs, const Quad& q) {
+  ContactSet four;
+  four.dim = cs.dim;
+  for (auto i : q) four.contacts.push_back(cs.contacts[i]);
+  BitVec b(1);
+  findints_faithful_exact_all(four, b, Progress{});
+  return b.get(0);
+}
+
+Method make_findints_exact() {
+  Method m = planar_method({"findints-exact", Tier::Exact, Contract::DecidesFC, Domain::PlanarFrictionless,
+                            "thesis ch. IV FINDINTS, every comparison an exact predicate",
+                            {"planar-exact", "enumerator", "report", "family:findints"}},
+                           findints_exact_decide, findints_exact_all);
+  m.enumerate = findints_exact_stream;
+  return m;
+}
 }  // namespace fcv::ex

@@ -15,7 +15,7 @@
 // fallback); then det(w_c, w_x, w_y) = h_x h_y sign(pos_y − pos_x) for every pair, where pos is a line's rank and
 // h = ±1 tells which of its two rays w_x lies on. Cut at the anchor's axis line, the same ranks make every angle
 // comparison of FINDINTS a comparison of two integers, so the range searches run on integer coordinates
-// (model/box_masks.hpp leaves, fcv::RangeTree2D above 128 points). The flags use an interval filter on the Gram
+// (algo/box_masks.hpp leaves, fcv::RangeTree2D above 128 points). The flags use an interval filter on the Gram
 // matrix and an exact fallback. No trigonometry, no normalisation, no division.
 //
 // Two readings share this engine: corrected (a zero dual point's ray runs along −(v_x, v_y), as SPAN⁻ does) is
@@ -23,6 +23,7 @@
 // evaluation of the float `findints`, used to tell its algorithmic faults from its rounding faults.
 #pragma once
 #include "model/contacts.hpp"
+#include "model/method.hpp"
 #include "model/quad.hpp"
 
 namespace fcv::ex {
@@ -32,5 +33,9 @@ void findints_exact_all(const ContactSet& cs, BitVec& out, const Progress& progr
 void findints_faithful_exact_all(const ContactSet& cs, BitVec& out, const Progress& progress);   // faithful
 void findints_exact_stream(const ContactSet& cs, const QuadSink& sink, const Progress& progress);  // corrected
 bool findints_exact_decide(const ContactSet& cs, const Quad& q);
+
+// findints' exact evaluation on one quadruple (Algorithm 1 on its four contacts decides it alone), faithful reading.
+bool findints_faithful_exactly(const ContactSet& cs, const Quad& q);
+Method make_findints_exact();  // the method `findints-exact` (corrected reading, every comparison exact)
 
 }  // namespace fcv::ex

@@ -1,5 +1,5 @@
 // exact/planar_boundary.hpp — boundary grasps of the planar frictionless four-contact problem, decided exactly.
-// Source: docs/exact-geometry.md §"Boundary grasps" (fcv's definition; the thesis and DESIGN.md §6 give FC only).
+// Source: docs/exact-geometry.md §"Boundary grasps" (fcv's definition; the thesis and docs/background.md give FC only).
 // Contract: classifies a quadruple as FC (the origin interior to the convex hull W of its four wrenches), boundary
 // (the origin in W but not interior: equilibrium without force closure — parallel sides, concurrent lines of action)
 // or outside; exact, on the contact doubles as given.

@@ -59,4 +59,9 @@ void planar_fc_gmp_all(const ContactSet& cs, BitVec& out, const Progress& progre
   PlanarGmp(exact_wrench_exprs(cs)).run_all(out, progress);
 }
 
+Method make_exact_gmp() {
+  return planar_method({"exact-gmp", Tier::Exact, Contract::DecidesFC, Domain::PlanarFrictionless,
+                        "docs/background.md, seed 004 Lemma 1: plain GMP cofactors", {"planar-exact"}},
+                       planar_fc_gmp, planar_fc_gmp_all);
+}
 }  // namespace fcv::ex

@@ -1,6 +1,7 @@
 // exact/planar_fc_memo.cpp — see planar_fc_memo.hpp.
 #include "exact/planar_fc_memo.hpp"
 
+#include "model/filtered.hpp"
 #include "model/stage_tally.hpp"
 
 #include <CGAL/Interval_nt.h>
@@ -118,19 +119,13 @@ std::array<double, 2> least_squares_centre(const std::vector<PlanarWrenchExpr>& 
 }
 
 int orientation(const PlanarWrenchExpr& a, const PlanarWrenchExpr& b, const PlanarWrenchExpr& c, SignStats* stats) {
-  int s;
-  {
-    CGAL::Protect_FPU_rounding<true> guard;
-    s = orientation_interval(a, b, c);
-  }
   if (stats) ++stats->signs;
-  if (s != 2) {
-    stage_add(&StageTally::interval);
-    return s;
-  }
-  if (stats) ++stats->fallbacks;
-  stage_add(&StageTally::mpzf);
-  return orientation_mpzf(a, b, c);
+  return filtered([&] { return certain_sign(orientation_interval(a, b, c)); },
+                  [&] {
+                    if (stats) ++stats->fallbacks;
+                    return orientation_mpzf(a, b, c);
+                  },
+                  &StageTally::mpzf);
 }
 
 Orientations::Orientations(const std::vector<PlanarWrenchExpr>& w) : w_(w) {
@@ -180,26 +175,33 @@ SignTable::SignTable(const std::vector<PlanarWrenchExpr>& w) : n_(static_cast<st
   }
   s_.assign(binom(n_, 3), 0);
   const Orientations orient(w);
-  std::vector<std::uint64_t> undecided;
-  {
+  // the signs in rank order (k, then j, then i): one cross product w_j × w_k serves every i < j; the fast stage
+  // runs under filtered_batch's rounding guard, the exact one tallies its own stages (error-free, Mpzf)
+  std::uint32_t i = 0, j = 1, k = 2;
+  Orientations::Cross c{};
+  if (n_ >= 3) {
     CGAL::Protect_FPU_rounding<true> guard;
-    std::uint64_t r = 0;
-    for (std::uint32_t k = 2; k < n_; ++k)
-      for (std::uint32_t j = 1; j < k; ++j) {
-        const Orientations::Cross c = orient.cross(j, k);  // det(w_i, w_j, w_k) = w_i · (w_j × w_k)
-        for (std::uint32_t i = 0; i < j; ++i, ++r) {
-          const int s = orient.filtered_sign(c, i);
-          s_[r] = static_cast<std::int8_t>(s);
-          if (s == 2) undecided.push_back(r);
+    c = orient.cross(j, k);  // det(w_i, w_j, w_k) = w_i · (w_j × w_k)
+  }
+  filtered_batch(
+      s_.size(),
+      [&](std::uint64_t r) {
+        const int s = orient.filtered_sign(c, i);
+        s_[r] = static_cast<std::int8_t>(s);
+        if (++i == j) {  // the next (j, k): a new cross product
+          i = 0;
+          if (++j == k) j = 1, ++k;
+          if (k < n_) c = orient.cross(j, k);
         }
-      }
-  }
+        return s != 2;
+      },
+      [&](std::uint64_t r) {
+        const auto [a, b, d] = unrank3(r);
+        s_[r] = static_cast<std::int8_t>(orient.exact_sign(a, b, d, stats_));
+      },
+      nullptr);
   stats_.signs = s_.size();
-  stage_add(&StageTally::interval, s_.size() - undecided.size());
-  for (std::uint64_t r : undecided) {
-    const auto [i, j, k] = unrank3(r);
-    s_[r] = static_cast<std::int8_t>(orient.exact_sign(i, j, k, stats_));
-  }
+
 }
 
 void SignTable::run_all(BitVec& out, const Progress& progress) const {
@@ -242,4 +244,10 @@ void planar_fc_exact_all(const ContactSet& cs, BitVec& out, const Progress& prog
   planar_fc_exact_all(exact_wrench_exprs(cs), out, progress, stats);
 }
 
+Method make_exact() {
+  return planar_method({"exact", Tier::Exact, Contract::DecidesFC, Domain::PlanarFrictionless,
+                        "docs/background.md, seed 004 Lemma 1: memoised filtered exact signs", {"planar-exact", "judge"}},
+                       planar_fc_exact,
+                       [](const ContactSet& cs, BitVec& out, const Progress& p) { planar_fc_exact_all(cs, out, p); });
+}
 }  // namespace fcv::ex

@@ -1,5 +1,5 @@
 // exact/planar_fc_memo.hpp — method `exact`: the fast path of the exact positive-span decision.
-// Source: DESIGN.md §6 / seed 004 Lemma 1: four wrenches positively span R³ ⇔ their four signed cofactors
+// Source: docs/background.md / seed 004 Lemma 1: four wrenches positively span R³ ⇔ their four signed cofactors
 // (−1)^i det(W without row i) are non-zero and of one sign. Contract: decides FC, planar frictionless, four contacts.
 //
 // Every cofactor is the orientation sign of a triple of wrenches, so the decision of a quadruple only needs the
@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "model/contacts.hpp"
+#include "model/method.hpp"
 #include "model/quad.hpp"
 #include "model/wrench.hpp"
 
@@ -112,5 +113,7 @@ void planar_fc_exact_all(const ContactSet& cs, BitVec& out, const Progress& prog
 // The same exact decision on given wrenches (for example a float method's rounded wrenches).
 void planar_fc_exact_all(const std::vector<PlanarWrenchExpr>& w, BitVec& out, const Progress& progress,
                          SignStats* stats = nullptr);
+
+Method make_exact();  // the method `exact`, the planar judge
 
 }  // namespace fcv::ex

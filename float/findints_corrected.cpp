@@ -8,21 +8,24 @@
 #include <type_traits>
 #include <vector>
 
-#include "float/angle.hpp"
-#include "float/findints_simd.hpp"
-#include "model/box_masks.hpp"
-#include "model/box_search.hpp"
-#include "float/planar_float_method.hpp"
-#include "model/range_tree_2d.hpp"
+#include "algo/angle.hpp"
+#include "algo/findints_simd.hpp"
+#include "algo/box_masks.hpp"
+#include "algo/box_search.hpp"
+#include "float/planar_methods.hpp"
+#include "algo/range_tree_2d.hpp"
 
 namespace {
-#include "float/findints_algorithm.hpp"
+#include "algo/findints_algorithm.hpp"
 constexpr bool kCorrected = true;
 
 #include "float/findints_variant.inc"
-bool available() { return true; }
 }  // namespace
 
 namespace fcv::flt {
-const PlanarFloatMethod findints_corrected{run_all, decide, float_wrenches, nullptr, available, "", enumerate};
+Method make_findints_corrected() {
+  Method m = make_variant("findints-corrected", "thesis ch. IV FINDINTS, zero dual points along -(v_x, v_y) (fcv's correction), double");
+  m.info.tags.insert(m.info.tags.end(), {"report", "family:findints", "corrected"});
+  return m;
+}
 }  // namespace fcv::flt

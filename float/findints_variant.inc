@@ -1,6 +1,6 @@
 // float/findints_variant.inc — the driver shared by the FINDINTS variants' translation units (like
 // naive_variant.inc). Expects findints_algorithm.hpp included in an unnamed namespace and kCorrected defined;
-// defines the functions a PlanarFloatMethod points to.
+// defines the functions the variant's descriptor (model/method.hpp) holds.
 
 struct StreamSink {
   const fcv::QuadSink& sink;
@@ -36,3 +36,14 @@ std::vector<fcv::FloatWrench> float_wrenches(const fcv::ContactSet& cs) {
   return out;
 }
 
+
+// The variant's descriptor: its exact evaluation (exact/findints_exact.hpp, every comparison an exact predicate) is
+// joined in the registry.
+fcv::Method make_variant(const char* name, const char* source) {
+  fcv::Method m = fcv::planar_method({name, fcv::Tier::Float, fcv::Contract::DecidesFC,
+                                      fcv::Domain::PlanarFrictionless, source, {"planar-float", "enumerator"}},
+                                     decide, run_all);
+  m.rounded_wrenches = float_wrenches;
+  m.enumerate = enumerate;
+  return m;
+}

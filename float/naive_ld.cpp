@@ -1,20 +1,21 @@
 // float/naive_ld.cpp — method `naive-ld`: thesis ch. IV §4.4.1 direct test (see naive_algorithm.hpp).
 // Contract: decides FC, planar frictionless, four contacts. Scalar: long double.
 // Compiled with -ffp-contract=off (faithful, reproducible IEEE double/long double).
-#include <CGAL/Mpzf.h>
-
 #include <vector>
 
-#include "float/planar_float_method.hpp"
+#include "float/planar_methods.hpp"
 
 namespace {
-#include "float/naive_algorithm.hpp"
+#include "algo/naive_algorithm.hpp"
 #define FCV_SCALAR long double
 #define FCV_CORRECTED 0
 #include "float/naive_variant.inc"
-bool available() { return true; }
 }  // namespace
 
 namespace fcv::flt {
-const PlanarFloatMethod naive_ld{run_all, decide, float_wrenches, decide_exactly, available, ""};
+Method make_naive_ld() {
+  Method m = make_variant("naive-ld", "thesis ch. IV §4.4.1, long double");
+  m.info.tags.push_back("long-double");
+  return m;
+}
 }  // namespace fcv::flt

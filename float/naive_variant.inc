@@ -1,6 +1,6 @@
 // float/naive_variant.inc — the batch driver shared by the naive variants' translation units.
 // Expects: naive_algorithm.hpp included in an unnamed namespace, and the macros FCV_SCALAR (double or long double)
-// and FCV_CORRECTED (0 or 1). Defines, in the same unnamed namespace, the functions a PlanarFloatMethod points to.
+// and FCV_CORRECTED (0 or 1). Defines, in the same unnamed namespace, the functions the variant's descriptor (model/method.hpp) holds.
 // Included (not compiled on its own) so each variant is one code text compiled under its own flags.
 
 using Scalar = FCV_SCALAR;
@@ -34,11 +34,11 @@ std::vector<fcv::FloatWrench> float_wrenches(const fcv::ContactSet& cs) {
   return out;
 }
 
-// Exact evaluation: the algorithm uses +, −, × and comparisons only, so CGAL::Mpzf (exact multiprecision dyadic
-// floats; every double is one) evaluates it without any rounding.
-bool decide_exactly(const fcv::ContactSet& cs, const fcv::Quad& q) {
-  using E = CGAL::Mpzf;
-  const auto& c = cs.contacts;
-  return naive_fc<E, kCorrected>(planar_wrench<E>(c[q[0]]), planar_wrench<E>(c[q[1]]), planar_wrench<E>(c[q[2]]),
-                                 planar_wrench<E>(c[q[3]]));
+// The variant's descriptor: its exact evaluation (CGAL::Mpzf, exact/naive_exactly.cpp) is joined in the registry.
+fcv::Method make_variant(const char* name, const char* source) {
+  fcv::Method m = fcv::planar_method(
+      {name, fcv::Tier::Float, fcv::Contract::DecidesFC, fcv::Domain::PlanarFrictionless, source, {"planar-float"}},
+      decide, run_all);
+  m.rounded_wrenches = float_wrenches;
+  return m;
 }

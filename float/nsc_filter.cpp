@@ -1,8 +1,9 @@
 // float/nsc_filter.cpp — `nsc-filter` in IEEE double (the global -ffp-contract=off applies): seed 000's necessary
-// condition, faithful and corrected. The algorithm: float/nsc_filter_algorithm.hpp.
+// condition, faithful and corrected. The algorithm: algo/nsc_filter_algorithm.hpp.
 #include "float/nsc_filter.hpp"
 
-#include "float/nsc_filter_algorithm.hpp"
+#include "algo/nsc_filter_algorithm.hpp"
+#include "support/parallel.hpp"
 
 namespace fcv::flt {
 
@@ -30,6 +31,23 @@ NscOutcome NscFilterDouble::operator()(const Quad& q, NscVariant v) const {
     A[i] = {{c[3], c[4], c[5]}, {c[6], c[7], c[8]}};
   }
   return nsc::nsc_filter_on(f, P, A, v);
+}
+
+Method make_nsc_filter(NscVariant v) {
+  const bool faithful = v == NscVariant::Faithful;
+  Method m;
+  m.info = {faithful ? "nsc-filter" : "nsc-filter-corrected", Tier::Float, Contract::Necessary,
+            Domain::SpatialFrictional,
+            faithful ? "seed 000 §3.1–§5.2 (Niparnan et al.): force and torque positive span, double"
+                     : "seed 000's filter with fcv's corrections (see algo/nsc_filter_algorithm.hpp), double",
+            {"spatial-float", "filter", "report", faithful ? "table1" : "corrected"}};
+  m.decide = [v](const ContactSet& cs, const Quads& qs, std::vector<Verdict>& out) {
+    out.assign(qs.size(), Verdict::NotFC);
+    const NscFilterDouble filter(cs);  // the contact set is prepared once
+    parallel_for(qs.size(), [&](std::size_t i) { out[i] = filter(qs[i], v).pass ? Verdict::FC : Verdict::NotFC; });
+  };
+  m.explain = [v](const ContactSet& cs, const Quad& q) { return nsc_outcome_text(nsc_filter_double(cs, q, v)); };
+  return m;
 }
 
 }  // namespace fcv::flt

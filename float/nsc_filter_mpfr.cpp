@@ -1,11 +1,12 @@
 // float/nsc_filter_mpfr.cpp — `nsc-filter` evaluated in boost::multiprecision MPFR at 113 or 256 bits (the same
 // template code as the double filter; every double input converts exactly). The algorithm:
-// float/nsc_filter_algorithm.hpp.
+// algo/nsc_filter_algorithm.hpp.
 #include <boost/multiprecision/mpfr.hpp>
 #include <stdexcept>
 
 #include "float/nsc_filter.hpp"
-#include "float/nsc_filter_algorithm.hpp"
+#include "algo/nsc_filter_algorithm.hpp"
+#include "support/parallel.hpp"
 
 namespace fcv::flt {
 
@@ -23,6 +24,23 @@ NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, in
 
 NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, int bits) {
   return nsc_filter_mpfr(cs, q, v, bits, nullptr);
+}
+
+Method make_nsc_filter_mpfr(int bits) {
+  Method m;
+  m.info = {bits == 113 ? "nsc-filter-mpfr" : "nsc-filter-mpfr256", Tier::Float, Contract::Necessary,
+            Domain::SpatialFrictional, "seed 000's filter at MPFR " + std::to_string(bits) + " bits",
+            {"spatial-float", "filter", "mpfr"}};
+  m.decide = [bits](const ContactSet& cs, const Quads& qs, std::vector<Verdict>& out) {
+    out.assign(qs.size(), Verdict::NotFC);
+    parallel_for(qs.size(), [&](std::size_t i) {
+      out[i] = nsc_filter_mpfr(cs, qs[i], NscVariant::Faithful, bits).pass ? Verdict::FC : Verdict::NotFC;
+    });
+  };
+  m.explain = [bits](const ContactSet& cs, const Quad& q) {
+    return nsc_outcome_text(nsc_filter_mpfr(cs, q, NscVariant::Faithful, bits));
+  };
+  return m;
 }
 
 }  // namespace fcv::flt

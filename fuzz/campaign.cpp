@@ -1,7 +1,6 @@
 // fuzz/campaign.cpp — see campaign.hpp.
 #include "fuzz/campaign.hpp"
 
-#include <chrono>
 #include <cstdlib>
 #include <cstdio>
 #include <map>
@@ -9,12 +8,12 @@
 #include "fuzz/generators.hpp"
 #include "fuzz/generators3d.hpp"
 #include "harness/compare.hpp"
-#include "harness/compare3d.hpp"
-#include "harness/python_peer.hpp"
-#include "harness/spatial.hpp"
+#include "peers/python_peer.hpp"
+#include "peers/linearized.hpp"
 #include "harness/registry.hpp"
 #include "model/contacts_io.hpp"
 #include "model/sample.hpp"
+#include "support/clock.hpp"
 
 namespace fcv::fuzz {
 
@@ -27,8 +26,6 @@ class SplitWords : public WordSource {
  private:
   SplitMix64 r_;
 };
-
-double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // scripts/check_certificates.py on one batch's certificates; its rejection is a FuzzBug. Without a runnable Python
 // the campaign says so once on stderr (the certificates are then checked by complete's own exact checks only).
@@ -63,14 +60,35 @@ void certificate_check(const std::string& certs, const std::string& contacts, st
 
 std::vector<std::string> default_fuzz_methods(int dim) {
   std::vector<std::string> out;
-  for (const auto& m : registry())
-    if (m.tier == Tier::Float && m.is_available() &&
-        (dim == 3 ? m.spatial() : m.input == "planar-frictionless-4"))
-      out.push_back(m.name);
+  for (const Method* m : methods_with(dim == 3 ? Domain::SpatialFrictional : Domain::PlanarFrictionless, "", Tier::Float))
+    out.push_back(m->name());
   return out;
 }
 
 namespace {
+// One compare's faults, added to the class tally of each method, with the first reproducers (both dims; a filter's
+// false positives are its job, not faults).
+void add_tally(ClassTally& tally, const CompareResult& r, const ContactSet& set, const FuzzOptions& opt) {
+  for (const auto& m : r.methods) {
+    if (m.method->info.tier != Tier::Float) continue;
+    for (auto& mt : tally.methods) {
+      if (mt.name != m.method->name()) continue;
+      if (!m.method->filter()) mt.false_positive += m.false_positive;
+      mt.false_negative += m.false_negative;
+      mt.hull_failed += m.failed;
+      for (std::size_t e = 0; e < m.examples.size() && mt.reproducers.size() < opt.reproducers; ++e) {
+        Reproducer rep;
+        for (auto i : m.examples[e]) rep.contacts.push_back(set.contacts[i]);
+        rep.dim = set.dim;
+        rep.mu = set.mu;
+        rep.exact = m.example_truth[e];
+        rep.said = !rep.exact;
+        mt.reproducers.push_back(rep);
+      }
+    }
+  }
+}
+
 // Appends set s to the batch `all` and every quadruple of s (indices into `all`) to quads.
 void append_set(ContactSet& all, std::vector<Quad>& quads, const ContactSet& s) {
   const auto off = static_cast<std::uint32_t>(all.contacts.size());
@@ -82,7 +100,7 @@ void append_set(ContactSet& all, std::vector<Quad>& quads, const ContactSet& s) 
   all.contacts.insert(all.contacts.end(), s.contacts.begin(), s.contacts.end());
 }
 
-// One batch of sets of one spatial class, concatenated (μ per set: the sets go through compare_spatial one μ at a
+// One batch of sets of one spatial class, concatenated (μ per set: the sets go through compare() one μ at a
 // time, so a batch is split by μ).
 void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t batch,
                    const std::vector<std::string>& methods, const FuzzOptions& opt, ClassTally& tally) {
@@ -100,7 +118,7 @@ void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t b
   const std::vector<std::string>& all_methods = methods;
   for (auto& [mu, sq] : by_mu) {
     const ContactSet& cs = sq.first;
-    SpatialOptions so;
+    CompareOptions so;
     so.progress = false;
     so.quads = &sq.second;
     so.max_examples = opt.reproducers;
@@ -115,12 +133,9 @@ void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t b
     on_file.file = tmp.file("set.contacts");
     write_contacts_file(on_file.file, on_file, "fcv fuzz --dim 3 batch");
     so.certificates = tmp.file("certs.json");
-    const SpatialCompareResult r = compare_spatial(on_file, all_methods, so);
+    const CompareResult r = compare(on_file, all_methods, so);
     certificate_check(so.certificates, on_file.file, r.oracle_undecided, tmp.file("check.txt"), tally.name);
-    const std::vector<std::uint8_t>& st = r.oracle_status;
-    std::map<Quad, bool> truth;
-    for (std::size_t i = 0; i < sq.second.size(); ++i)
-      if (st[i] != 2) truth[sq.second[i]] = st[i] == 1;
+    const std::vector<Verdict>& st = r.oracle_verdicts;
     tally.queries += r.queries;
     tally.fc += r.oracle_fc;
     tally.undecided += r.oracle_undecided;
@@ -132,41 +147,23 @@ void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t b
       for (auto i : q) f.contacts.push_back(cs.contacts[i]);
       return f;
     };
-    for (const auto& m : r.methods) {
-      if (m.method->tier != Tier::Float) continue;
-      for (auto& mt : tally.methods) {
-        if (mt.name != m.method->name) continue;
-        if (!m.filter) mt.false_positive += m.false_positive;
-        mt.false_negative += m.false_negative;
-        mt.hull_failed += m.failed;
-        for (const auto& q : m.examples) {
-          if (mt.reproducers.size() >= opt.reproducers) break;
-          Reproducer rep;
-          for (auto i : q) rep.contacts.push_back(cs.contacts[i]);
-          rep.dim = 3;
-          rep.mu = cs.mu;
-          rep.exact = truth.at(q);
-          rep.said = !rep.exact;
-          mt.reproducers.push_back(rep);
-        }
-      }
-    }
+    add_tally(tally, r, cs, opt);
     // the corrected filter, exactly, on the FC grasps its double code rejects
     const Method* corr = find_method("nsc-filter-corrected");
     std::vector<Quad> fcq;
     for (std::size_t i = 0; i < sq.second.size(); ++i)
-      if (st[i] == 1) fcq.push_back(sq.second[i]);
-    std::vector<std::uint8_t> cst;
-    corr->status_batch(cs, fcq, cst);
+      if (st[i] == Verdict::FC) fcq.push_back(sq.second[i]);
+    std::vector<Verdict> cst;
+    corr->decide(cs, fcq, cst);
     for (std::size_t i = 0; i < fcq.size(); ++i)
-      if (cst[i] != 1 && !corr->exact_eval(cs, fcq[i]))
+      if (cst[i] != Verdict::FC && !corr->exactly(cs, fcq[i]))
         throw FuzzBug("nsc-filter-corrected evaluated exactly (sound by construction) rejects a grasp complete "
                       "certifies FC, class " + tally.name + ":\n" + format_contacts(four(fcq[i])));
     // the inner approximation against the oracle, on every eighth grasp certified not FC (strictly)
     std::size_t seen = 0;
     for (std::size_t i = 0; i < sq.second.size(); ++i) {
       // strict certificates only: on a marginal grasp the 256-bit edges may stick out of the cones by 1e-77
-      if (st[i] != 0 || r.oracle_stage[i] == "marginal" || seen++ % 8 != 0) continue;
+      if (st[i] != Verdict::NotFC || r.oracle_stages[i] == "marginal" || seen++ % 8 != 0) continue;
       const Quad& q = sq.second[i];
       if (linearized_fc(cs, {q[0], q[1], q[2], q[3]}, 8, true))
         throw FuzzBug("the inscribed 8-edge pyramid (256 bits, exact LP) says FC where complete certifies not FC, "
@@ -180,30 +177,12 @@ std::vector<std::string> whole_set_methods(const std::vector<std::string>& metho
   std::vector<std::string> out;
   for (const auto& m : methods) {
     const Method* x = find_method(m);
-    if (x && !x->hull_based() && x->run_all) out.push_back(m);
+    if (x && !x->can_fail && x->decide_all) out.push_back(m);
   }
   return out;
 }
 
 namespace {
-// A planar method's faults on one compare, added to its class tally, with the first reproducers.
-void add_planar_tally(ClassTally& tally, const MethodResult& m, const ContactSet& set, const FuzzOptions& opt) {
-  for (auto& mt : tally.methods) {
-    if (mt.name != m.method->name) continue;
-    mt.false_positive += m.false_positive;
-    mt.false_negative += m.false_negative;
-    mt.hull_failed += m.hull_failed;
-    for (const auto& q : m.examples) {
-      if (mt.reproducers.size() >= opt.reproducers) break;
-      Reproducer rep;
-      for (auto i : q) rep.contacts.push_back(set.contacts[i]);
-      rep.exact = find_method("exact")->decide(set, q);
-      rep.said = !rep.exact;
-      mt.reproducers.push_back(rep);
-    }
-  }
-}
-
 // One whole set: compare on all its quadruples with every exact path cross-checked; a disagreement is a FuzzBug.
 void whole_set_run(const ContactSet& set, const std::vector<std::string>& methods, const FuzzOptions& opt,
                    ClassTally& tally, FuzzResult& res) {
@@ -220,8 +199,76 @@ void whole_set_run(const ContactSet& set, const std::vector<std::string>& method
   ++tally.sets;
   tally.queries += r.queries;
   tally.fc += r.oracle_fc;
-  for (const auto& m : r.methods) add_planar_tally(tally, m, set, opt);
+  add_tally(tally, r, set, opt);
 }
+}  // namespace
+
+namespace {
+
+// One planar round of one class: a batch of sets concatenated into one contact set (the quadruples stay within each
+// set), each set alone through every exact path first.
+void planar_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t batch,
+                  const std::vector<std::string>& methods, const FuzzOptions& opt, ClassTally& tally) {
+  SplitWords words(seed);
+  ContactSet all_sets;
+  all_sets.object = gc.name;
+  std::vector<Quad> quads;
+  for (std::uint64_t b = 0; b < batch; ++b) {
+    const ContactSet s = gc.make(words);
+    append_set(all_sets, quads, s);
+    // the set alone through the batch paths (sign table, findints-exact's pencils) and every per-quadruple
+    // exact path, cross-checked (the concatenated batch below is decided per quadruple)
+    CompareOptions cc;
+    cc.progress = false;
+    cc.check_oracles = true;
+    const CompareResult chk = compare(s, {}, cc);
+    if (!chk.check.ok())
+      throw FuzzBug("exact paths disagree on a set of class " + tally.name + ":\n" + chk.check.bugs.at(0) +
+                    "the whole set:\n" + format_contacts(s));
+  }
+  CompareOptions co;
+  co.progress = false;
+  co.quads = &quads;
+  co.max_examples = opt.reproducers;
+  // the exact paths are cross-checked set by set above (every quadruple of each set, batch paths included)
+  const CompareResult r = compare(all_sets, methods, co);
+  tally.sets += batch;
+  tally.queries += r.queries;
+  tally.fc += r.oracle_fc;
+  add_tally(tally, r, all_sets, opt);
+}
+
+std::vector<ClassTally> empty_tallies(const std::vector<GeneratorClass>& classes, const std::vector<std::string>& ms) {
+  std::vector<ClassTally> out;
+  for (const auto& c : classes) {
+    ClassTally t;
+    t.name = c.name;
+    t.what = c.what;
+    for (const auto& m : ms) t.methods.push_back(MethodTally{m, 0, 0, 0, {}});
+    out.push_back(t);
+  }
+  return out;
+}
+
+// The whole-set classes (dim 2): whole sets of 5–40 contacts, every exact path cross-checked on all quadruples.
+void whole_sets(const std::vector<std::string>& methods, const FuzzOptions& opt, const Stopwatch& clock,
+                FuzzResult& res) {
+  const auto wm = whole_set_methods(methods);
+  const auto& wc = whole_set_classes();
+  res.whole = empty_tallies(wc, wm);
+  for (std::uint64_t k = 0; k < opt.whole_count; ++k) {
+    for (std::size_t ci = 0; ci < wc.size(); ++ci) {
+      SplitWords words(opt.seed * 0xc2b2ae3d27d4eb4fULL + k * 977 + ci);
+      ContactSet set = wc[ci].make(words);
+      set.file = "whole set " + std::to_string(k) + " of class " + wc[ci].name;
+      whole_set_run(set, wm, opt, res.whole[ci], res);
+    }
+    if (opt.progress)
+      std::fprintf(stderr, "fcv fuzz: whole sets %llu/%llu per class, %.1f s\n", static_cast<unsigned long long>(k + 1),
+                   static_cast<unsigned long long>(opt.whole_count), clock.seconds());
+  }
+}
+
 }  // namespace
 
 FuzzResult run_fuzz(const FuzzOptions& opt) {
@@ -230,90 +277,33 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
   res.dim = opt.dim;
   const auto methods = opt.methods.empty() ? default_fuzz_methods(opt.dim) : opt.methods;
   const auto& classes = opt.dim == 3 ? spatial_generator_classes() : generator_classes();
-  for (const auto& c : classes) {
-    ClassTally t;
-    t.name = c.name;
-    t.what = c.what;
-    for (const auto& m : methods) t.methods.push_back(MethodTally{m, 0, 0, 0, {}});
-    res.classes.push_back(t);
-  }
-  const std::uint64_t per_round = 64;
+  res.classes = empty_tallies(classes, methods);
+  const std::uint64_t per_round = opt.dim == 3 ? 16 : 64;
   const std::uint64_t target_sets = opt.count ? opt.count : (opt.seconds > 0 ? ~std::uint64_t{0} : 200);
-  const double t0 = now_s();
+  const Stopwatch clock;
+  auto out_of_time = [&] { return opt.seconds > 0 && clock.seconds() >= opt.seconds; };
   for (std::uint64_t round = 0;; ++round) {
     bool done = true;
     for (std::size_t ci = 0; ci < classes.size(); ++ci) {
       ClassTally& tally = res.classes[ci];
       if (tally.sets >= target_sets) continue;
       done = false;
-      if (opt.dim == 3) {
-        spatial_batch(classes[ci], opt.seed * 0x9e3779b97f4a7c15ULL + round * 131 + ci,
-                      std::min<std::uint64_t>(16, target_sets - tally.sets), methods, opt, tally);
-        if (opt.seconds > 0 && now_s() - t0 >= opt.seconds) break;
-        continue;
-      }
-      // a batch of sets, concatenated into one contact set; the quadruples stay within each set
-      SplitWords words(opt.seed * 0x9e3779b97f4a7c15ULL + round * 131 + ci);
-      ContactSet all_sets;
-      all_sets.object = classes[ci].name;
-      std::vector<Quad> quads;
+      const std::uint64_t seed = opt.seed * 0x9e3779b97f4a7c15ULL + round * 131 + ci;
       const std::uint64_t batch = std::min(per_round, target_sets - tally.sets);
-      for (std::uint64_t b = 0; b < batch; ++b) {
-        const ContactSet s = classes[ci].make(words);
-        append_set(all_sets, quads, s);
-        // the set alone through the batch paths (sign table, findints-exact's pencils) and every per-quadruple
-        // exact path, cross-checked (the concatenated batch below is decided per quadruple)
-        CompareOptions cc;
-        cc.progress = false;
-        cc.check_oracles = true;
-        const CompareResult chk = compare(s, {}, cc);
-        if (!chk.check.ok())
-          throw FuzzBug("exact paths disagree on a set of class " + tally.name + ":\n" + chk.check.bugs.at(0) +
-                        "the whole set:\n" + format_contacts(s));
-      }
-      CompareOptions co;
-      co.progress = false;
-      co.quads = &quads;
-      co.max_examples = opt.reproducers;
-      // the exact paths are cross-checked set by set above (every quadruple of each set, batch paths included)
-      const CompareResult r = compare(all_sets, methods, co);
-      tally.sets += batch;
-      tally.queries += r.queries;
-      tally.fc += r.oracle_fc;
-      for (const auto& m : r.methods) add_planar_tally(tally, m, all_sets, opt);
-      if (opt.seconds > 0 && now_s() - t0 >= opt.seconds) break;
+      if (opt.dim == 3) spatial_batch(classes[ci], seed, batch, methods, opt, tally);
+      else planar_batch(classes[ci], seed, batch, methods, opt, tally);
+      if (out_of_time()) break;
     }
     if (opt.progress && !done) {
       std::uint64_t q = 0;
       for (const auto& c : res.classes) q += c.queries;
       std::fprintf(stderr, "fcv fuzz: round %llu, %.1f s, %llu quadruples\n", static_cast<unsigned long long>(round + 1),
-                   now_s() - t0, static_cast<unsigned long long>(q));
+                   clock.seconds(), static_cast<unsigned long long>(q));
     }
-    if (done || (opt.seconds > 0 && now_s() - t0 >= opt.seconds)) break;
+    if (done || out_of_time()) break;
   }
-  if (opt.dim == 2 && opt.whole_count) {
-    const auto wm = whole_set_methods(methods);
-    for (const auto& c : whole_set_classes()) {
-      ClassTally t;
-      t.name = c.name;
-      t.what = c.what;
-      for (const auto& m : wm) t.methods.push_back(MethodTally{m, 0, 0, 0, {}});
-      res.whole.push_back(t);
-    }
-    const auto& wc = whole_set_classes();
-    for (std::uint64_t k = 0; k < opt.whole_count; ++k) {
-      for (std::size_t ci = 0; ci < wc.size(); ++ci) {
-        SplitWords words(opt.seed * 0xc2b2ae3d27d4eb4fULL + k * 977 + ci);
-        ContactSet set = wc[ci].make(words);
-        set.file = "whole set " + std::to_string(k) + " of class " + wc[ci].name;
-        whole_set_run(set, wm, opt, res.whole[ci], res);
-      }
-      if (opt.progress)
-        std::fprintf(stderr, "fcv fuzz: whole sets %llu/%llu per class, %.1f s\n", static_cast<unsigned long long>(k + 1),
-                     static_cast<unsigned long long>(opt.whole_count), now_s() - t0);
-    }
-  }
-  res.seconds = now_s() - t0;
+  if (opt.dim == 2 && opt.whole_count) whole_sets(methods, opt, clock, res);
+  res.seconds = clock.seconds();
   return res;
 }
 

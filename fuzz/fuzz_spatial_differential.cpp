@@ -33,7 +33,7 @@
 #include "fuzz/generators3d.hpp"
 #include "fuzz/record_file.hpp"
 #include "harness/registry.hpp"
-#include "harness/spatial.hpp"
+#include "peers/linearized.hpp"
 #include "model/contacts_io.hpp"
 #include "oracle/complete.hpp"
 
@@ -41,7 +41,7 @@ namespace {
 
 [[noreturn]] void bug(const char* what, const fcv::ContactSet& cs, const fcv::Quad& q, const fcv::orc::Certificate& c) {
   std::fprintf(stderr, "fcv fuzz: %s (complete: %s, stage %s) on quadruple %u %u %u %u of\n%s", what,
-               fcv::orc::verdict_name(c.verdict), c.stage.c_str(), q[0], q[1], q[2], q[3],
+               fcv::verdict_name(c.verdict), c.stage.c_str(), q[0], q[1], q[2], q[3],
                fcv::format_contacts(cs).c_str());
   std::abort();
 }
@@ -53,8 +53,8 @@ const FloatMethods& float_methods() {
   static const FloatMethods v = [] {
     FloatMethods r;
     for (const auto& m : fcv::registry())
-      if (m.spatial() && m.tier == fcv::Tier::Float && m.status_batch && m.name != "socp-float" && m.is_available())
-        (m.contract == fcv::Contract::Necessary ? r.cheap : r.peers).push_back(&m);
+      if (m.spatial() && m.info.tier == fcv::Tier::Float && !m.info.has_tag("python") && m.is_available())
+        (m.filter() ? r.cheap : r.peers).push_back(&m);
     return r;
   }();
   return v;
@@ -75,31 +75,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   const orc::CompleteOracle oracle(cs);
   const orc::Certificate cert = oracle.decide(idx, 53);
-  if (cert.verdict != orc::Verdict::Undecided && !oracle.valid(idx, cert))
+  if (cert.verdict != Verdict::Undecided && !oracle.valid(idx, cert))
     bug("a certificate of complete fails its exact check", cs, q, cert);
   // (b) on strict not-FC certificates only: on a marginal grasp (stage "marginal": u_i = 0 on whole cones) the
   // 256-bit pyramid's rounded edges may lie 1e-77 outside their cones, enough for the exact LP to find FC
-  if (heavy && cert.verdict == orc::Verdict::NotFC && cert.stage != "marginal" && linearized_fc(cs, idx, 8, true))
+  if (heavy && cert.verdict == Verdict::NotFC && cert.stage != "marginal" && linearized_fc(cs, idx, 8, true))
     bug("the inscribed 8-edge pyramid (256 bits, exact LP) says FC where complete certifies not FC", cs, q, cert);
-  if (cert.verdict == orc::Verdict::Undecided) return 0;
-  const bool truth = cert.verdict == orc::Verdict::FC;
+  if (cert.verdict == Verdict::Undecided) return 0;
+  const bool truth = cert.verdict == Verdict::FC;
 
-  std::vector<std::uint8_t> st;
+  std::vector<Verdict> st;
   const auto& peers = float_methods().peers;
   std::vector<const Method*> run = float_methods().cheap;
   if (!peers.empty()) run.push_back(peers[(choice / 8) % peers.size()]);
   for (const Method* m : run) {
-    m->status_batch(cs, {q}, st);
-    if (st.size() != 1) bug(("the batch status of " + m->name + " has the wrong length").c_str(), cs, q, cert);
-    const bool said_fc = st[0] == 1;
+    m->decide(cs, {q}, st);
+    if (st.size() != 1) bug(("the batch verdicts of " + m->name() + " have the wrong length").c_str(), cs, q, cert);
+    const bool said_fc = st[0] == Verdict::FC;
     // decides-FC: any difference; a necessary condition (filter) errs only by rejecting an FC grasp, a sufficient
     // one only by accepting a grasp that is not FC
-    const bool fault = m->contract == Contract::DecidesFC    ? said_fc != truth
-                       : m->contract == Contract::Necessary ? truth && !said_fc
+    const bool fault = m->info.contract == Contract::DecidesFC    ? said_fc != truth
+                       : m->info.contract == Contract::Necessary ? truth && !said_fc
                                                             : !truth && said_fc;
     if (!fault) continue;
     if (std::FILE* f = fuzz::record_file()) {
-      std::fprintf(f, "%s %s complete=%s said=%d mu=%a", cls.c_str(), m->name.c_str(), truth ? "fc" : "not-fc",
+      std::fprintf(f, "%s %s complete=%s said=%d mu=%a", cls.c_str(), m->name().c_str(), truth ? "fc" : "not-fc",
                    static_cast<int>(st[0]), cs.mu);
       for (auto x : q) {
         const Contact& c = cs.contacts[x];

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "harness/compare.hpp"
-#include "harness/compare3d.hpp"
+#include "harness/registry.hpp"
 #include "model/contacts_io.hpp"
 
 namespace fcv::fuzz {
@@ -18,7 +18,7 @@ const Quad kQ{0, 1, 2, 3};
 bool disagrees(const ContactSet& four, const Method& m) {
   for (const auto& c : four.contacts)
     if (c.n[0] == 0 && c.n[1] == 0) return false;  // not a valid contact set
-  return m.decide(four, kQ) != find_method("exact")->decide(four, kQ);
+  return decides_fc(m, four, kQ) != decides_fc(*find_method("exact"), four, kQ);
 }
 
 // candidates simpler than x, simplest first
@@ -59,12 +59,13 @@ namespace {
 // ---- spatial: `complete` is the judge; candidates are tried in batches (one call of the method and one of the
 // oracle per coordinate and pass, which matters for socp-float's Python process) ----
 struct Judged {
-  std::uint8_t truth, said;  // 0 / 1 / 2 (undecided; failed)
+  Verdict truth, said;
 };
-bool spatial_fault(const Method& m, std::uint8_t truth, std::uint8_t said) {
-  if (truth == 2) return false;  // undecided: no disagreement to keep
-  const bool t = truth == 1, fc = said == 1;
-  return m.contract == Contract::Necessary ? t && !fc : m.contract == Contract::Sufficient ? !t && fc : fc != t;
+bool spatial_fault(const Method& m, Verdict truth, Verdict said) {
+  if (truth == Verdict::Undecided) return false;  // undecided: no disagreement to keep
+  const bool t = truth == Verdict::FC, fc = said == Verdict::FC;
+  const Contract c = m.info.contract;
+  return c == Contract::Necessary ? t && !fc : c == Contract::Sufficient ? !t && fc : fc != t;
 }
 std::vector<Judged> judge_batch(const std::vector<ContactSet>& fours, const Method& m) {
   ContactSet all;
@@ -77,9 +78,9 @@ std::vector<Judged> judge_batch(const std::vector<ContactSet>& fours, const Meth
     qs.push_back(Quad{off, off + 1, off + 2, off + 3});
     all.contacts.insert(all.contacts.end(), f.contacts.begin(), f.contacts.end());
   }
-  std::vector<std::uint8_t> t, s;
-  find_method("complete")->status_batch(all, qs, t);
-  m.status_batch(all, qs, s);
+  std::vector<Verdict> t, s;
+  find_method("complete")->decide(all, qs, t);
+  m.decide(all, qs, s);
   std::vector<Judged> out;
   for (std::size_t i = 0; i < qs.size(); ++i) out.push_back(Judged{t[i], s[i]});
   return out;
@@ -99,16 +100,16 @@ double* coord3(ContactSet& s, int idx) {
 }
 
 ShrinkResult shrink_spatial(const ContactSet& cs, const Method& m) {
-  SpatialOptions so;
+  CompareOptions so;
   so.progress = false;
   so.max_examples = 1;
   so.filters_exactly_everywhere = false;
   so.attribute_filters = false;
-  const SpatialCompareResult r = compare_spatial(cs, {m.name}, so);
+  const CompareResult r = compare(cs, {m.name()}, so);
   if (r.methods[0].examples.empty())
-    throw std::invalid_argument("method '" + m.name + "' agrees with complete on every quadruple of " + cs.file);
+    throw std::invalid_argument("method '" + m.name() + "' agrees with complete on every quadruple of " + cs.file);
   ShrinkResult out;
-  out.set.object = cs.object + "-" + m.name + "-shrunk";
+  out.set.object = cs.object + "-" + m.name() + "-shrunk";
   out.set.dim = 3;
   out.set.mu = cs.mu;
   for (auto i : r.methods[0].examples[0]) out.set.contacts.push_back(cs.contacts[i]);
@@ -135,8 +136,8 @@ ShrinkResult shrink_spatial(const ContactSet& cs, const Method& m) {
     }
   }
   const Judged f = judge_batch({out.set}, m).at(0);
-  out.exact = f.truth == 1;
-  out.said = f.said == 1;
+  out.exact = f.truth == Verdict::FC;
+  out.said = f.said == Verdict::FC;
   return out;
 }
 }  // namespace
@@ -147,11 +148,11 @@ ShrinkResult shrink(const ContactSet& cs, const Method& m) {
   CompareOptions co;
   co.progress = false;
   co.max_examples = 1;
-  const CompareResult r = compare(cs, {m.name}, co);
+  const CompareResult r = compare(cs, {m.name()}, co);
   if (r.methods[0].examples.empty())
-    throw std::invalid_argument("method '" + m.name + "' agrees with exact on every quadruple of " + cs.file);
+    throw std::invalid_argument("method '" + m.name() + "' agrees with exact on every quadruple of " + cs.file);
   ShrinkResult out;
-  out.set.object = cs.object + "-" + m.name + "-shrunk";
+  out.set.object = cs.object + "-" + m.name() + "-shrunk";
   for (auto i : r.methods[0].examples[0]) out.set.contacts.push_back(cs.contacts[i]);
   // 2. the simplest numbers, one coordinate at a time, until a pass changes nothing
   for (bool changed = true; changed;) {
@@ -171,8 +172,8 @@ ShrinkResult shrink(const ContactSet& cs, const Method& m) {
       }
     }
   }
-  out.exact = find_method("exact")->decide(out.set, kQ);
-  out.said = m.decide(out.set, kQ);
+  out.exact = decides_fc(*find_method("exact"), out.set, kQ);
+  out.said = decides_fc(m, out.set, kQ);
   return out;
 }
 
@@ -181,14 +182,14 @@ std::string write_regression(const ShrinkResult& r, const Method& m, const std::
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a of the contacts' text: a stable file name
   for (char ch : format_contacts(r.set)) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
   char name[64];
-  std::snprintf(name, sizeof name, "%s-%08llx.contacts", m.name.c_str(), static_cast<unsigned long long>(h & 0xffffffffULL));
+  std::snprintf(name, sizeof name, "%s-%08llx.contacts", m.name().c_str(), static_cast<unsigned long long>(h & 0xffffffffULL));
   const std::string path = dir + "/" + name;
   ContactSet s = r.set;
-  s.object = m.name + "-regression";
-  const std::string comment = "fcv regression, written by fcv shrink: method " + m.name + " disagrees with the " +
+  s.object = m.name() + "-regression";
+  const std::string comment = "fcv regression, written by fcv shrink: method " + m.name() + " disagrees with the " +
                               (r.set.dim == 3 ? "certified oracle complete" : "exact oracle") +
                               " on quadruple 0 1 2 3.\n" +
-                              "expected-exact: " + (r.exact ? "fc" : "not-fc") + "\n" + "method: " + m.name + "\n" +
+                              "expected-exact: " + (r.exact ? "fc" : "not-fc") + "\n" + "method: " + m.name() + "\n" +
                               "method-verdict-when-shrunk: " + (r.said ? "fc" : "not-fc");
   write_contacts_file(path, s, comment);
   return path;

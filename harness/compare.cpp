@@ -1,59 +1,171 @@
-// harness/compare.cpp — see compare.hpp.
+// harness/compare.cpp — see compare.hpp. The steps of one comparison, each a function: choose the queries, run the
+// oracle (with its certificates), the kernel checker, the third reference, then per method its verdicts, the counts
+// by contract, the float-wrench reference, the exact evaluation and the attribution of its faults.
 #include "harness/compare.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <map>
-#include <set>
+#include <fstream>
 #include <stdexcept>
 
 #include "exact/planar_boundary.hpp"
 #include "exact/planar_fc_memo.hpp"
 #include "harness/progress.hpp"
-#include "model/sample.hpp"
+#include "harness/registry.hpp"
+#include "model/exact_number.hpp"
 #include "model/wrench.hpp"
+#include "support/clock.hpp"
+#include "support/parallel.hpp"
 
 namespace fcv {
 
 namespace {
-constexpr std::uint64_t kMaxQueries = 4000000000ULL;  // 500 MB per verdict vector
+constexpr std::uint64_t kMaxQueries = 4000000000ULL;          // 500 MB per verdict vector
+constexpr std::uint64_t kMaxSpatialAll = 200000000ULL;        // a spatial all-quadruple run lists its quadruples
+constexpr std::size_t kExamplesScanned = 1000;
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+// One method's verdicts on the queries: FC bits, and the Failed (or, for an oracle, Undecided) ones.
+struct Verdicts {
+  BitVec fc, other;
+  std::vector<std::string> stages;  // a certifying oracle: each certificate's stage
+};
+
+std::uint64_t popcount3(const BitVec& a, const BitVec& b, const BitVec& c, std::uint64_t (*f)(std::uint64_t, std::uint64_t, std::uint64_t)) {
+  std::uint64_t n = 0;
+  const auto &x = a.words(), &y = b.words(), &z = c.words();
+  for (std::size_t i = 0; i < x.size(); ++i) n += static_cast<std::uint64_t>(__builtin_popcountll(f(x[i], y[i], z[i])));
+  return n;
+}
+// a & ~b & ~c
+std::uint64_t count_and_not2(const BitVec& a, const BitVec& b, const BitVec& c) {
+  return popcount3(a, b, c, [](std::uint64_t x, std::uint64_t y, std::uint64_t z) { return x & ~y & ~z; });
+}
+std::uint64_t count_and(const BitVec& a, const BitVec& b) {
+  return popcount3(a, b, b, [](std::uint64_t x, std::uint64_t y, std::uint64_t) { return x & y; });
 }
 
-std::string pct(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.5f", x * 100.0);
+// Stage tallies of the exact runs, by run (CompareResult::stages).
+struct StageNotes {
+  CompareResult& r;
+  StageCounts st0 = stage_tally().read();
+  void reset() { st0 = stage_tally().read(); }
+  void note(const std::string& name) {
+    const StageCounts now = stage_tally().read(), d = stage_delta(st0, now);
+    if (d.total()) r.stages.emplace_back(name, d);
+    st0 = now;
+  }
+};
+
+// The verdicts of a method on the queries, batch by batch (a certifying oracle: with stages and certificates).
+void decide_batches(const Method& m, const ContactSet& cs, const Queries& qs, const CompareOptions& opt,
+                    const std::string& label, Verdicts& v, std::ofstream* certs) {
+  ProgressPrinter pp(label, opt.progress);
+  v.fc = BitVec(qs.count);
+  v.other = BitVec(qs.count);
+  const bool certify = static_cast<bool>(m.certify);
+  const std::size_t chunk = certify ? 4096 : m.batch;
+  std::vector<Quad> batch;
+  CertifiedBatch cb;
+  bool first = true;
+  for (std::uint64_t i0 = 0; i0 < qs.count; i0 += chunk) {
+    const std::uint64_t i1 = std::min<std::uint64_t>(qs.count, i0 + chunk);
+    qs.slice(i0, i1, batch);
+    if (certify) m.certify(cs, batch, opt.oracle_max_bits, certs != nullptr, cb);
+    else m.decide(cs, batch, cb.verdicts);
+    if (cb.verdicts.size() != batch.size())
+      throw std::runtime_error("method '" + m.name() + "' answered the wrong number of grasps");
+    for (std::uint64_t i = i0; i < i1; ++i) {
+      const Verdict x = cb.verdicts[i - i0];
+      if (x == Verdict::FC) v.fc.set(i, true);
+      else if (x != Verdict::NotFC) v.other.set(i, true);
+    }
+    if (certify) v.stages.insert(v.stages.end(), cb.stages.begin(), cb.stages.end());
+    if (certs)
+      for (const auto& c : cb.certificates) *certs << (first ? "\n" : ",\n") << c, first = false;
+    pp.hook()(i1, qs.count);
+  }
+}
+
+// All verdicts: the whole-set run when the method has one and cannot fail, batches otherwise.
+Verdicts verdicts(const Method& m, const ContactSet& cs, const Queries& qs, const CompareOptions& opt,
+                  double* seconds, std::ofstream* certs = nullptr, const std::string& label = "") {
+  run_method_check(m, cs, qs.all());
+  Verdicts v;
+  if (qs.all() && m.decide_all && !m.can_fail && !m.certify) {
+    v.fc = run_method(m, cs, opt.progress, seconds);
+    v.other = BitVec(qs.count);
+    return v;
+  }
+  const Stopwatch sw;
+  decide_batches(m, cs, qs, opt, label.empty() ? m.name() : label, v, certs);
+  if (seconds) *seconds = sw.seconds();
+  return v;
+}
+
+std::string mu_text(double mu) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g", mu);
   return b;
 }
-}  // namespace
 
-Quad quad_unrank(std::uint64_t r) {
-  Quad q{};
-  for (int m = 4; m >= 1; --m) {
-    std::uint64_t x = static_cast<std::uint64_t>(m) - 1;
-    // largest x with C(x, m) <= r
-    std::uint64_t lo = x, hi = x + 1;
-    while (binom(hi, static_cast<unsigned>(m)) <= r) hi *= 2;
-    while (hi - lo > 1) {
-      const std::uint64_t mid = lo + (hi - lo) / 2;
-      if (binom(mid, static_cast<unsigned>(m)) <= r) lo = mid;
-      else hi = mid;
-    }
-    q[static_cast<std::size_t>(m - 1)] = static_cast<std::uint32_t>(lo);
-    r -= binom(lo, static_cast<unsigned>(m));
+// The oracle's verdicts, with its certificates written to opt.certificates when asked.
+Verdicts run_oracle(const ContactSet& cs, const Queries& qs, const CompareOptions& opt, CompareResult& r) {
+  const bool certs = !opt.certificates.empty();
+  if (certs && !r.oracle->certify) throw std::invalid_argument("--certificates needs the oracle 'complete'");
+  std::ofstream out;
+  if (certs) {
+    out.open(opt.certificates, std::ios::binary);
+    if (!out) throw std::runtime_error("cannot write " + opt.certificates);
+    out << "{\"input\":{\"file\":\"" << cs.file << "\",\"object\":\"" << cs.object << "\",\"dim\":3,\"n\":"
+        << cs.size() << ",\"mu\":" << mu_text(cs.mu) << "},\"mu\":\"" << rational_string(exact_q(cs.mu))
+        << "\",\"certificates\":[";
   }
-  return q;
+  Verdicts v = verdicts(*r.oracle, cs, qs, opt, &r.oracle_seconds, certs ? &out : nullptr);
+  if (certs) {
+    out << "\n]}\n";
+    if (!out) throw std::runtime_error("cannot write " + opt.certificates);
+  }
+  r.oracle_fc = v.fc.count();
+  r.oracle_undecided = v.other.count();
+  r.oracle_not_fc = r.queries - r.oracle_fc - r.oracle_undecided;
+  for (const auto& s : v.stages) ++r.certificate_stages[s];
+  if (opt.keep_oracle) {
+    r.oracle_stages = v.stages;
+    r.oracle_verdicts.resize(qs.count);
+    for (std::uint64_t i = 0; i < qs.count; ++i)
+      r.oracle_verdicts[i] = v.fc.get(i) ? Verdict::FC : v.other.get(i) ? Verdict::Undecided : Verdict::NotFC;
+  }
+  return v;
 }
 
+}  // namespace
+
+std::uint64_t MethodResult::faults() const {
+  switch (method->info.contract) {
+    case Contract::Necessary: return false_negative;
+    case Contract::Sufficient: return false_positive;
+    case Contract::DecidesFC: break;
+  }
+  return false_positive + false_negative;
+}
+
+std::uint64_t MethodResult::geo_faults() const {
+  switch (method->info.contract) {
+    case Contract::Necessary: return geo_false_negative;
+    case Contract::Sufficient: return geo_false_positive;
+    case Contract::DecidesFC: break;
+  }
+  return geo_false_positive + geo_false_negative;
+}
+
+bool CompareResult::ok() const { return !checked || (check.ok() && spatial_check.violations == 0); }
+
 std::uint64_t run_method_check(const Method& m, const ContactSet& cs, bool all_quadruples) {
-  if (!m.is_available()) throw std::invalid_argument("method '" + m.name + "' is not available: " + m.why_unavailable);
-  if (m.input == "planar-frictionless-4" && (cs.dim != 2 || cs.mu != 0.0))
-    throw std::invalid_argument("method '" + m.name + "' takes planar frictionless contacts (dim 2, mu 0)");
+  if (!m.is_available()) throw std::invalid_argument("method '" + m.name() + "' is not available: " + m.why_unavailable);
+  if (m.info.domain == Domain::PlanarFrictionless && !domain_accepts(m.info.domain, cs))
+    throw std::invalid_argument("method '" + m.name() + "' takes planar frictionless contacts (dim 2, mu 0)");
   if (m.spatial() && cs.dim != 3)
-    throw std::invalid_argument("method '" + m.name + "' takes spatial contacts (dim 3)");
+    throw std::invalid_argument("method '" + m.name() + "' takes spatial contacts (dim 3)");
   const std::uint64_t q = quad_count(cs.size());
   if (!all_quadruples) return q;
   if (q > kMaxQueries)
@@ -64,472 +176,283 @@ std::uint64_t run_method_check(const Method& m, const ContactSet& cs, bool all_q
 
 BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* seconds) {
   const std::uint64_t q = run_method_check(m, cs);
-  if (!m.run_all) throw std::invalid_argument("method '" + m.name + "' has no whole-set run");
+  if (!m.decide_all) throw std::invalid_argument("method '" + m.name() + "' has no whole-set run");
   BitVec out(q);
-  ProgressPrinter pp(m.name, progress);
-  const double t0 = now_s();
-  m.run_all(cs, out, pp.hook());
-  if (seconds) *seconds = now_s() - t0;
-  return out;
-}
-
-std::vector<Quad> sample_quads(std::uint32_t n, std::uint64_t k, std::uint64_t seed) {
-  const std::uint64_t total = quad_count(n);
-  std::vector<Quad> out;
-  if (k >= total) {
-    for (std::uint64_t r = 0; r < total; ++r) out.push_back(quad_unrank(r));
-  } else {
-    SplitMix64 rng(seed);
-    std::set<Quad> seen;
-    while (seen.size() < k) seen.insert(random_quad(rng, n));
-    out.assign(seen.begin(), seen.end());
-  }
-  std::sort(out.begin(), out.end());
+  ProgressPrinter pp(m.name(), progress);
+  const Stopwatch sw;
+  m.decide_all(cs, out, pp.hook());
+  if (seconds) *seconds = sw.seconds();
   return out;
 }
 
 namespace {
 
-// Queries: every quadruple (index = colex rank) or a sample (index = position in the sample).
-struct Queries {
-  const std::vector<Quad>* sample = nullptr;
-  std::uint64_t count = 0;
-  Quad at(std::uint64_t i) const { return sample ? (*sample)[i] : quad_unrank(i); }
-};
+// The oracle and the methods, looked up and checked against the input (the messages the CLI prints).
+std::vector<const Method*> resolve(const ContactSet& cs, const std::vector<std::string>& names,
+                                   const CompareOptions& opt, CompareResult& r) {
+  const bool spatial = cs.dim == 3;
+  const std::string oracle = opt.oracle.empty() ? judge_of(r.domain).name() : opt.oracle;
+  r.oracle = find_method(oracle);
+  if (!r.oracle) throw std::invalid_argument("unknown oracle '" + oracle + "'");
+  if (spatial && (!r.oracle->spatial() || r.oracle->info.tier == Tier::Float))
+    throw std::invalid_argument("oracle '" + oracle + "' is not a spatial exact oracle (use complete)");
+  if (!spatial && r.oracle->info.tier == Tier::Float)
+    throw std::invalid_argument("--oracle takes a method of tier exact or oracle; '" + oracle + "' is a float method");
+  if (spatial) run_method_check(*r.oracle, cs, false);
+  std::vector<const Method*> ms;
+  for (const auto& n : names) {
+    const Method* m = find_method(n);
+    if (!m) throw std::invalid_argument("unknown method '" + n + "' (fcv methods lists them)");
+    if (!m->is_available()) throw std::invalid_argument("method '" + n + "' is not available: " + m->why_unavailable);
+    if (spatial) {
+      run_method_check(*m, cs, false);
+      if (!m->spatial()) throw std::invalid_argument("method '" + n + "' takes planar contacts");
+    }
+    ms.push_back(m);
+  }
+  if (spatial && cs.size() < 4) throw std::invalid_argument("a spatial compare needs at least 4 contacts");
+  return ms;
+}
 
-// Verdicts of a method on the queries; hull-based methods also count their failures against the oracle.
-BitVec verdicts(const Method& m, const ContactSet& cs, const Queries& qs, const BitVec* truth, bool progress,
-                MethodResult* mr, double* seconds) {
-  if (!qs.sample && !m.hull_based()) return run_method(m, cs, progress, seconds);
-  run_method_check(m, cs, !qs.sample);
-  ProgressPrinter pp(m.name, progress);
-  const double t0 = now_s();
-  BitVec v;
-  v = BitVec(qs.count);
-  auto note = [&](std::uint64_t i, std::uint8_t st) {
-    v.set(i, st == 1);
-    if (mr && st == 2) {
-      ++mr->hull_failed;
-      if (truth && truth->get(i)) ++mr->hull_failed_fc;
+// The queries: explicit, a sample, or every quadruple (colex ranks in 2D; a lexicographic list in 3D, whose methods
+// all decide in batches).
+Queries choose_queries(const ContactSet& cs, const CompareOptions& opt, CompareResult& r, std::vector<Quad>& list) {
+  Queries qs;
+  const bool spatial = r.domain == Domain::SpatialFrictional;
+  if (opt.quads || opt.sample) {
+    if (!spatial) run_method_check(*r.oracle, cs, false);  // input kind
+    list = opt.quads ? *opt.quads : sample_quads(static_cast<std::uint32_t>(cs.size()), opt.sample, opt.seed);
+    r.sampled = true;
+    r.seed = opt.quads ? 0 : opt.seed;
+    qs.list = &list;
+    qs.count = list.size();
+  } else if (spatial) {
+    if (quad_count(cs.size()) > kMaxSpatialAll)
+      throw std::invalid_argument(std::to_string(cs.size()) + " contacts: too many quadruples for an all-quadruple "
+                                  "spatial run; use --sample K");
+    list = sample_quads(static_cast<std::uint32_t>(cs.size()), quad_count(cs.size()), 1);  // all, lexicographic
+    qs.list = &list;
+    qs.count = list.size();
+  } else {
+    qs.count = quad_count(cs.size());
+  }
+  r.queries = qs.count;
+  return qs;
+}
+
+// The third reference: the oracle on the object's exact geometry, and its boundary grasps (planar: the origin on the
+// hull's boundary, decided exactly; spatial: the oracle's marginal certificates).
+struct Truth {
+  Verdicts v;
+  BitVec boundary;
+};
+Truth geometry_reference(const ContactSet& cs, const Queries& qs, const Verdicts& oracle, const CompareOptions& opt,
+                         CompareResult& r, StageNotes& notes) {
+  const ContactSet& g = *opt.geometry;
+  GeometryReference& gr = r.geometry;
+  gr = open_geometry_reference(cs, g);
+  const Stopwatch sw;
+  bool same = true;
+  for (std::size_t i = 0; i < cs.size() && same; ++i)
+    same = cs.contacts[i].p == g.contacts[i].p && cs.contacts[i].n == g.contacts[i].n;
+  Truth t;
+  CompareOptions go = opt;
+  go.certificates.clear();
+  t.v = same ? oracle : verdicts(*r.oracle, g, qs, go, nullptr, nullptr, r.oracle->name() + " on the exact geometry");
+  if (!same) notes.note(r.oracle->name() + " on the exact geometry");
+  t.boundary = BitVec(qs.count);
+  if (r.domain == Domain::SpatialFrictional) {
+    for (std::uint64_t i = 0; i < qs.count; ++i) t.boundary.set(i, !t.v.fc.get(i) && !t.v.other.get(i) && t.v.stages[i] == "marginal");
+  } else {
+    if (!qs.all()) {
+      for (std::uint64_t i = 0; i < qs.count; ++i) t.boundary.set(i, ex::planar_in_hull(g, qs.at(i)));
+    } else {
+      ProgressPrinter pp("boundary grasps of the exact geometry", opt.progress);
+      ex::planar_in_hull_all(g, t.boundary, pp.hook());
     }
-  };
-  if (m.status_batch) {
-    std::vector<Quad> batch;
-    std::vector<std::uint8_t> st;
-    std::uint64_t i0 = 0;
-    const std::uint64_t chunk = 200000;
-    while (i0 < qs.count) {
-      const std::uint64_t i1 = std::min(qs.count, i0 + chunk);
-      batch.clear();
-      for (std::uint64_t i = i0; i < i1; ++i) batch.push_back(qs.at(i));
-      m.status_batch(cs, batch, st);
-      for (std::uint64_t i = i0; i < i1; ++i) note(i, st[i - i0]);
-      pp.hook()(i1, qs.count);
-      i0 = i1;
-    }
-  } else if (m.status) {
+    notes.note("boundary grasps of the exact geometry");
+    for (std::size_t w = 0; w < t.boundary.words().size(); ++w) t.boundary.words()[w] &= ~t.v.fc.words()[w];
+  }
+  gr.fc = t.v.fc.count();
+  gr.undecided = t.v.other.count();
+  gr.boundary = t.boundary.count();
+  gr.input_false_positive = count_and_not2(oracle.fc, t.v.fc, t.v.other);
+  gr.input_false_negative = count_and_not2(t.v.fc, oracle.fc, oracle.other);
+  gr.seconds = sw.seconds();
+  return t;
+}
+
+// Counts of one method's verdicts against the oracle, and against the third reference.
+void count(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, const Truth* truth, bool is_oracle) {
+  mr.fc = v.fc.count();
+  mr.failed = v.other.count();
+  mr.failed_fc = count_and(v.other, oracle.fc);
+  mr.false_positive = count_and_not2(v.fc, oracle.fc, oracle.other);
+  mr.false_negative = oracle.fc.count_and_not(v.fc);
+  mr.fc_on_undecided = is_oracle ? 0 : count_and(v.fc, oracle.other);
+  mr.rejected_not_fc = v.fc.size() - oracle.fc.count() - oracle.other.count() - mr.false_positive;
+  if (!truth) return;
+  mr.geo_false_positive = count_and_not2(v.fc, truth->v.fc, truth->v.other);
+  mr.geo_false_negative = truth->v.fc.count_and_not(v.fc);
+  mr.geo_boundary_fc = count_and(v.fc, truth->boundary);
+}
+
+// The exact verdicts on a method's rounded wrenches (cached: methods that round alike share them).
+const BitVec& float_wrench_reference(const Method& m, const ContactSet& cs, const Queries& qs, const CompareOptions& opt,
+                                     std::map<std::vector<double>, BitVec>& cache, StageNotes& notes) {
+  const auto wr = m.rounded_wrenches(cs);
+  std::vector<double> key;
+  for (const auto& w : wr) key.insert(key.end(), {w.fx, w.fy, w.t});
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  BitVec b(qs.count);
+  const auto exprs = given_wrench_exprs(wr);
+  if (!qs.all()) {
     for (std::uint64_t i = 0; i < qs.count; ++i) {
-      note(i, m.status(cs, qs.at(i)));
-      if ((i & 0xffff) == 0) pp.hook()(i, qs.count);
+      const Quad q = qs.at(i);
+      b.set(i, ex::planar_fc_exact_given(exprs[q[0]], exprs[q[1]], exprs[q[2]], exprs[q[3]]));
     }
   } else {
-    for (std::uint64_t i = 0; i < qs.count; ++i) v.set(i, m.decide(cs, qs.at(i)));
+    ProgressPrinter pp(m.name() + " (exact verdict on its float wrenches)", opt.progress);
+    ex::planar_fc_exact_all(exprs, b, pp.hook());
   }
-  if (seconds) *seconds = now_s() - t0;
-  return v;
+  it = cache.emplace(std::move(key), std::move(b)).first;
+  notes.note("exact on the float wrenches of " + m.name());
+  return it->second;
+}
+
+// A filter's exact evaluation on every query: its disagreements with the float code and its own soundness.
+void evaluate_exactly(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, const ContactSet& cs,
+                      const Queries& qs, const CompareOptions& opt) {
+  const Method& m = *mr.method;
+  ExactEvaluation& e = mr.exact;
+  e.present = true;
+  ProgressPrinter pp(m.name() + " (evaluated exactly)", opt.progress);
+  const Stopwatch sw;
+  std::vector<std::uint8_t> ex(qs.count);
+  const StageCounts stages0 = stage_tally().read();
+  parallel_for(qs.count, [&](std::size_t i) { ex[i] = m.exactly(cs, qs.at(i)) ? 1 : 0; }, 1);
+  pp.hook()(qs.count, qs.count);
+  e.stages = stage_delta(stages0, stage_tally().read());
+  e.seconds = sw.seconds();
+  for (std::uint64_t i = 0; i < qs.count; ++i) {
+    const bool pass = v.fc.get(i), epass = ex[i] == 1;
+    if (pass != epass) ++e.float_vs_exact;
+    if (oracle.other.get(i)) continue;
+    if (oracle.fc.get(i) && !epass) {
+      ++e.soundness_violations;
+      if (m.explain_exactly) ++e.violations_by_branch[m.explain_exactly(cs, qs.at(i))];
+    }
+    if (!oracle.fc.get(i) && !epass) ++e.rejected_not_fc;
+  }
+}
+
+// The faults of one method, in query order: attribution, branches, examples.
+void walk_faults(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, const BitVec* fw, const ContactSet& cs,
+                 const Queries& qs, const CompareOptions& opt) {
+  const Method& m = *mr.method;
+  const bool filter = m.filter(), sufficient = m.info.contract == Contract::Sufficient;
+  const bool per_quad_exact = !qs.all() && m.exactly;  // explicit quadruples of a large set: no O(n⁴) run
+  BitVec exactly;
+  if (m.exactly_all && mr.attributed && !per_quad_exact) {
+    exactly = BitVec(quad_count(cs.size()));
+    ProgressPrinter pp(m.name() + " (evaluated exactly)", opt.progress);
+    m.exactly_all(cs, exactly, pp.hook());
+  }
+  std::vector<std::pair<Quad, bool>> ex;  // (quadruple, the oracle's verdict)
+  const auto &a = v.fc.words(), &o = oracle.fc.words(), &u = oracle.other.words();
+  for (std::size_t wi = 0; wi < a.size(); ++wi) {
+    std::uint64_t x = (a[wi] ^ o[wi]) & ~u[wi];
+    if (filter) x &= ~a[wi];       // a filter's passes of not-FC grasps are its job, not faults
+    if (sufficient) x &= a[wi];    // a sufficient test's rejections of FC grasps likewise
+    while (x) {
+      const std::uint64_t idx = wi * 64 + static_cast<unsigned>(__builtin_ctzll(x));
+      x &= x - 1;
+      const Quad q = qs.at(idx);
+      const bool said = v.fc.get(idx), truth = oracle.fc.get(idx);
+      if (ex.size() < kExamplesScanned) ex.emplace_back(q, truth);
+      if (filter && m.explain && !said) ++mr.violations_by_branch[m.explain(cs, q)];
+      if (!mr.attributed) continue;
+      Attribution& at = said ? mr.fp_attr : mr.fn_attr;
+      const bool has_exact = per_quad_exact || exactly.size() || m.exactly;
+      const bool exact_eval = !has_exact ? truth
+                              : per_quad_exact || !exactly.size() ? m.exactly(cs, q)
+                                                                  : exactly.get(quad_rank(q));
+      if (exact_eval != truth) ++at.algorithmic;
+      else if (fw && fw->get(idx) != truth) ++at.input;
+      else ++at.rounding;
+    }
+  }
+  std::sort(ex.begin(), ex.end());
+  if (ex.size() > opt.max_examples) ex.resize(opt.max_examples);
+  for (const auto& [q, truth] : ex) mr.examples.push_back(q), mr.example_truth.push_back(truth);
+}
+
+// One method, start to end.
+MethodResult judge(const Method& m, const ContactSet& cs, const Queries& qs, const Verdicts& oracle,
+                   const Truth* truth, const CompareOptions& opt, CompareResult& r, StageNotes& notes,
+                   std::map<std::vector<double>, BitVec>& fw_cache) {
+  MethodResult mr;
+  mr.method = &m;
+  notes.reset();
+  const bool is_oracle = &m == r.oracle;
+  const Verdicts v = is_oracle ? oracle : verdicts(m, cs, qs, opt, &mr.seconds);
+  if (is_oracle) mr.seconds = r.oracle_seconds;
+  else if (m.info.tier != Tier::Float) notes.note(m.name());
+  count(mr, v, oracle, truth, is_oracle);
+  mr.attributed = m.info.tier == Tier::Float && (!m.filter() || opt.attribute_filters);
+  const BitVec* fw = nullptr;
+  if (m.rounded_wrenches && mr.attributed) {
+    fw = &float_wrench_reference(m, cs, qs, opt, fw_cache, notes);
+    mr.float_wrench = true;
+    mr.fw_fc = fw->count();
+    mr.fw_false_positive = v.fc.count_and_not(*fw);
+    mr.fw_false_negative = fw->count_and_not(v.fc);
+  }
+  if (m.filter() && m.exactly && opt.filters_exactly_everywhere) evaluate_exactly(mr, v, oracle, cs, qs, opt);
+  walk_faults(mr, v, oracle, fw, cs, qs, opt);
+  notes.reset();  // attribution's exact evaluations are not a judge's run: not tallied
+  return mr;
 }
 
 }  // namespace
 
 CompareResult compare(const ContactSet& cs, const std::vector<std::string>& names, const CompareOptions& opt) {
   CompareResult r;
+  r.domain = cs.dim == 3 ? Domain::SpatialFrictional : Domain::PlanarFrictionless;
   r.file = cs.file;
   r.object = cs.object;
   r.dim = cs.dim;
   r.mu = cs.mu;
   r.n = cs.size();
-  r.oracle = find_method(opt.oracle);
-  if (!r.oracle) throw std::invalid_argument("unknown oracle '" + opt.oracle + "'");
-  if (r.oracle->tier == Tier::Float)
-    throw std::invalid_argument("--oracle takes a method of tier exact or oracle; '" + opt.oracle + "' is a float method");
-  std::vector<const Method*> ms;
-  for (const auto& n : names) {
-    const Method* m = find_method(n);
-    if (!m) throw std::invalid_argument("unknown method '" + n + "' (fcv methods lists them)");
-    if (!m->is_available()) throw std::invalid_argument("method '" + n + "' is not available: " + m->why_unavailable);
-    ms.push_back(m);
-  }
-  std::vector<Quad> sample;
-  Queries qs;
-  if (opt.quads) {
-    run_method_check(*r.oracle, cs, false);  // input kind
-    sample = *opt.quads;
-    qs.sample = &sample;
-    qs.count = sample.size();
-    r.sampled = true;
-    r.seed = 0;
-  } else if (opt.sample) {
-    run_method_check(*r.oracle, cs, false);  // input kind
-    sample = sample_quads(static_cast<std::uint32_t>(cs.size()), opt.sample, opt.seed);
-    qs.sample = &sample;
-    qs.count = sample.size();
-    r.sampled = true;
-    r.seed = opt.seed;
-  } else {
-    qs.count = quad_count(cs.size());
-  }
-  r.queries = qs.count;
-  StageCounts st0 = stage_tally().read();
-  auto note_stages = [&](const std::string& name) {
-    const StageCounts now = stage_tally().read(), d = stage_delta(st0, now);
-    if (d.total()) r.stages.emplace_back(name, d);
-    st0 = now;
-  };
-  const BitVec oracle = verdicts(*r.oracle, cs, qs, nullptr, opt.progress, nullptr, &r.oracle_seconds);
-  r.oracle_fc = oracle.count();
-  note_stages(r.oracle->name);
-  if (opt.check_oracles) {
+  const std::vector<const Method*> ms = resolve(cs, names, opt, r);
+  std::vector<Quad> list;
+  const Queries qs = choose_queries(cs, opt, r, list);
+  StageNotes notes{r};
+  const Verdicts oracle = run_oracle(cs, qs, opt, r);
+  notes.note(r.oracle->name());
+  if (opt.check_oracles && r.domain == Domain::PlanarFrictionless) {
     OracleCheckOptions co = opt.check;
     co.progress = opt.progress;
-    // without a sample, the judge `exact` answered through its sign table (verdicts() → run_all)
-    r.check = check_planar_oracles(cs, qs.sample, oracle, r.oracle->name, co, !qs.sample && r.oracle->name == "exact");
+    // without a sample, the judge `exact` answered through its sign table (its whole-set run)
+    r.check = check_planar_oracles(cs, qs.list, oracle.fc, r.oracle->name(), co,
+                                   qs.all() && r.oracle == &judge_of(r.domain));
     r.checked = true;
-    note_stages("oracle check");
+    notes.note("oracle check");
   }
-
-  // The third reference: the oracle on the object's exact geometry, and its boundary grasps.
-  BitVec truth, hull;
-  if (opt.geometry) {
-    const ContactSet& g = *opt.geometry;
-    GeometryReference& gr = r.geometry;
-    gr = open_geometry_reference(cs, g);
-    const double t0 = now_s();
-    bool same = true;
-    for (std::size_t i = 0; i < cs.size() && same; ++i)
-      same = cs.contacts[i].p == g.contacts[i].p && cs.contacts[i].n == g.contacts[i].n;
-    truth = same ? oracle : verdicts(*r.oracle, g, qs, nullptr, opt.progress, nullptr, nullptr);
-    if (!same) note_stages(r.oracle->name + " on the exact geometry");
-    hull = BitVec(qs.count);
-    if (qs.sample) {
-      for (std::uint64_t i = 0; i < qs.count; ++i) hull.set(i, ex::planar_in_hull(g, qs.at(i)));
-    } else {
-      ProgressPrinter pp("boundary grasps of the exact geometry", opt.progress);
-      ex::planar_in_hull_all(g, hull, pp.hook());
-    }
-    note_stages("boundary grasps of the exact geometry");
-    gr.fc = truth.count();
-    gr.boundary = hull.count_and_not(truth);
-    gr.input_false_positive = oracle.count_and_not(truth);
-    gr.input_false_negative = truth.count_and_not(oracle);
-    gr.seconds = now_s() - t0;
+  Truth truth;
+  if (opt.geometry) truth = geometry_reference(cs, qs, oracle, opt, r, notes);
+  if (opt.check_oracles && r.domain == Domain::SpatialFrictional && r.oracle->certify) {
+    std::vector<Verdict> tv(qs.count);
+    for (std::uint64_t i = 0; i < qs.count; ++i)
+      tv[i] = oracle.fc.get(i) ? Verdict::FC : oracle.other.get(i) ? Verdict::Undecided : Verdict::NotFC;
+    r.spatial_check = check_spatial_oracles(cs, list, tv, opt.check_budget, opt.progress);
+    r.checked = true;
   }
-
   std::map<std::vector<double>, BitVec> fw_cache;  // exact verdicts on a given set of float wrenches
-  for (const Method* m : ms) {
-    MethodResult mr;
-    mr.method = m;
-    mr.hull_based = m->hull_based();
-    st0 = stage_tally().read();
-    const BitVec v = m == r.oracle ? oracle : verdicts(*m, cs, qs, &oracle, opt.progress, &mr, &mr.seconds);
-    if (m == r.oracle) mr.seconds = r.oracle_seconds;
-    else if (m->tier != Tier::Float) note_stages(m->name);
-    mr.fc = v.count();
-    mr.false_positive = v.count_and_not(oracle);
-    mr.false_negative = oracle.count_and_not(v);
-    if (opt.geometry) {
-      mr.geo_false_positive = v.count_and_not(truth);
-      mr.geo_false_negative = truth.count_and_not(v);
-      const auto &vw = v.words(), &tw = truth.words(), &hw = hull.words();
-      for (std::size_t i = 0; i < vw.size(); ++i)
-        mr.geo_boundary_fc += static_cast<std::uint64_t>(__builtin_popcountll(vw[i] & hw[i] & ~tw[i]));
-    }
-
-    const BitVec* fw = nullptr;
-    if (m->float_ops) {
-      mr.attributed = true;
-      const auto wr = m->float_ops->wrenches(cs);
-      std::vector<double> key;
-      for (const auto& w : wr) key.insert(key.end(), {w.fx, w.fy, w.t});
-      auto it = fw_cache.find(key);
-      if (it == fw_cache.end()) {
-        BitVec b(r.queries);
-        const auto exprs = given_wrench_exprs(wr);
-        if (qs.sample) {
-          for (std::uint64_t i = 0; i < qs.count; ++i) {
-            const Quad q = qs.at(i);
-            b.set(i, ex::planar_fc_exact_given(exprs[q[0]], exprs[q[1]], exprs[q[2]], exprs[q[3]]));
-          }
-        } else {
-          ProgressPrinter pp(m->name + " (exact verdict on its float wrenches)", opt.progress);
-          ex::planar_fc_exact_all(exprs, b, pp.hook());
-        }
-        it = fw_cache.emplace(std::move(key), std::move(b)).first;
-        note_stages("exact on the float wrenches of " + m->name);
-      }
-      fw = &it->second;
-      mr.fw_fc = fw->count();
-      mr.fw_false_positive = v.count_and_not(*fw);
-      mr.fw_false_negative = fw->count_and_not(v);
-    }
-    // The same algorithm evaluated exactly, for enumerators: one whole-set run (indexed by colex rank).
-    BitVec exactly;
-    const bool per_quad_exact = qs.sample && m->exact_eval;  // explicit quadruples of a large set: no O(n⁴) run
-    if (m->exactly_all && mr.attributed && !per_quad_exact) {
-      exactly = BitVec(quad_count(cs.size()));
-      ProgressPrinter pp(m->name + " (evaluated exactly)", opt.progress);
-      m->exactly_all(cs, exactly, pp.hook());
-    }
-    // Walk the faults: attribution and examples.
-    const auto& a = v.words();
-    const auto& o = oracle.words();
-    std::vector<Quad> ex;
-    st0 = stage_tally().read();  // attribution's exact evaluations are not a judge's run: not tallied
-    for (std::size_t wi = 0; wi < a.size(); ++wi) {
-      std::uint64_t x = a[wi] ^ o[wi];
-      while (x) {
-        const unsigned b = static_cast<unsigned>(__builtin_ctzll(x));
-        x &= x - 1;
-        const std::uint64_t idx = wi * 64 + b;
-        const Quad q = qs.at(idx);
-        const bool said = v.get(idx), truth = oracle.get(idx);
-        if (ex.size() < 1000) ex.push_back(q);
-        if (!mr.attributed) continue;
-        Attribution& at = said ? mr.fp_attr : mr.fn_attr;
-        const bool exact_eval = per_quad_exact    ? m->exact_eval(cs, q)
-                                : m->exactly_all ? exactly.get(quad_rank(q))
-                                                 : m->float_ops->decide_exactly(cs, q);
-        if (exact_eval != truth) ++at.algorithmic;
-        else if (fw->get(idx) != truth) ++at.input;
-        else ++at.rounding;
-      }
-    }
-    std::sort(ex.begin(), ex.end());
-    if (ex.size() > opt.max_examples) ex.resize(opt.max_examples);
-    mr.examples = ex;
-    r.methods.push_back(std::move(mr));
-  }
+  for (const Method* m : ms)
+    r.methods.push_back(judge(*m, cs, qs, oracle, opt.geometry ? &truth : nullptr, opt, r, notes, fw_cache));
   return r;
-}
-
-void json_quads(Json& j, const std::vector<Quad>& qs) {
-  j.begin_array();
-  for (const auto& q : qs) {
-    j.begin_array();
-    for (auto i : q) j.value(static_cast<std::uint64_t>(i));
-    j.end_array();
-  }
-  j.end_array();
-}
-
-void compare_json_head(Json& j, const CompareHead& h) {
-  j.key("input");
-  j.begin_object();
-  j.field("file", h.file);
-  j.field("object", h.object);
-  j.field("dim", h.dim);
-  j.field("n", h.n);
-  j.field("mu", h.mu);
-  j.end_object();
-  j.field("queries", h.queries);
-  if (h.sampled) {
-    j.key("sample");
-    j.begin_object();
-    j.field("count", h.queries);
-    j.field("seed", h.seed);
-    j.end_object();
-  }
-  j.field("oracle", h.oracle->name);
-  j.field("oracle_fc", h.oracle_fc);
-}
-
-GeometryReference open_geometry_reference(const ContactSet& cs, const ContactSet& g) {
-  if (g.dim != cs.dim || g.size() != cs.size() || g.mu != cs.mu)
-    throw std::invalid_argument("the exact geometry " + g.file + " must have the dim, mu and count of " + cs.file +
-                                " (contact i of one is contact i of the other)");
-  GeometryReference gr;
-  gr.present = true;
-  gr.file = g.file;
-  gr.object = g.object;
-  return gr;
-}
-
-std::string geometry_reference_text(const GeometryReference& g, const std::string& file, std::uint64_t queries,
-                                    const std::vector<GeometryRow>& rows) {
-  std::string s;
-  char b[768];
-  std::snprintf(b, sizeof b,
-                "exact geometry %s (object %s): %llu FC, %llu boundary grasps, %llu undecided; the oracle on %s "
-                "against it: FP %llu, FN %llu (input faults: rounding of the file's data alone)\n",
-                g.file.c_str(), g.object.c_str(), (unsigned long long)g.fc, (unsigned long long)g.boundary,
-                (unsigned long long)g.undecided, file.c_str(), (unsigned long long)g.input_false_positive,
-                (unsigned long long)g.input_false_negative);
-  s += b;
-  std::snprintf(b, sizeof b, "%-26s %12s %10s %10s %12s %14s\n", "vs exact geometry", "fc", "FP", "FN", "fault %",
-                "boundary FP");
-  s += b;
-  for (const auto& m : rows) {
-    std::snprintf(b, sizeof b, "%-26s %12llu %10llu %10llu %12s %14llu\n", m.name.c_str(), (unsigned long long)m.fc,
-                  (unsigned long long)m.fp, (unsigned long long)m.fn,
-                  pct(queries ? double(m.faults) / double(queries) : 0.0).c_str(), (unsigned long long)m.boundary_fc);
-    s += b;
-  }
-  return s;
-}
-
-void geometry_reference_json(Json& j, const GeometryReference& g, std::uint64_t queries, bool with_timing) {
-  j.key("geometry");
-  j.begin_object();
-  j.field("file", g.file);
-  j.field("object", g.object);
-  j.field("fc", g.fc);
-  j.field("boundary", g.boundary);
-  j.field("undecided", g.undecided);
-  j.field("input_false_positive", g.input_false_positive);
-  j.field("input_false_negative", g.input_false_negative);
-  j.field("input_fault_ratio",
-          queries ? static_cast<double>(g.input_false_positive + g.input_false_negative) / static_cast<double>(queries)
-                  : 0.0);
-  if (with_timing) j.field("seconds", g.seconds);
-  j.end_object();
-}
-
-void geometry_method_json(Json& j, std::uint64_t fp, std::uint64_t fn, std::uint64_t faults, std::uint64_t queries,
-                          std::uint64_t boundary_fc) {
-  j.key("geometry_reference");
-  j.begin_object();
-  j.field("false_positive", fp);
-  j.field("false_negative", fn);
-  j.field("fault_ratio", queries ? static_cast<double>(faults) / static_cast<double>(queries) : 0.0);
-  j.field("boundary_false_positive", boundary_fc);
-  j.end_object();
-}
-
-void compare_json(Json& j, const CompareResult& r, bool with_timing) {
-  j.begin_object();
-  compare_json_head(j, {r.file, r.object, r.dim, r.n, r.mu, r.queries, r.sampled, r.seed, r.oracle, r.oracle_fc});
-  if (with_timing) j.field("oracle_seconds", r.oracle_seconds);
-  j.key("methods");
-  j.begin_array();
-  for (const auto& m : r.methods) {
-    j.begin_object();
-    j.field("name", m.method->name);
-    j.field("tier", tier_name(m.method->tier));
-    j.field("contract", contract_name(m.method->contract));
-    j.field("source", m.method->source);
-    j.field("fc", m.fc);
-    j.field("false_positive", m.false_positive);
-    j.field("false_negative", m.false_negative);
-    j.field("fault_ratio", r.queries ? static_cast<double>(m.faults()) / static_cast<double>(r.queries) : 0.0);
-    j.key("faults_per_fc");
-    if (r.oracle_fc) j.value(static_cast<double>(m.faults()) / static_cast<double>(r.oracle_fc));
-    else j.null();
-    if (with_timing) j.field("seconds", m.seconds);
-    else j.key("seconds"), j.null();
-    j.field("hull_failed", m.hull_failed);
-    if (m.hull_based) j.field("hull_failed_fc", m.hull_failed_fc);
-    if (m.attributed) {
-      j.key("attribution");
-      j.begin_object();
-      for (int s = 0; s < 2; ++s) {
-        const Attribution& a = s == 0 ? m.fp_attr : m.fn_attr;
-        j.key(s == 0 ? "false_positive" : "false_negative");
-        j.begin_object();
-        j.field("input", a.input);
-        j.field("rounding", a.rounding);
-        j.field("algorithmic", a.algorithmic);
-        j.end_object();
-      }
-      j.end_object();
-      j.key("float_wrench_reference");
-      j.begin_object();
-      j.field("fc", m.fw_fc);
-      j.field("false_positive", m.fw_false_positive);
-      j.field("false_negative", m.fw_false_negative);
-      j.field("fault_ratio", r.queries ? static_cast<double>(m.fw_false_positive + m.fw_false_negative) /
-                                             static_cast<double>(r.queries)
-                                       : 0.0);
-      j.end_object();
-    }
-    if (r.geometry.present)
-      geometry_method_json(j, m.geo_false_positive, m.geo_false_negative, m.geo_faults(), r.queries, m.geo_boundary_fc);
-    j.key("examples");
-    json_quads(j, m.examples);
-    j.end_object();
-  }
-  j.end_array();
-  if (r.geometry.present) geometry_reference_json(j, r.geometry, r.queries, with_timing);
-  if (r.checked) {
-    j.key("oracle_check");
-    oracle_check_json(j, r.check);
-  }
-  j.key("stages");
-  j.begin_object();
-  for (const auto& [name, c] : r.stages) {
-    j.key(name);
-    stages_json(j, c);
-  }
-  j.end_object();
-  j.end_object();
-}
-
-void stages_json(Json& j, const StageCounts& c) {
-  j.begin_object();
-  j.field("interval", c.interval);
-  j.field("error_free", c.error_free);
-  j.field("mpzf", c.mpzf);
-  j.field("gmp", c.gmp);
-  j.field("core", c.core);
-  j.field("undecided", c.undecided);
-  j.end_object();
-}
-
-std::string compare_table(const CompareResult& r) {
-  std::string s;
-  char b[512];
-  std::snprintf(b, sizeof b, "%s: object %s, n = %llu, queries = %llu (%s), oracle %s: %llu FC\n", r.file.c_str(),
-                r.object.c_str(), static_cast<unsigned long long>(r.n), static_cast<unsigned long long>(r.queries),
-                r.sampled ? "a fixed-seed sample of distinct quadruples" : "all C(n,4) quadruples",
-                r.oracle->name.c_str(), static_cast<unsigned long long>(r.oracle_fc));
-  s += b;
-  std::snprintf(b, sizeof b, "%-18s %-6s %-10s %12s %10s %10s %12s %9s %11s  %s\n", "method", "tier", "contract",
-                "fc", "FP", "FN", "fault %", "seconds", "hull failed",
-                "attribution FP / FN (input, rounding, algorithmic)");
-  s += b;
-  for (const auto& m : r.methods) {
-    std::string attr = "-";
-    if (m.attributed) {
-      char a[160];
-      std::snprintf(a, sizeof a, "FP %llu/%llu/%llu  FN %llu/%llu/%llu", (unsigned long long)m.fp_attr.input,
-                    (unsigned long long)m.fp_attr.rounding, (unsigned long long)m.fp_attr.algorithmic,
-                    (unsigned long long)m.fn_attr.input, (unsigned long long)m.fn_attr.rounding,
-                    (unsigned long long)m.fn_attr.algorithmic);
-      attr = a;
-    }
-    const std::string failed = m.hull_based ? std::to_string(m.hull_failed) : "-";
-    std::snprintf(b, sizeof b, "%-18s %-6s %-10s %12llu %10llu %10llu %12s %9.3f %11s  %s\n", m.method->name.c_str(),
-                  tier_name(m.method->tier), contract_name(m.method->contract), (unsigned long long)m.fc,
-                  (unsigned long long)m.false_positive, (unsigned long long)m.false_negative,
-                  pct(r.queries ? double(m.faults()) / double(r.queries) : 0.0).c_str(), m.seconds, failed.c_str(),
-                  attr.c_str());
-    s += b;
-  }
-  if (r.geometry.present) {
-    std::vector<GeometryRow> rows;
-    for (const auto& m : r.methods)
-      rows.push_back({m.method->name, m.fc, m.geo_false_positive, m.geo_false_negative, m.geo_faults(),
-                      m.geo_boundary_fc});
-    s += geometry_reference_text(r.geometry, r.file, r.queries, rows);
-  }
-  if (r.checked) s += oracle_check_text(r.check);
-  for (const auto& [name, c] : r.stages) {
-    std::snprintf(b, sizeof b,
-                  "stages of %s: interval %llu, error-free %llu, Mpzf %llu, GMP %llu, CORE %llu, undecided %llu\n",
-                  name.c_str(), (unsigned long long)c.interval, (unsigned long long)c.error_free,
-                  (unsigned long long)c.mpzf, (unsigned long long)c.gmp, (unsigned long long)c.core,
-                  (unsigned long long)c.undecided);
-    s += b;
-  }
-  return s;
 }
 
 }  // namespace fcv

@@ -1,24 +1,33 @@
-// harness/compare.hpp — the side-by-side runner and fault classification (DESIGN.md §3).
-// Every method runs on every C(n,4) quadruple of one contact set; its verdicts are compared with the oracle's.
-// For float methods, each fault is attributed:
-//   algorithmic — the same algorithm evaluated in exact rational arithmetic on the exact wrenches still
-//                 disagrees with the oracle (the paper's algorithm, or our reading of it, is wrong there);
-//   input       — otherwise, if the exact verdict on the method's own rounded wrenches already differs from the
-//                 oracle (rounding the wrench alone flips the answer);
-//   rounding    — otherwise (the arithmetic inside the method).
-// The second reference of §3, the exact verdict on the float wrenches, is reported beside the first.
+// harness/compare.hpp — the one side-by-side comparison of fcv (docs/faults.md), for both input domains, as CGAL's
+// Kernel_checker pairs two kernels: every method decides the same queries as the oracle, and each answer is judged
+// against the oracle's by the method's contract.
+//   decides FC   a false positive (FC where the oracle says not) and a false negative (the reverse) are faults;
+//   necessary    (filters) only a rejection of an FC grasp is a fault (a soundness violation); specificity is the
+//                share of not-FC grasps rejected;
+//   sufficient   only an acceptance of a not-FC grasp is a fault.
+// A grasp the oracle leaves undecided is judged by no one. A method's Failed answers (hull or solver failures) count
+// as "not FC" and are counted apart. For float methods each fault is attributed (docs/faults.md §Attribution):
+//   algorithmic  the same algorithm evaluated exactly still disagrees with the oracle (or "linearization": the
+//                polyhedral peers' pyramid itself disagrees);
+//   input        otherwise, when the method reports its rounded wrenches and the exact verdict on them already
+//                differs from the oracle (rounding the wrench alone flips the answer);
+//   rounding     otherwise (the arithmetic inside the method).
+// Optional blocks: the float-wrench reference (the exact verdict on each method's rounded wrenches), the third
+// reference (the object's exact geometry, docs/exact-geometry.md), the kernel checker (--check-oracles), the
+// filters' exact evaluation on every query with its tier statistics, the oracle's certificates.
 #pragma once
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "harness/geometry_reference.hpp"
-#include "harness/json.hpp"
 #include "harness/oracle_check.hpp"
-#include "model/stage_tally.hpp"
-#include "harness/registry.hpp"
+#include "harness/queries.hpp"
 #include "model/contacts.hpp"
+#include "model/method.hpp"
 #include "model/quad.hpp"
+#include "model/stage_tally.hpp"
 
 namespace fcv {
 
@@ -26,39 +35,60 @@ struct Attribution {
   std::uint64_t input = 0, rounding = 0, algorithmic = 0;
 };
 
+// A filter's exact evaluation on every query (the same algorithm, exactly): disagreements float vs exact (rounding
+// faults), the exact evaluation's own soundness violations (algorithmic), both tallied per test and branch.
+struct ExactEvaluation {
+  bool present = false;
+  double seconds = 0;
+  std::uint64_t float_vs_exact = 0, soundness_violations = 0, rejected_not_fc = 0;
+  StageCounts stages;  // which stage decided each exact evaluation (interval, CORE, undecided)
+  std::map<std::string, std::uint64_t> violations_by_branch;
+};
+
 struct MethodResult {
   const Method* method = nullptr;
-  std::uint64_t fc = 0, false_positive = 0, false_negative = 0;
+  std::uint64_t fc = 0;                       // answers "FC"
+  std::uint64_t failed = 0, failed_fc = 0;    // Failed (or, for the oracle itself, Undecided) answers; of which FC
+  std::uint64_t false_positive = 0, false_negative = 0;  // on grasps the oracle decided
+  std::uint64_t fc_on_undecided = 0;          // said FC where the oracle is undecided (not a fault)
+  std::uint64_t rejected_not_fc = 0;          // specificity numerator
   double seconds = 0;
-  bool attributed = false;            // float methods
-  Attribution fp_attr, fn_attr;
-  std::uint64_t fw_fc = 0;            // exact verdict on this method's float wrenches: FC count
-  std::uint64_t fw_false_positive = 0, fw_false_negative = 0;  // method vs that reference
-  std::vector<Quad> examples;         // a few faulting quadruples (lexicographically first), for reproduction
-  bool hull_based = false;            // peers built on a convex hull: qhull errors are counted here, not hidden
-  std::uint64_t hull_failed = 0;      // quadruples whose hull computation failed (answered as the peer's rule says)
-  std::uint64_t hull_failed_fc = 0;   // of which the oracle says FC (these are false negatives)
-  std::uint64_t faults() const { return false_positive + false_negative; }
-  // against the third reference (CompareOptions::geometry): the oracle's verdict on the object's exact geometry
+  bool attributed = false;
+  Attribution fp_attr, fn_attr;               // input stays 0 for methods that report no rounded wrenches
+  bool float_wrench = false;                  // the float-wrench reference below is there
+  std::uint64_t fw_fc = 0, fw_false_positive = 0, fw_false_negative = 0;
+  std::map<std::string, std::uint64_t> violations_by_branch;  // filters with an explanation: their faults by branch
+  ExactEvaluation exact;                      // filters, on every query (CompareOptions::filters_exactly_everywhere)
+  std::vector<Quad> examples;                 // the first faulting quadruples (lexicographic), for reproduction
+  std::vector<bool> example_truth;            // the oracle's verdict on each example (FC or not)
+  // against the third reference (CompareOptions::geometry), counted by the contract like the faults
   std::uint64_t geo_false_positive = 0, geo_false_negative = 0;
-  std::uint64_t geo_boundary_fc = 0;  // of the FP: boundary grasps of the exact geometry said FC
-  std::uint64_t geo_faults() const { return geo_false_positive + geo_false_negative; }
+  std::uint64_t geo_boundary_fc = 0;  // FC answers on boundary grasps of the exact geometry
+  std::uint64_t faults() const;
+  std::uint64_t geo_faults() const;
 };
 
 struct CompareOptions {
-  std::string oracle = "exact";
+  std::string oracle;  // "": the domain's judge (exact in 2D, complete in 3D)
   bool progress = true;
   std::size_t max_examples = 5;
   std::uint64_t sample = 0;  // 0: every C(n,4) quadruple; K: K distinct quadruples drawn with SplitMix64(seed)
   std::uint64_t seed = 1;
   const std::vector<Quad>* quads = nullptr;  // explicit quadruples (fuzzing: many small sets concatenated)
-  bool check_oracles = false;  // run every exact path on the queries too (harness/oracle_check.hpp)
-  OracleCheckOptions check;
-  // the object's exact geometry (docs/exact-geometry.md): every method is also judged against the oracle on it
-  const ContactSet* geometry = nullptr;
+  bool check_oracles = false;  // the kernel checker (harness/oracle_check.hpp)
+  OracleCheckOptions check;    // planar
+  std::uint64_t check_budget = 20000;  // spatial: complete's FC grasps the corrected filter re-decides exactly
+  const ContactSet* geometry = nullptr;  // the object's exact geometry: the third reference
+  std::string certificates;  // a certifying oracle's certificates go to this file (JSON); "" none
+  int oracle_max_bits = 256; // a certifying oracle's last precision (complete: 53, 113 or 256)
+  // Filters with an exact evaluation: evaluate it on every query (false: only on their faults, for attribution)
+  bool filters_exactly_everywhere = true;
+  bool attribute_filters = true;  // false: a filter's faults are not re-evaluated exactly
+  bool keep_oracle = false;       // the oracle's verdict (and certificate stage) per query, in the result
 };
 
 struct CompareResult {
+  Domain domain = Domain::PlanarFrictionless;
   std::string file, object;
   int dim = 2;
   double mu = 0;
@@ -66,51 +96,30 @@ struct CompareResult {
   bool sampled = false;
   std::uint64_t seed = 0;
   const Method* oracle = nullptr;
-  std::uint64_t oracle_fc = 0;
+  std::uint64_t oracle_fc = 0, oracle_not_fc = 0, oracle_undecided = 0;
   double oracle_seconds = 0;
+  std::map<std::string, std::uint64_t> certificate_stages;  // a certifying oracle: which stage produced each
   std::vector<MethodResult> methods;
-  bool checked = false;  // CompareOptions::check_oracles
+  // CompareOptions::keep_oracle: per query, the oracle's verdict and (certifying oracles) its certificate's stage
+  std::vector<Verdict> oracle_verdicts;
+  std::vector<std::string> oracle_stages;
+  // the kernel checker: planar (every exact path) or spatial (the corrected filter, exactly, on complete's FC)
+  bool checked = false;
   OracleCheck check;
+  SpatialOracleCheck spatial_check;
   GeometryReference geometry;
-  // which stage decided the signs of each exact run (model/stage_tally.hpp), by run: the oracle and every exact or
-  // oracle method by name, "exact on the float wrenches of M", "oracle check"; runs that computed no sign are absent
+  // which stage decided the signs of each exact run, by run: the oracle and every exact method by name, "exact on
+  // the float wrenches of M", "oracle check"; runs that computed no sign are absent
   std::vector<std::pair<std::string, StageCounts>> stages;
+  bool ok() const;  // the kernel checker found no disagreement
 };
-void stages_json(Json& j, const StageCounts& c);
 
-// Throws std::invalid_argument for unknown/unavailable methods or unsupported input (message for the CLI).
+// Throws std::invalid_argument for unknown/unavailable methods or input they do not take (message for the CLI).
 CompareResult compare(const ContactSet& cs, const std::vector<std::string>& methods, const CompareOptions& opt);
 
-// Throws std::invalid_argument when the method cannot run on this input (unavailable, wrong kind, too large).
+// Throws std::invalid_argument when the method cannot run on this input (unavailable, wrong domain, too large).
 std::uint64_t run_method_check(const Method& m, const ContactSet& cs, bool all_quadruples = true);
-
-// All verdicts of one method, colex order; checks the method fits the input.
+// All verdicts of one method (FC bits), colex order; checks the method fits the input.
 BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* seconds = nullptr);
-
-void compare_json(Json& j, const CompareResult& r, bool with_timing = true);
-// The fields every compare document opens with, in the contract's order (input, queries, sample, oracle,
-// oracle_fc); the 2D and 3D documents both write them through this.
-struct CompareHead {
-  const std::string& file;
-  const std::string& object;
-  int dim;
-  std::uint64_t n;
-  double mu;
-  std::uint64_t queries;
-  bool sampled;
-  std::uint64_t seed;
-  const Method* oracle;
-  std::uint64_t oracle_fc;
-};
-void compare_json_head(Json& j, const CompareHead& h);
-// A list of quadruples as a JSON array of four-index arrays (the compare documents' "examples").
-void json_quads(Json& j, const std::vector<Quad>& qs);
-std::string compare_table(const CompareResult& r);
-
-// Colex rank → quadruple.
-Quad quad_unrank(std::uint64_t r);
-
-// K distinct quadruples of n contacts (fewer if C(n,4) < K: then all), sorted lexicographically; deterministic.
-std::vector<Quad> sample_quads(std::uint32_t n, std::uint64_t k, std::uint64_t seed);
 
 }  // namespace fcv

@@ -28,7 +28,7 @@ struct GeometryReference {
 // A reference for comparing cs against the exact geometry g (present, file, object); throws std::invalid_argument
 // unless g has the dim, mu and count of cs.
 GeometryReference open_geometry_reference(const ContactSet& cs, const ContactSet& g);
-// The compare table's lines for the third reference, one row per method.
+// The compare table's lines for the third reference, one row per method (harness/compare_render.cpp).
 struct GeometryRow {
   std::string name;
   std::uint64_t fc, fp, fn, faults, boundary_fc;

@@ -1,5 +1,9 @@
-// harness/json.hpp — a small deterministic JSON writer (fixed key order, fixed number formatting).
+// harness/json.hpp — a small deterministic JSON writer: fixed key order, every double written as the shortest
+// decimal that round-trips (no library writes fcv's documents byte for byte in this order and format; the shapes are
+// docs/cli.md's contracts).
 #pragma once
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -19,11 +23,17 @@ class Json {
   void value(std::uint64_t v) { sep(); out_ += std::to_string(v); }
   void value(int v) { sep(); out_ += std::to_string(v); }
   void value(bool b) { sep(); out_ += b ? "true" : "false"; }
+  // The shortest decimal that reads back as the same double (std::to_chars): every number round-trips. JSON has no
+  // infinities or NaN; they are written as null.
   void value(double d) {
     sep();
+    if (!std::isfinite(d)) {
+      out_ += "null";
+      return;
+    }
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.10g", d);
-    out_ += buf;
+    const auto r = std::to_chars(buf, buf + sizeof buf, d);
+    out_.append(buf, r.ptr);
   }
   void null() { sep(); out_ += "null"; }
   void raw(const std::string& json_value) { sep(); out_ += json_value; }  // an already-written value

@@ -7,7 +7,9 @@
 #include "exact/findints_exact.hpp"
 #include "exact/planar_fc_gmp.hpp"
 #include "exact/planar_fc_memo.hpp"
-#include "harness/compare.hpp"
+#include "exact/nsc_filter_exact.hpp"
+#include "harness/queries.hpp"
+#include "support/parallel.hpp"
 #include "harness/progress.hpp"
 #include "model/contacts_io.hpp"
 #include "model/wrench.hpp"
@@ -190,6 +192,42 @@ std::string oracle_check_text(const OracleCheck& c) {
   }
   for (const auto& n : c.notes) s += "  note: " + n + "\n";
   return s;
+}
+
+SpatialOracleCheck check_spatial_oracles(const ContactSet& cs, const std::vector<Quad>& qs,
+                                         const std::vector<Verdict>& truth, std::uint64_t budget, bool progress) {
+  SpatialOracleCheck r;
+  std::vector<std::size_t> fc;
+  for (std::size_t i = 0; i < truth.size(); ++i)
+    if (truth[i] == Verdict::FC) fc.push_back(i);
+  r.fc_grasps = fc.size();
+  std::vector<std::size_t> pick;
+  if (fc.size() <= budget) pick = fc;
+  else
+    for (std::uint64_t k = 0; k < budget; ++k) pick.push_back(fc[k * fc.size() / budget]);
+  ProgressPrinter pp("check: nsc-filter-corrected exactly on complete's FC grasps", progress);
+  std::vector<flt::NscOutcome> out(pick.size());
+  parallel_for(pick.size(), [&](std::size_t k) { out[k] = flt::nsc_filter_exact(cs, qs[pick[k]], flt::NscVariant::Corrected); }, 1);
+  pp.hook()(pick.size(), pick.size());
+  r.evaluated = pick.size();
+  for (std::size_t k = 0; k < pick.size(); ++k) {
+    if (out[k].undecided) ++r.undecided;
+    if (out[k].pass) continue;
+    ++r.violations;
+    if (r.bugs.size() >= 5) continue;
+    const Quad& q = qs[pick[k]];
+    ContactSet four;
+    four.object = cs.object;
+    four.dim = 3;
+    four.mu = cs.mu;
+    for (auto x : q) four.contacts.push_back(cs.contacts[x]);
+    r.bugs.push_back("nsc-filter-corrected evaluated exactly (sound by construction) rejects quadruple " +
+                     std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " " +
+                     std::to_string(q[3]) + " of " + cs.file + ", which complete certifies FC (at " +
+                     std::string(out[k].branch) + "); reproducer (its quadruple 0 1 2 3):\n" +
+                     format_contacts(four, "fcv --check-oracles: complete FC, corrected filter rejects"));
+  }
+  return r;
 }
 
 }  // namespace fcv

@@ -19,6 +19,7 @@
 
 #include "harness/json.hpp"
 #include "model/contacts.hpp"
+#include "model/method.hpp"
 #include "model/quad.hpp"
 
 namespace fcv {
@@ -55,6 +56,16 @@ OracleCheck check_planar_oracles(const ContactSet& cs, const std::vector<Quad>* 
                                  bool judge_is_sign_table = false);
 
 void oracle_check_json(Json& j, const OracleCheck& c);
+
+// Spatial: exact against exact where the contracts allow it — `nsc-filter-corrected` evaluated exactly (a necessary
+// condition, sound by construction) must pass every grasp `complete` certifies FC (on all of them, or on `budget`
+// spread evenly); a rejection is a bug in fcv.
+struct SpatialOracleCheck {
+  std::uint64_t fc_grasps = 0, evaluated = 0, undecided = 0, violations = 0;
+  std::vector<std::string> bugs;
+};
+SpatialOracleCheck check_spatial_oracles(const ContactSet& cs, const std::vector<Quad>& qs,
+                                         const std::vector<Verdict>& truth, std::uint64_t budget, bool progress);
 std::string oracle_check_text(const OracleCheck& c);
 
 }  // namespace fcv

@@ -1,6 +1,5 @@
 // harness/progress.hpp — progress lines on stderr for long runs.
 #pragma once
-#include <chrono>
 #include <string>
 
 #include "model/quad.hpp"
@@ -17,7 +16,7 @@ class ProgressPrinter {
   std::string label_;
   bool enabled_;
   int last_tenth_ = 0;
-  std::chrono::steady_clock::time_point start_;
+  double start_;  // support/clock.hpp
 };
 
 }  // namespace fcv

@@ -1,142 +1,111 @@
-// harness/registry.cpp — every method fcv knows, in one table.
+// harness/registry.cpp — the one list of methods (see registry.hpp). Adding a method: one file that exports its
+// make_…(), and one line here.
 #include "harness/registry.hpp"
 
-#include "exact/planar_fc_gmp.hpp"
+#include <stdexcept>
+
 #include "exact/findints_exact.hpp"
-#include "float/qhull_peer.hpp"
-#include "harness/scipy_peer.hpp"
-#include "harness/spatial.hpp"
+#include "exact/nsc_filter_exact.hpp"
+#include "exact/planar_exactly.hpp"
+#include "exact/planar_fc_gmp.hpp"
 #include "exact/planar_fc_memo.hpp"
+#include "float/nsc_filter.hpp"
+#include "float/planar_methods.hpp"
+#include "oracle/complete.hpp"
 #include "oracle/positive_span_lp.hpp"
 #include "oracle/quickhull.hpp"
+#include "peers/linearized.hpp"
+#include "peers/qhull_peer.hpp"
+#include "peers/scipy_hull.hpp"
 
 namespace fcv {
 
-const char* tier_name(Tier t) {
-  switch (t) {
-    case Tier::Float: return "float";
-    case Tier::Exact: return "exact";
-    case Tier::Oracle: return "oracle";
-  }
-  return "?";
-}
-
-const char* contract_name(Contract c) {
-  switch (c) {
-    case Contract::DecidesFC: return "decides-FC";
-    case Contract::Necessary: return "necessary";
-    case Contract::Sufficient: return "sufficient";
-  }
-  return "?";
-}
-
 namespace {
 
-Method float_method(std::string name, std::string source, const flt::PlanarFloatMethod& m,
-                    void (*exactly_all)(const ContactSet&, BitVec&, const Progress&) = nullptr) {
-  return Method{std::move(name), Tier::Float, std::move(source), Contract::DecidesFC, "planar-frictionless-4",
-                m.run_all, m.decide, &m, m.available, m.why_unavailable, m.enumerate, exactly_all};
+// A method joined to its exact evaluation: one quadruple, and (enumerators) a whole-set run.
+Method exactly(Method m, OneQuad one, WholeSetRun all = nullptr) {
+  m.exactly = std::move(one);
+  m.exactly_all = std::move(all);
+  return m;
 }
 
-void exact_all(const ContactSet& cs, BitVec& out, const Progress& p) { ex::planar_fc_exact_all(cs, out, p); }
-
-Method peer(std::string name, std::string source, const flt::PlanarFloatMethod& m,
-            std::uint8_t (*status)(const ContactSet&, const Quad&)) {
-  Method r = float_method(std::move(name), std::move(source), m);
-  r.status = status;
-  return r;
+// seed 000's filter, joined to its exact evaluation and that evaluation's explanation.
+Method nsc(Method m, flt::NscVariant v) {
+  m.exactly = [v](const ContactSet& cs, const Quad& q) { return flt::nsc_filter_exact(cs, q, v).pass; };
+  m.explain_exactly = [v](const ContactSet& cs, const Quad& q) {
+    return flt::nsc_outcome_text(flt::nsc_filter_exact(cs, q, v));
+  };
+  return m;
 }
 
-// scipy-hull: the Python peer, driven in batches.
-bool scipy_decide(const ContactSet& cs, const Quad& q) {
-  std::vector<std::uint8_t> st;
-  scipy_hull_status(cs, {q}, st);
-  return st[0] == flt::kFC;
+std::deque<Method> build() {
+  using flt::NscVariant;
+  return {
+      exactly(flt::make_naive(), ex::naive_exactly),
+      exactly(flt::make_naive_fma(), ex::naive_exactly),
+      exactly(flt::make_naive_corrected(), ex::naive_corrected_exactly),
+      exactly(flt::make_naive_ld(), ex::naive_exactly),
+      exactly(flt::make_findints(), ex::findints_faithful_exactly, ex::findints_faithful_exact_all),
+      exactly(flt::make_findints_corrected(), ex::findints_exact_decide, ex::findints_exact_all),
+      ex::make_findints_exact(),
+      exactly(flt::make_qd(), ex::qd_exactly),
+      flt::make_qhull_graspit(),
+      flt::make_qhull_openrave(),
+      flt::make_qhull_simox(),
+      make_scipy_hull(),
+      ex::make_exact(),
+      ex::make_exact_gmp(),
+      orc::make_quickhull(),
+      orc::make_lp(),
+      orc::make_complete(),
+      make_linearized(4),
+      make_linearized(8),
+      make_linearized(16),
+      make_qhull6_8(),
+      nsc(flt::make_nsc_filter(NscVariant::Faithful), NscVariant::Faithful),
+      nsc(flt::make_nsc_filter_mpfr(113), NscVariant::Faithful),
+      nsc(flt::make_nsc_filter_mpfr(256), NscVariant::Faithful),
+      flt::make_nsc_filter_exact(NscVariant::Faithful),
+      nsc(flt::make_nsc_filter(NscVariant::Corrected), NscVariant::Corrected),
+      flt::make_nsc_filter_exact(NscVariant::Corrected),
+      make_socp_float(),
+  };
 }
-void scipy_run_all(const ContactSet& cs, BitVec& out, const Progress& p) {
-  const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
-  BitWriter bits(out);
-  std::vector<Quad> chunk;
-  std::vector<std::uint8_t> st;
-  for (std::uint32_t l = 3; l < n; ++l) {  // one batch per top index, in colex order
-    chunk.clear();
-    for (std::uint32_t k = 2; k < l; ++k)
-      for (std::uint32_t j = 1; j < k; ++j)
-        for (std::uint32_t i = 0; i < j; ++i) chunk.push_back(Quad{i, j, k, l});
-    scipy_hull_status(cs, chunk, st);
-    for (auto x : st) bits.push(x == flt::kFC);
-    p(quad_count(l + 1), quad_count(n));
-  }
-}
-bool scipy_exactly(const ContactSet& cs, const Quad& q) {  // the rule exactly: origin strictly inside
-  return flt::exact_rule(cs, q, flt::ExactRule::kStrictAtLeast, 0.0);
-}
-bool scipy_avail() { return scipy_available(); }
 
-bool findints_faithful_exact_quad(const ContactSet& cs, const Quad& q) {
-  ContactSet four;
-  four.dim = cs.dim;
-  for (auto i : q) four.contacts.push_back(cs.contacts[i]);
-  BitVec b(1);
-  ex::findints_faithful_exact_all(four, b, Progress{});
-  return b.get(0);
-}
-const flt::PlanarFloatMethod kScipyOps{scipy_run_all, scipy_decide, flt::peer_wrenches, scipy_exactly, scipy_avail, ""};
-
-std::vector<Method> build() {
-  const std::string in = "planar-frictionless-4";
-  std::vector<Method> r;
-  r.push_back(float_method("naive", "thesis ch. IV §4.4.1 (direct test, Prop. 2.9), double", flt::naive));
-  r.push_back(float_method("naive-fma", "thesis ch. IV §4.4.1, double, FMA contraction", flt::naive_fma));
-  r.push_back(float_method("naive-corrected", "thesis ch. IV §4.4.1, flat cones rejected (fcv's correction)",
-                           flt::naive_corrected));
-  r.push_back(float_method("naive-ld", "thesis ch. IV §4.4.1, long double", flt::naive_ld));
-  r.push_back(float_method("findints", "thesis ch. IV Algorithm 1 + FINDINTS §4.3 (NSC-AL), double", flt::findints,
-                           ex::findints_faithful_exact_all));
-  r.back().exact_eval = findints_faithful_exact_quad;
-  r.push_back(float_method("findints-corrected",
-                           "thesis ch. IV FINDINTS, zero dual points along -(v_x, v_y) (fcv's correction), double",
-                           flt::findints_corrected, ex::findints_exact_all));
-  r.back().exact_eval = ex::findints_exact_decide;
-  r.push_back(Method{"findints-exact", Tier::Exact, "thesis ch. IV FINDINTS, every comparison an exact predicate",
-                     Contract::DecidesFC, in, ex::findints_exact_all, ex::findints_exact_decide, nullptr, nullptr, "",
-                     ex::findints_exact_stream});
-  r.push_back(float_method("qd", "Q-distance test, Zhu, Ding & Wang 2003 (thesis' QD), double", flt::qd));
-  r.push_back(peer("qhull-graspit", "GraspIt! src/gws.cpp: qhull 'Pp n Qx C-0.0001', offset <= 0 inside",
-                   flt::qhull_graspit, flt::qhull_graspit_status));
-  r.push_back(peer("qhull-openrave", "OpenRAVE grasper: qhull 'Tv FA', offsets < 0 and |offset| >= 1e-15",
-                   flt::qhull_openrave, flt::qhull_openrave_status));
-  r.push_back(peer("qhull-simox", "Simox GraspStudio: qhull 'QJ FA' on float wrenches, offsets <= 1e-4",
-                   flt::qhull_simox, flt::qhull_simox_status));
-  {
-    Method m = float_method("scipy-hull", "scipy.spatial.ConvexHull defaults (Python), offsets < 0", kScipyOps);
-    m.status_batch = scipy_hull_status;
-    m.why_unavailable = scipy_why_unavailable();
-    r.push_back(m);
-  }
-  r.push_back(Method{"exact", Tier::Exact, "DESIGN.md §6, seed 004 Lemma 1: memoised filtered exact signs",
-                     Contract::DecidesFC, in, exact_all, ex::planar_fc_exact, nullptr, nullptr, ""});
-  r.push_back(Method{"exact-gmp", Tier::Exact, "DESIGN.md §6, seed 004 Lemma 1: plain GMP cofactors",
-                     Contract::DecidesFC, in, ex::planar_fc_gmp_all, ex::planar_fc_gmp, nullptr, nullptr, ""});
-  r.push_back(Method{"quickhull", Tier::Oracle, "thesis ch. IV §4.4 reference: CGAL quickhull, exact kernel",
-                     Contract::DecidesFC, in, orc::quickhull_fc_all, orc::quickhull_fc, nullptr, nullptr, ""});
-  r.push_back(Method{"lp", Tier::Oracle, "exact LP positive span (CGAL QP solver over Gmpq)", Contract::DecidesFC,
-                     in, orc::lp_planar_fc_all, orc::lp_planar_fc, nullptr, nullptr, ""});
-  append_spatial_methods(r);
+std::deque<Method>& mutable_registry() {
+  static std::deque<Method> r = build();
   return r;
 }
 
 }  // namespace
 
-const std::vector<Method>& registry() {
-  static const std::vector<Method> r = build();
-  return r;
+const std::deque<Method>& registry() { return mutable_registry(); }
+
+const Method& register_method(Method m) {
+  if (m.name().empty() || find_method(m.name())) throw std::invalid_argument("method name '" + m.name() + "' is taken");
+  if (!m.decide) throw std::invalid_argument("method '" + m.name() + "' has no decide");
+  mutable_registry().push_back(std::move(m));
+  return mutable_registry().back();
 }
 
 const Method* find_method(const std::string& name) {
   for (const auto& m : registry())
-    if (m.name == name) return &m;
+    if (m.name() == name) return &m;
   return nullptr;
+}
+
+const Method& judge_of(Domain d) {
+  for (const auto& m : registry())
+    if (m.info.domain == d && m.info.has_tag("judge")) return m;
+  throw std::logic_error("registry: no judge for " + std::string(domain_name(d)));
+}
+
+std::vector<const Method*> methods_with(Domain d, const std::string& tag, Tier tier) {
+  std::vector<const Method*> out;
+  for (const auto& m : registry())
+    if (m.info.domain == d && m.info.tier == tier && (tag.empty() || m.info.has_tag(tag)) && m.is_available())
+      out.push_back(&m);
+  return out;
 }
 
 }  // namespace fcv

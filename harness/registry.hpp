@@ -1,57 +1,26 @@
-// harness/registry.hpp — the method registry (DESIGN.md §1). A method is a small value: name, tier, source,
-// contract, input kind, and functions. The runner knows nothing about any single method.
+// harness/registry.hpp — every method fcv knows, in one list (docs/architecture.md §Registry). A method is the
+// descriptor of model/method.hpp, made by its file's make_…(); the registry joins a float method to its exact
+// evaluation (which lives in exact/, below which float/ cannot see) and nothing else. The harness knows nothing
+// about any single method: it runs what a descriptor offers and chooses by tier, contract, domain and tags.
 #pragma once
+#include <deque>
 #include <string>
 #include <vector>
 
-#include "float/planar_float_method.hpp"
-#include "model/contacts.hpp"
-#include "model/quad.hpp"
+#include "model/method.hpp"
 
 namespace fcv {
 
-enum class Tier { Float, Exact, Oracle };
-enum class Contract { DecidesFC, Necessary, Sufficient };
-
-const char* tier_name(Tier t);
-const char* contract_name(Contract c);
-
-struct Method {
-  std::string name;
-  Tier tier;
-  std::string source;    // paper + section
-  Contract contract;
-  std::string input;     // "planar-frictionless-4", ...
-  void (*run_all)(const ContactSet&, BitVec&, const Progress&);
-  bool (*decide)(const ContactSet&, const Quad&);
-  const flt::PlanarFloatMethod* float_ops = nullptr;  // float methods: wrenches + exact evaluation, for attribution
-  bool (*available)() = nullptr;                      // null: always available
-  std::string why_unavailable;
-  // Enumerators: stream FC quadruples grouped by anchor (fcv enumerate uses it; nothing O(n⁴) is stored).
-  void (*enumerate)(const ContactSet&, const QuadSink&, const Progress&) = nullptr;
-  // Float methods whose exact evaluation is a whole-set run (enumerators): the same algorithm with every decision
-  // made exactly, all quadruples; used for attribution instead of float_ops->decide_exactly.
-  void (*exactly_all)(const ContactSet&, BitVec&, const Progress&) = nullptr;
-  // Hull-based peers: a status per quadruple (0 not FC, 1 FC, 2 hull failed — answered "not FC", counted apart),
-  // one at a time or for a batch (the Python peer).
-  std::uint8_t (*status)(const ContactSet&, const Quad&) = nullptr;
-  void (*status_batch)(const ContactSet&, const std::vector<Quad>&, std::vector<std::uint8_t>&) = nullptr;
-  bool hull_based() const { return status != nullptr || status_batch != nullptr; }
-  // Enumerators: the same exact evaluation for one quadruple (Algorithm 1 on its four contacts decides it alone).
-  bool (*exact_eval)(const ContactSet&, const Quad&) = nullptr;
-  bool is_available() const { return available == nullptr || available(); }
-  // Spatial methods: what a fault that persists in the exact evaluation (exact_eval) is called in tables —
-  // "linearization" for the polyhedral peers, "algorithmic" otherwise; status 2 is a hull/solver failure.
-  const char* algorithmic_label = "algorithmic";
-  bool hull_flag = false;  // status 2 means "hull failed" (qhull) rather than "solver failed"
-  bool spatial() const { return input.rfind("spatial", 0) == 0; }
-  // Filters: which test and sub-case decided a grasp ("test N / branch"), for the method itself and for its exact
-  // evaluation (soundness violations are tallied per test and branch).
-  std::string (*explain)(const ContactSet&, const Quad&) = nullptr;
-  std::string (*explain_exact)(const ContactSet&, const Quad&) = nullptr;
-};
-
-const std::vector<Method>& registry();
+// The methods, in their order. A deque: a method's address never changes (results point to their methods).
+const std::deque<Method>& registry();
 const Method* find_method(const std::string& name);  // null when unknown
+// Adds a method at the end of the list (a method defined outside the library: a test's toy method, a plugin); its
+// name must be new (std::invalid_argument otherwise). Every comparison, campaign and report made afterwards sees
+// it like any other, by its tier, domain and tags.
+const Method& register_method(Method m);
+// The domain's judge (the method tagged "judge"): the default oracle of every comparison.
+const Method& judge_of(Domain d);
+// The available methods of a domain with a tag, in registry order ("" : every tag).
+std::vector<const Method*> methods_with(Domain d, const std::string& tag, Tier tier);
 
 }  // namespace fcv

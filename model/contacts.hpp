@@ -1,6 +1,6 @@
 // model/contacts.hpp — contacts and contact sets (2D now, 3D-ready).
 // A contact is a point p and an inward normal n, both given as IEEE doubles that are taken as exact rationals
-// (DESIGN.md §2). Normals need not be unit length.
+// (docs/numbers.md). Normals need not be unit length.
 #pragma once
 #include <array>
 #include <cstddef>

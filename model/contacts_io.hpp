@@ -1,4 +1,4 @@
-// model/contacts_io.hpp — reader and writer of the contacts file format (DESIGN.md §4, fixed).
+// model/contacts_io.hpp — reader and writer of the contacts file format (docs/formats.md, fixed).
 //
 //   fcv-contacts 1
 //   object NAME          [A-Za-z0-9_.-]+

@@ -1,4 +1,4 @@
-// model/exact_number.hpp — exact conversion of doubles (DESIGN.md §2): a double is the rational it denotes.
+// model/exact_number.hpp — exact conversion of doubles (docs/numbers.md): a double is the rational it denotes.
 // GMP's mpq_set_d is exact for finite doubles; no decimal strings are involved.
 #pragma once
 #include <gmpxx.h>

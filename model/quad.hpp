@@ -1,7 +1,7 @@
 // model/quad.hpp — quadruples of contacts, their colex ranks, and verdict bit vectors.
 // Every "all quadruples" run in fcv visits i<j<k<l in colex order (l outermost, i innermost): the colex rank
 // C(l,4)+C(k,3)+C(j,2)+i is then a running counter, so a verdict per quadruple is one bit of a dense vector.
-// Quadruple lists (DESIGN.md §4) are written in lexicographic order; quad_rank converts.
+// Quadruple lists (docs/formats.md) are written in lexicographic order; quad_rank converts.
 #pragma once
 #include <array>
 #include <bit>

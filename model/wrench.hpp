@@ -1,4 +1,4 @@
-// model/wrench.hpp — planar frictionless wrenches (DESIGN.md §6).
+// model/wrench.hpp — planar frictionless wrenches (docs/background.md).
 // The wrench of a contact at p with inward normal n is w = (n_x, n_y, p_x n_y − p_y n_x) ∈ R³.
 // Float code computes it in its own scalar (float/); exact code needs it exactly. PlanarWrenchExpr keeps the
 // torque as the unevaluated expression a·b − c·d over doubles, so any exact tier can evaluate it without rounding,

@@ -11,20 +11,11 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
 #include "model/exact_number.hpp"
+#include "support/parallel.hpp"
 
 namespace fcv::orc {
-
-const char* verdict_name(Verdict v) {
-  switch (v) {
-    case Verdict::NotFC: return "not-fc";
-    case Verdict::FC: return "fc";
-    case Verdict::Undecided: return "undecided";
-  }
-  return "?";
-}
 
 namespace {
 
@@ -751,27 +742,58 @@ Certificate CompleteOracle::decide(const std::vector<std::uint32_t>& idx, int ma
   return c;
 }
 
-void complete_status_batch(const ContactSet& cs, const std::vector<Quad>& quads, std::vector<std::uint8_t>& status,
-                           std::vector<Certificate>* certs, int max_bits) {
+void complete_batch(const ContactSet& cs, const std::vector<Quad>& quads, std::vector<Verdict>& verdicts,
+                    std::vector<Certificate>* certs, int max_bits) {
   const CompleteOracle o(cs);
-  status.assign(quads.size(), 0);
+  verdicts.assign(quads.size(), Verdict::Undecided);
   if (certs) certs->assign(quads.size(), Certificate{});
-  const std::size_t threads = quads.size() >= 64 ? 2 : 1;
-  auto work = [&](std::size_t t) {
-    for (std::size_t i = t; i < quads.size(); i += threads) {
-      const auto& q = quads[i];
-      Certificate c = o.decide({q[0], q[1], q[2], q[3]}, max_bits);
-      status[i] = static_cast<std::uint8_t>(c.verdict);
-      if (certs) (*certs)[i] = std::move(c);
+  parallel_for(quads.size(), [&](std::size_t i) {
+    const auto& q = quads[i];
+    Certificate c = o.decide({q[0], q[1], q[2], q[3]}, max_bits);
+    verdicts[i] = c.verdict;
+    if (certs) (*certs)[i] = std::move(c);
+  }, 32);
+}
+
+std::string certificate_json(const Quad& q, const Certificate& c) {
+  std::string s = "{\"quad\":[" + std::to_string(q[0]) + "," + std::to_string(q[1]) + "," + std::to_string(q[2]) +
+                  "," + std::to_string(q[3]) + "],\"verdict\":\"" + verdict_name(c.verdict) + "\",\"stage\":\"" +
+                  c.stage + "\"";
+  if (c.verdict == Verdict::FC) {
+    s += ",\"forces\":[";
+    for (std::size_t i = 0; i < c.forces.size(); ++i) {
+      s += i ? ",[" : "[";
+      for (std::size_t d = 0; d < 3; ++d) s += (d ? ",\"" : "\"") + rational_string(c.forces[i][d]) + "\"";
+      s += "]";
+    }
+    s += "]";
+  } else if (c.verdict == Verdict::NotFC) {
+    s += ",\"direction\":[";
+    for (std::size_t d = 0; d < 6; ++d) s += (d ? ",\"" : "\"") + rational_string(c.direction[d]) + "\"";
+    s += "]";
+  }
+  return s + "}";
+}
+
+Method make_complete() {
+  Method m;
+  m.info = {"complete", Tier::Oracle, Contract::DecidesFC, Domain::SpatialFrictional,
+            "seed 000 §7.1 (Han et al.), seed 004 Prop. 1: certified quadratic-cone FC (exact checks)",
+            {"spatial-oracle", "judge"}};
+  m.decide = [](const ContactSet& cs, const Quads& qs, std::vector<Verdict>& out) {
+    complete_batch(cs, qs, out, nullptr, 256);
+  };
+  m.certify = [](const ContactSet& cs, const Quads& qs, int max_bits, bool with_certificates, CertifiedBatch& out) {
+    std::vector<Certificate> certs;
+    complete_batch(cs, qs, out.verdicts, &certs, max_bits);
+    out.stages.resize(qs.size());
+    out.certificates.clear();
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      out.stages[i] = certs[i].stage;
+      if (with_certificates) out.certificates.push_back(certificate_json(qs[i], certs[i]));
     }
   };
-  if (threads == 1) {
-    work(0);
-  } else {
-    std::thread other(work, 1);
-    work(0);
-    other.join();
-  }
+  return m;
 }
 
 }  // namespace fcv::orc

@@ -1,7 +1,7 @@
 // oracle/complete.hpp — `complete`: exact force closure of any number (≥ 1) of hard contacts with true quadratic
 // (Coulomb) friction cones, every verdict backed by a certificate that is checked in exact rational arithmetic.
 // Source: seed 000 §2 and §7.1 (Han, Trinkle & Li: FC ⇔ non-marginal equilibrium on the null space of G, rank 6),
-// seed 004 §2 Proposition 1 (non-marginal equilibrium ⇒ force closure), DESIGN.md §2 and §6.
+// seed 004 §2 Proposition 1 (non-marginal equilibrium ⇒ force closure), docs/numbers.md and docs/background.md.
 // Contract: decides FC (with a third answer, `undecided`, for marginal grasps where no rational certificate was
 // found within the refinement budget; counted apart, never folded into FC or not FC).
 //
@@ -29,7 +29,7 @@
 //      about the line through them): after each precision, the last dual direction is projected exactly onto
 //      { u_i = 0 } for the contacts where u_i vanishes numerically (at μ = 0 onto the hyperplanes v·w_i = 0 of the
 //      active contacts), and checked.
-// No code is shared with float/ or exact/ (DESIGN.md §1): only model/, GMP, MPFR, Eigen, Boost.Multiprecision.
+// No code is shared with float/ or exact/ (docs/architecture.md): only model/, GMP, MPFR, Eigen, Boost.Multiprecision.
 #pragma once
 #include <gmpxx.h>
 
@@ -39,12 +39,12 @@
 #include <vector>
 
 #include "model/contacts.hpp"
+#include "model/method.hpp"
 #include "model/quad.hpp"
 
 namespace fcv::orc {
 
-enum class Verdict : std::uint8_t { NotFC = 0, FC = 1, Undecided = 2 };
-const char* verdict_name(Verdict v);  // "not-fc", "fc", "undecided"
+// Verdicts are fcv::Verdict (model/method.hpp): NotFC, FC, or Undecided (no certificate either way).
 
 struct Certificate {
   Verdict verdict = Verdict::Undecided;
@@ -80,9 +80,13 @@ class CompleteOracle {
   std::vector<QContact> q_;
 };
 
-// Registry adaptor: a verdict per quadruple (0 not FC, 1 FC, 2 undecided), one oracle for the batch; with certs,
-// the certificates too (same order); max_bits as for decide().
-void complete_status_batch(const ContactSet& cs, const std::vector<Quad>& quads, std::vector<std::uint8_t>& status,
-                           std::vector<Certificate>* certs = nullptr, int max_bits = 256);
+// A verdict per quadruple, one oracle for the batch (in parallel: support/parallel.hpp); with certs, the
+// certificates too (same order); max_bits as for decide().
+void complete_batch(const ContactSet& cs, const std::vector<Quad>& quads, std::vector<Verdict>& verdicts,
+                    std::vector<Certificate>* certs = nullptr, int max_bits = 256);
+// One certificate as a JSON object of the certificates file (docs/formats.md §Certificates).
+std::string certificate_json(const Quad& q, const Certificate& c);
+// The method `complete`: decides, and certifies (verdicts with their certificates' stages).
+Method make_complete();
 
 }  // namespace fcv::orc

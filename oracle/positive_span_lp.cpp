@@ -68,4 +68,9 @@ void lp_planar_fc_all(const ContactSet& cs, BitVec& out, const Progress& progres
                       });
 }
 
+Method make_lp() {
+  return planar_method({"lp", Tier::Oracle, Contract::DecidesFC, Domain::PlanarFrictionless,
+                        "exact LP positive span (CGAL QP solver over Gmpq)", {"planar-oracle"}},
+                       lp_planar_fc, lp_planar_fc_all);
+}
 }  // namespace fcv::orc

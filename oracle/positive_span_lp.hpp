@@ -1,5 +1,5 @@
 // oracle/positive_span_lp.hpp — exact LP oracle: does a finite set of vectors positively span R^d?
-// Source: DESIGN.md §6 (positive span ⇔ FC); the characterisation used is the classical one (Davis 1954):
+// Source: docs/background.md (positive span ⇔ FC); the characterisation used is the classical one (Davis 1954):
 // V = {v_1..v_m} positively spans R^d ⇔ V spans R^d linearly and some λ > 0 has Σ λ_i v_i = 0.
 // Since the condition is invariant under scaling λ, "λ > 0" is the LP feasibility problem λ_i ≥ 1, V λ = 0,
 // solved exactly by CGAL's linear-programming solver over Gmpq; the rank is exact Gaussian elimination over mpq.
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "model/contacts.hpp"
+#include "model/method.hpp"
 #include "model/quad.hpp"
 
 namespace fcv::orc {
@@ -23,5 +24,7 @@ std::size_t exact_rank(std::vector<std::vector<mpq_class>> rows);
 // Planar frictionless adaptor: the wrenches of the quadruple's contacts, computed exactly.
 bool lp_planar_fc(const ContactSet& cs, const Quad& q);
 void lp_planar_fc_all(const ContactSet& cs, BitVec& out, const Progress& progress);
+
+Method make_lp();  // the method `lp` (planar)
 
 }  // namespace fcv::orc

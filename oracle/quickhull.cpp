@@ -1,13 +1,14 @@
 // oracle/quickhull.cpp — see quickhull.hpp.
 #include "oracle/quickhull.hpp"
 
+#include "support/parallel.hpp"
+
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/convex_hull_3.h>
 
 #include <algorithm>
 #include <atomic>
-#include <thread>
 #include <vector>
 
 namespace fcv::orc {
@@ -52,39 +53,36 @@ bool quickhull_fc(const ContactSet& cs, const Quad& q) {
 }
 
 // All quadruples, colex order. A hull of four points costs ~16 µs in CGAL (the hull machinery, not the predicates),
-// so the l-range is split between the machine's cores; each thread builds its own lazy-exact points (no lazy
-// object is shared between threads) and sets its verdict bits with atomic ORs.
+// so the l-range is split over the parallel loop; each task builds its own lazy-exact points (no lazy object is
+// shared between threads) and sets its verdict bits with atomic ORs.
 void quickhull_fc_all(const ContactSet& cs, BitVec& out, const Progress& progress) {
   const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
-  const unsigned threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
-  std::atomic<std::uint64_t> done{0};
   const std::uint64_t total = quad_count(n);
-  auto work = [&](unsigned t) {
+  std::fill(out.words().begin(), out.words().end(), 0);
+  // one top index l per task (support/parallel.hpp); each task builds its own lazy-exact points
+  parallel_for(n > 3 ? n - 3 : 0, [&](std::size_t t) {
+    const std::uint32_t l = static_cast<std::uint32_t>(t) + 3;
     std::vector<P3> w;
     for (const auto& c : cs.contacts) w.push_back(wrench_point(c));
     std::vector<P3> pts(4);
-    for (std::uint32_t l = 3 + t; l < n; l += threads) {  // interleaved l: balanced work
-      std::uint64_t rank = quad_count(l);
-      for (std::uint32_t k = 2; k < l; ++k)
-        for (std::uint32_t j = 1; j < k; ++j)
-          for (std::uint32_t i = 0; i < j; ++i, ++rank) {
-            pts[0] = w[i];
-            pts[1] = w[j];
-            pts[2] = w[k];
-            pts[3] = w[l];
-            if (origin_strictly_inside(pts))
-              std::atomic_ref<std::uint64_t>(out.words()[rank >> 6]).fetch_or(std::uint64_t{1} << (rank & 63));
-          }
-      const std::uint64_t d = done.fetch_add(quad_count(l + 1) - quad_count(l)) + quad_count(l + 1) - quad_count(l);
-      if (t == 0) progress(d, total);
-    }
-  };
-  std::fill(out.words().begin(), out.words().end(), 0);
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
+    std::uint64_t rank = quad_count(l);
+    for (std::uint32_t k = 2; k < l; ++k)
+      for (std::uint32_t j = 1; j < k; ++j)
+        for (std::uint32_t i = 0; i < j; ++i, ++rank) {
+          pts[0] = w[i];
+          pts[1] = w[j];
+          pts[2] = w[k];
+          pts[3] = w[l];
+          if (origin_strictly_inside(pts))
+            std::atomic_ref<std::uint64_t>(out.words()[rank >> 6]).fetch_or(std::uint64_t{1} << (rank & 63));
+        }
+  }, 1);
   progress(total, total);
 }
 
+Method make_quickhull() {
+  return planar_method({"quickhull", Tier::Oracle, Contract::DecidesFC, Domain::PlanarFrictionless,
+                        "thesis ch. IV §4.4 reference: CGAL quickhull, exact kernel", {"planar-oracle"}},
+                       quickhull_fc, quickhull_fc_all);
+}
 }  // namespace fcv::orc

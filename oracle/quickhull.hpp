@@ -6,11 +6,14 @@
 // Independent of float/ and exact/: it includes model/ and CGAL only.
 #pragma once
 #include "model/contacts.hpp"
+#include "model/method.hpp"
 #include "model/quad.hpp"
 
 namespace fcv::orc {
 
 bool quickhull_fc(const ContactSet& cs, const Quad& q);
 void quickhull_fc_all(const ContactSet& cs, BitVec& out, const Progress& progress);
+
+Method make_quickhull();  // the method `quickhull`
 
 }  // namespace fcv::orc

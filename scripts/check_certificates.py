@@ -33,7 +33,7 @@ reported as `invalid: file: ...`).
 COVERAGE (--compare-json PATH, the JSON that the same `fcv compare FILE3D --methods complete,... --certificates
 C.json --json PATH` run wrote).  Each disagreement is one `invalid: compare: ...` line:
   * its input.n equals the contacts file's count, its input.dim is 3, its input.object and input.file equal those
-    of C.json, and its input.mu (a double printed with 10 significant digits) is the contacts file's mu so printed;
+    of C.json, and its input.mu (a double, written so that it reads back exactly) is the contacts file's mu;
   * the number of certificates equals its "queries" (and its sample.count when there is a "sample" object);
   * no quadruple (as a set of indices) has two certificates;
   * without a "sample" object the run was on all quadruples: every one of the C(n, 4) quadruples of the n contacts
@@ -522,9 +522,9 @@ def compare_mismatches(cmp, doc, contacts, keys, counts, total):
             out.append('compare JSON input.%s is %s, the certificate file has %s'
                        % (k, json.dumps(ci[k]), json.dumps(di[k])))
     if 'mu' in ci:
-        want = '%.10g' % float(contacts.mu)
-        if not isinstance(ci['mu'], (int, float)) or isinstance(ci['mu'], bool) or ci['mu'] != float(want):
-            out.append('compare JSON input.mu is %s, the contacts file mu is %s' % (json.dumps(ci['mu']), want))
+        want = float(contacts.mu)  # the double the file holds; fcv writes it so that it reads back exactly
+        if not isinstance(ci['mu'], (int, float)) or isinstance(ci['mu'], bool) or float(ci['mu']) != want:
+            out.append('compare JSON input.mu is %s, the contacts file mu is %s' % (json.dumps(ci['mu']), repr(want)))
     if cmp['queries'] != total:
         out.append('compare JSON has %d queries, the certificate file has %d certificates' % (cmp['queries'], total))
     sample = cmp.get('sample')

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Writes float/angle.cpp: the octant constants of fcv's own atan2 (float/angle.hpp), from mpmath at 200 bits.
+"""Writes algo/angle.cpp: the octant constants of fcv's own atan2 (algo/angle.hpp), from mpmath at 200 bits.
 
 For c = k/32, k = 0 … 32, the constants atan c, π/2 − atan c, π − atan c and π/2 + atan c, each as a pair
 hi + lo of doubles: hi rounded to nearest, lo the remainder rounded to nearest. Deterministic: the same bytes on
 every run (a pytest regenerates the file and compares).
-usage: gen_angle_table.py [OUT]   (default: float/angle.cpp beside this script's repository)
+usage: gen_angle_table.py [OUT]   (default: algo/angle.cpp beside this script's repository)
 """
 import os
 import sys
@@ -13,7 +13,7 @@ import mpmath
 
 
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), '..', 'float', 'angle.cpp')
+    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), '..', 'algo', 'angle.cpp')
     mpmath.mp.prec = 200
     half_pi, pi = mpmath.pi / 2, mpmath.pi
     rows = [[], [], [], []]
@@ -32,9 +32,9 @@ def main():
             lines.append('     {' + ',\n      '.join(chunks) + '}')
         return ',\n'.join(lines)
 
-    text = ('// float/angle.cpp — written by scripts/gen_angle_table.py; do not edit. The octant constants of fcv\'s own\n'
-            '// atan2 (float/angle.hpp): for c = k/32, rows atan c, π/2 − atan c, π − atan c, π/2 + atan c, as hi + lo.\n'
-            '#include "float/angle.hpp"\n\n'
+    text = ('// algo/angle.cpp — written by scripts/gen_angle_table.py; do not edit. The octant constants of fcv\'s own\n'
+            '// atan2 (algo/angle.hpp): for c = k/32, rows atan c, π/2 − atan c, π − atan c, π/2 + atan c, as hi + lo.\n'
+            '#include "algo/angle.hpp"\n\n'
             'namespace fcv::flt::angle_detail {\n\n'
             'const OctantTable kOctants = {\n'
             '    {\n' + table(0) + '},\n'

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generate fcv's 2D corpus (DESIGN.md §7): ten planar objects, 200 contacts each, as hex-float contacts files.
+"""Generate fcv's 2D corpus (docs/corpus.md): ten planar objects, 200 contacts each, as hex-float contacts files.
 
 Every coordinate is computed in mpmath at 256 bits and rounded once, to nearest, to a double; Python's
 random.Random (Mersenne Twister, fixed seeds) draws the boundary parameters. So the same script writes the same

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Idempotent: installs every dependency of fcv from Debian packages and PyPI.
-#   C++: CGAL, GMP (+gmpxx), MPFR, Eigen, GoogleTest, Boost, qhull (libqhull_r), CMake, Ninja;
+#   C++: CGAL, GMP (+gmpxx), MPFR, Eigen, GoogleTest, Boost, qhull (libqhull_r), CLI11, oneTBB, CMake, Ninja;
 #        clang with libFuzzer and the sanitizers (fuzz/build.sh)
 #   Python: a virtual environment in .venv with sympy, mpmath, numpy, scipy, matplotlib, pytest, cvxpy, clarabel
 # Safe to run again: apt-get and pip skip what is already there.
@@ -9,6 +9,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 
 debs=(build-essential cmake ninja-build pkg-config
       libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libgtest-dev libboost-dev libqhull-dev
+      libcli11-dev libtbb-dev
       clang libclang-rt-14-dev
       python3-venv)
 

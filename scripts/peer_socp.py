@@ -46,7 +46,7 @@ pays for building and canonicalising its problem (its WALL_SECONDS is some milli
 projectors) are computed once for the whole contact set before any grasp is timed.
 
 usage: peer_socp.py CONTACTS QUADS OUT
-    CONTACTS  an fcv contacts file (DESIGN.md §4); only `dim 3` is accepted.
+    CONTACTS  an fcv contacts file (docs/formats.md); only `dim 3` is accepted.
     QUADS     one grasp per line: whitespace-separated 0-based contact indices (normally 4; any k ≥ 2).
     OUT       written with one line per grasp: `STATUS WALL_SECONDS SOLVER_SECONDS`, where WALL_SECONDS is the
               wall time in Python of the whole per-grasp decision (parameter update + problem.solve + rank test)

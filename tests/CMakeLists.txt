@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(FCV_TESTS test_contacts_io test_degenerate test_agreement test_lp test_naive test_harness test_findints test_peers test_regressions
-    test_complete test_fuzz_spatial test_nsc_filter test_angle test_findints_paths test_exact_tier test_exact_geometry)
+    test_complete test_fuzz_spatial test_nsc_filter test_angle test_findints_paths test_exact_tier test_exact_geometry
+    test_toy_method)
 foreach(t ${FCV_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE fcv_harness GTest::gtest_main)
@@ -20,6 +21,7 @@ add_test(NAME bench_nsc_smoke COMMAND fcv_bench_nsc --grasps 50 --reps 1)
 add_test(NAME fuzz_smoke COMMAND fcv fuzz --count 128 --seed 7 --quiet)
 add_test(NAME fuzz_seconds_smoke COMMAND fcv fuzz --seconds 10 --seed 11 --quiet)
 set_tests_properties(fuzz_smoke fuzz_seconds_smoke PROPERTIES TIMEOUT 120)
-# -ffp-contract=off everywhere: no object file of float/ or model/ but naive_fma's holds an FMA instruction.
+# -ffp-contract=off everywhere: no object file of float/, algo/, model/ or peers/ but naive_fma's holds an FMA instruction.
 add_test(NAME no_fma_outside_naive_fma
-         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_no_fma.sh $<TARGET_OBJECTS:fcv_float> $<TARGET_OBJECTS:fcv_model>)
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_no_fma.sh $<TARGET_OBJECTS:fcv_float> $<TARGET_OBJECTS:fcv_algo>
+                 $<TARGET_OBJECTS:fcv_model> $<TARGET_OBJECTS:fcv_peers>)

@@ -1,5 +1,5 @@
 // tests/python_checker.hpp — certificates judged by the independent checker: the contact set is written to a file,
-// `compare_spatial` (oracle complete) writes its certificates and compare JSON for the given quadruples, and
+// `compare` (the spatial judge, complete) writes its certificates and compare JSON for the given quadruples, and
 // scripts/check_certificates.py (exact rationals in Python, no code shared with the C++) re-verifies every one of
 // them, with --compare-json (the certificates cover exactly the compared queries) and --max-undecided equal to the
 // undecided count the compare reported. A test asserting CompleteOracle::valid on a certificate that decide() already
@@ -14,7 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "harness/compare3d.hpp"
+#include "harness/compare.hpp"
+#include "harness/compare_render.hpp"
 #include "model/contacts_io.hpp"
 
 namespace fcv::testing_support {
@@ -34,13 +35,13 @@ inline PythonCheck python_check_certificates(const ContactSet& set, const std::v
   cs.file = (dir / "set.contacts").string();
   if (cs.object.empty()) cs.object = "test";
   write_contacts_file(cs.file, cs, "written by tests/python_checker.hpp");
-  SpatialOptions so;
+  CompareOptions so;
   so.progress = false;
   so.quads = &qs;
   so.certificates = (dir / "certs.json").string();
-  const SpatialCompareResult r = compare_spatial(cs, {}, so);
+  const CompareResult r = compare(cs, {}, so);
   Json j;
-  compare_spatial_json(j, r, false);
+  compare_json(j, r, false);
   std::ofstream((dir / "compare.json").string()) << j.str() << "\n";
   const std::string src = FCV_SOURCE_DIR;
   const std::string cmd = src + "/.venv/bin/python " + src + "/scripts/check_certificates.py " + so.certificates +

@@ -92,9 +92,9 @@ TEST(Agreement, HundredThousandRandomQuadruples) {
         for (int k = 0; k < 4; ++k)
           cs.contacts.push_back(g == 1 ? grid_contact(rng) : g == 2 ? random_contact(rng) : circle_contact(rng));
       }
-      const bool e = ex->decide(cs, q);
-      ASSERT_EQ(e, gm->decide(cs, q)) << "generator " << g << " #" << i;
-      ASSERT_EQ(e, qh->decide(cs, q)) << "generator " << g << " #" << i;
+      const bool e = decides_fc(*ex, cs, q);
+      ASSERT_EQ(e, decides_fc(*gm, cs, q)) << "generator " << g << " #" << i;
+      ASSERT_EQ(e, decides_fc(*qh, cs, q)) << "generator " << g << " #" << i;
       fc += e;
       fc_by_generator[g] += e;
     }

@@ -1,4 +1,4 @@
-// tests/test_angle.cpp — fcv's own atan2 (float/angle.hpp) against MPFR's correctly rounded atan2: every octant
+// tests/test_angle.cpp — fcv's own atan2 (algo/angle.hpp) against MPFR's correctly rounded atan2: every octant
 // constant is correctly rounded (hi) with its remainder (lo); on 10⁶ arguments spread over all octants, over
 // exponents and near the reduction's breakpoints, the error is at most 2 ulp (the maximum is printed);
 // zeros, infinities and NaN give std::atan2's results; the two-lane version equals two single calls bit for bit.
@@ -10,7 +10,7 @@
 #include <cstring>
 #include <limits>
 
-#include "float/angle.hpp"
+#include "algo/angle.hpp"
 #include "model/sample.hpp"
 
 using fcv::flt::fatan2;

@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "harness/compare.hpp"
-#include "harness/spatial.hpp"
+#include "peers/linearized.hpp"
 #include "model/contacts_io.hpp"
 #include "model/exact_number.hpp"
 #include "model/sample.hpp"
@@ -18,7 +18,7 @@
 #include "oracle/positive_span_lp.hpp"
 
 using namespace fcv;
-using orc::Verdict;
+
 
 namespace {
 
@@ -51,8 +51,8 @@ orc::Certificate decide(const ContactSet& cs) {
   orc::Certificate c = o.decide(idx);
   if (cs.size() == 4) {
     const auto pc = fcv::testing_support::python_check_certificates(cs, {Quad{0, 1, 2, 3}});
-    EXPECT_EQ(pc.status, 0) << orc::verdict_name(c.verdict) << ": " << pc.output;
-    EXPECT_EQ(pc.fc, c.verdict == orc::Verdict::FC ? 1u : 0u);
+    EXPECT_EQ(pc.status, 0) << verdict_name(c.verdict) << ": " << pc.output;
+    EXPECT_EQ(pc.fc, c.verdict == Verdict::FC ? 1u : 0u);
   }
   return c;
 }
@@ -264,5 +264,5 @@ TEST(Complete, BadlyScaledMarginalGraspFoundByTheFuzzer) {
   EXPECT_EQ(pc.status, 0) << pc.output;
   EXPECT_EQ(pc.not_fc, 1u);
   std::printf("[complete] fuzz marginal grasp: %s (stage %s); 8-edge pyramid at 256 bits + exact LP: %s\n",
-              orc::verdict_name(c.verdict), c.stage.c_str(), linearized_fc(cs, idx, 8, true) ? "FC" : "not FC");
+              verdict_name(c.verdict), c.stage.c_str(), linearized_fc(cs, idx, 8, true) ? "FC" : "not FC");
 }

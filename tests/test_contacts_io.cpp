@@ -1,4 +1,4 @@
-// tests/test_contacts_io.cpp — the contacts-file reader and writer (DESIGN.md §4): valid files, every defect with
+// tests/test_contacts_io.cpp — the contacts-file reader and writer (docs/formats.md): valid files, every defect with
 // its line, %a round trips against the stored corpus, and a mutation campaign: the reader never crashes.
 #include <gtest/gtest.h>
 

@@ -82,7 +82,7 @@ TEST(Degenerate, ExactTiersGiveTheKnownVerdictInEveryOrder) {
       for (const char* n : names) {
         const Method* m = find_method(n);
         ASSERT_NE(m, nullptr);
-        const bool v = m->float_ops ? m->float_ops->decide_exactly(cs, q) : m->decide(cs, q);
+        const bool v = m->exactly ? m->exactly(cs, q) : decides_fc(*m, cs, q);
         EXPECT_EQ(v, c.fc) << c.name << " / " << n << " order " << order[0] << order[1] << order[2] << order[3];
       }
       // batch path (sign table) on the same four contacts
@@ -99,11 +99,11 @@ TEST(Degenerate, FaithfulNaiveHasTheFlatConeGap) {
   // oracle says not FC. This is the algorithmic fault the report attributes; naive-corrected does not have it.
   const ContactSet cs = make_planar("gap", {{-0.5, -1, 0, 1}, {0.25, -1, 0, 1}, {0.75, -1, 0, 1}, {1, 0.5, -1, 0}});
   const Quad q{0, 1, 2, 3};
-  EXPECT_FALSE(find_method("exact")->decide(cs, q));
-  EXPECT_TRUE(find_method("naive")->float_ops->decide_exactly(cs, q));
-  EXPECT_TRUE(find_method("naive")->decide(cs, q));
-  EXPECT_FALSE(find_method("naive-corrected")->decide(cs, q));
-  EXPECT_FALSE(find_method("naive-corrected")->float_ops->decide_exactly(cs, q));
+  EXPECT_FALSE(decides_fc(*find_method("exact"), cs, q));
+  EXPECT_TRUE(find_method("naive")->exactly(cs, q));
+  EXPECT_TRUE(decides_fc(*find_method("naive"), cs, q));
+  EXPECT_FALSE(decides_fc(*find_method("naive-corrected"), cs, q));
+  EXPECT_FALSE(find_method("naive-corrected")->exactly(cs, q));
 }
 
 TEST(Degenerate, OrientationSignIsExactOnNearCancellation) {

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <string>
 
+#include "exact/nsc_filter_exact.hpp"
 #include "exact/findints_exact.hpp"
 #include "exact/planar_fc_memo.hpp"
 #include "float/nsc_filter.hpp"

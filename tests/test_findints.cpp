@@ -11,10 +11,10 @@
 #include "exact/findints_exact.hpp"
 #include "exact/planar_fc_gmp.hpp"
 #include "exact/planar_fc_memo.hpp"
-#include "float/planar_float_method.hpp"
+#include "harness/registry.hpp"
 #include "harness/embedded_corpus.hpp"
 #include "model/contacts_io.hpp"
-#include "model/range_tree_2d.hpp"
+#include "algo/range_tree_2d.hpp"
 #include "model/sample.hpp"
 
 using namespace fcv;
@@ -248,11 +248,11 @@ TEST(Findints, FaithfulReadingMissesAZeroDualPointGrasp) {
   const ContactSet cs = make_planar("zero", {wrench(1, 0, 1), wrench(-1, 0, 1), wrench(0, 1, -1), wrench(0, -1, 0)});
   const Quad q{0, 1, 2, 3};
   ASSERT_TRUE(ex::planar_fc_exact(cs, q));
-  EXPECT_FALSE(flt::findints.decide(cs, q));
+  EXPECT_FALSE(decides_fc((*find_method("findints")), cs, q));
   BitVec faithful(1);
   ex::findints_faithful_exact_all(cs, faithful, Progress{});
   EXPECT_FALSE(faithful.get(0));
-  EXPECT_TRUE(flt::findints_corrected.decide(cs, q));
+  EXPECT_TRUE(decides_fc((*find_method("findints-corrected")), cs, q));
   EXPECT_TRUE(ex::findints_exact_decide(cs, q));
 }
 
@@ -261,9 +261,9 @@ TEST(Findints, StreamingEqualsBitVector) {
   for (const auto& o : embedded_objects())
     if (o.object == "star") cs = o;
   cs.contacts.resize(60);
-  for (const auto* m : {&flt::findints, &flt::findints_corrected}) {
+  for (const auto* m : {find_method("findints"), find_method("findints-corrected")}) {
     BitVec b(quad_count(60)), s(quad_count(60));
-    m->run_all(cs, b, Progress{});
+    m->decide_all(cs, b, Progress{});
     struct Ctx {
       BitVec* s;
       std::uint64_t n = 0;

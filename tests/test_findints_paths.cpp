@@ -13,10 +13,10 @@
 
 #include "exact/findints_exact.hpp"
 #include "exact/planar_fc_memo.hpp"
-#include "float/angle.hpp"
-#include "float/planar_float_method.hpp"
+#include "algo/angle.hpp"
+#include "harness/registry.hpp"
 #include "harness/embedded_corpus.hpp"
-#include "model/box_masks.hpp"
+#include "algo/box_masks.hpp"
 #include "model/quad.hpp"
 #include "model/sample.hpp"
 
@@ -119,12 +119,12 @@ TEST(ColexBitSink, PairsEqualsOneQuadrupleAtATime) {
 TEST(Findints, EveryPathGivesTheSameBits) {
   for (const auto& cs : embedded_objects()) {
     const auto n = static_cast<std::uint32_t>(cs.size());
-    for (const auto* m : {&flt::findints, &flt::findints_corrected}) {
+    for (const auto* m : {find_method("findints"), find_method("findints-corrected")}) {
       BitVec ref;
       for (Simd s : levels()) {
         SimdCap cap(s);
         BitVec v(quad_count(n));
-        m->run_all(cs, v, Progress{});
+        m->decide_all(cs, v, Progress{});
         if (s == Simd::none) ref = v;
         else EXPECT_TRUE(v == ref) << cs.object << ": " << name(s) << " differs from the scalar path";
       }
@@ -152,10 +152,10 @@ TEST(Findints, RangeTreeEqualsLeafScan) {
     if (cs.object != "hexagon" && cs.object != "circle" && cs.object != "superellipse") continue;
     const auto n = static_cast<std::uint32_t>(cs.size());
     BitVec leaf(quad_count(n)), tree(quad_count(n)), leaf_x(quad_count(n)), tree_x(quad_count(n));
-    flt::findints.run_all(cs, leaf, Progress{});
+    (*find_method("findints")).decide_all(cs, leaf, Progress{});
     ex::findints_exact_all(cs, leaf_x, Progress{});
     set_box_leaf(0);
-    flt::findints.run_all(cs, tree, Progress{});
+    (*find_method("findints")).decide_all(cs, tree, Progress{});
     ex::findints_exact_all(cs, tree_x, Progress{});
     set_box_leaf(kBoxLeaf);
     EXPECT_TRUE(leaf == tree) << cs.object << ": findints";
@@ -209,7 +209,7 @@ TEST(Findints, MoreThan511PointsPerAnchor) {
                     &t};
   };
   Tally f, e;
-  flt::findints.enumerate(cs, sink_of(f), Progress{});
+  (*find_method("findints")).enumerate(cs, sink_of(f), Progress{});
   ex::findints_exact_stream(cs, sink_of(e), Progress{});
   EXPECT_GT(e.n, 0u);
   EXPECT_EQ(f.n, e.n);

@@ -392,11 +392,11 @@ TEST_P(CompleteOnClass, DecidesEveryQuadrupleWithAValidCertificate) {
           for (std::uint32_t m = l + 1; m < n && undecided < 2; ++m) {
             const std::vector<std::uint32_t> idx{i, j, l, m};
             const orc::Certificate c = o.decide(idx);
-            if (c.verdict == orc::Verdict::Undecided) {
+            if (c.verdict == Verdict::Undecided) {
               ++undecided;
               continue;
             }
-            (c.verdict == orc::Verdict::FC ? fc : not_fc)++;
+            (c.verdict == Verdict::FC ? fc : not_fc)++;
             all_quads.push_back(Quad{base + i, base + j, base + l, base + m});
           }
     all_sets.contacts.insert(all_sets.contacts.end(), cs.contacts.begin(), cs.contacts.end());

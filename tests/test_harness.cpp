@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "harness/compare.hpp"
+#include "harness/compare_render.hpp"
+#include "harness/registry.hpp"
 #include "harness/embedded_corpus.hpp"
 #include "model/sample.hpp"
 
@@ -47,21 +49,21 @@ TEST(Harness, CompareCountsMatchBruteForce) {
   ASSERT_EQ(r.queries, quad_count(36));
   const Method* ref = find_method("exact-gmp");
   std::uint64_t oracle_fc = 0;
-  for (std::uint64_t k = 0; k < r.queries; ++k) oracle_fc += ref->decide(cs, quad_unrank(k));
+  for (std::uint64_t k = 0; k < r.queries; ++k) oracle_fc += decides_fc(*ref, cs, quad_unrank(k));
   EXPECT_EQ(r.oracle_fc, oracle_fc);
   EXPECT_GT(oracle_fc, 0u);
   for (const auto& m : r.methods) {
     std::uint64_t fc = 0, fp = 0, fn = 0;
     for (std::uint64_t k = 0; k < r.queries; ++k) {
       const Quad q = quad_unrank(k);
-      const bool said = m.method->decide(cs, q), truth = ref->decide(cs, q);
+      const bool said = decides_fc(*m.method, cs, q), truth = decides_fc(*ref, cs, q);
       fc += said;
       fp += said && !truth;
       fn += !said && truth;
     }
-    EXPECT_EQ(m.fc, fc) << m.method->name;
-    EXPECT_EQ(m.false_positive, fp) << m.method->name;
-    EXPECT_EQ(m.false_negative, fn) << m.method->name;
+    EXPECT_EQ(m.fc, fc) << m.method->name();
+    EXPECT_EQ(m.false_positive, fp) << m.method->name();
+    EXPECT_EQ(m.false_negative, fn) << m.method->name();
     if (m.attributed) {
       EXPECT_EQ(m.fp_attr.input + m.fp_attr.rounding + m.fp_attr.algorithmic, fp);
       EXPECT_EQ(m.fn_attr.input + m.fn_attr.rounding + m.fn_attr.algorithmic, fn);

@@ -1,4 +1,4 @@
-// tests/test_nsc_filter.cpp — seed 000's necessary condition (float/nsc_filter_algorithm.hpp).
+// tests/test_nsc_filter.cpp — seed 000's necessary condition (algo/nsc_filter_algorithm.hpp).
 // Per section, hand-built inputs with known answers: §4.1 antipodal / disjoint cones; §4.2 −n3 inside F'1, between
 // the cones, outside, and the sliver between the caps that the printed pyramid misses (C2, checked against a
 // brute-force dual); §4.3 the pyramid of the axes; §5 fan or plane (p inside / outside / −p inside its cone, p·n < 0,
@@ -22,8 +22,9 @@
 #include <string>
 #include <vector>
 
+#include "exact/nsc_filter_exact.hpp"
 #include "float/nsc_filter.hpp"
-#include "float/nsc_filter_algorithm.hpp"
+#include "algo/nsc_filter_algorithm.hpp"
 #include "model/contacts_io.hpp"
 #include "model/sample.hpp"
 #include "oracle/complete.hpp"
@@ -521,10 +522,10 @@ TEST(NscFilter, CorpusCrossChecksAndSoundness) {
     Tally t;
     for (int g = 0; g < per_object; ++g) {
       const Quad q = random_quad(rng, static_cast<std::uint32_t>(cs.size()));
-      const orc::Verdict ver = oracle.verdict(q);
+      const Verdict ver = oracle.verdict(q);
       ++t.grasps;
-      if (ver == orc::Verdict::FC) ++t.fc;
-      else if (ver == orc::Verdict::NotFC) ++t.notfc;
+      if (ver == Verdict::FC) ++t.fc;
+      else if (ver == Verdict::NotFC) ++t.notfc;
       else ++t.undecided;
       NscOutcome od[2], om[2], oe[2];
       int tie_m[2], tie_e[2];
@@ -559,8 +560,8 @@ TEST(NscFilter, CorpusCrossChecksAndSoundness) {
         }
         const NscOutcome* sc[2] = {&od[v], &oe[v]};
         for (int s = 0; s < 2; ++s) {
-          if (ver == orc::Verdict::NotFC && !sc[s]->pass) ++t.rej_notfc[v][s];
-          if (ver == orc::Verdict::FC && !sc[s]->pass) {
+          if (ver == Verdict::NotFC && !sc[s]->pass) ++t.rej_notfc[v][s];
+          if (ver == Verdict::FC && !sc[s]->pass) {
             ++t.violations[v][s];
             ++t.viol_branch[v][s][key(*sc[s])];
             if (v == 0 && s == 1) ++t.cause[faithful_cause(cs, q, sc[s]->test)];
@@ -568,7 +569,7 @@ TEST(NscFilter, CorpusCrossChecksAndSoundness) {
         }
       }
       // Attribution of the faithful violations: the faithful filter with only C7.
-      if (ver == orc::Verdict::FC) {
+      if (ver == Verdict::FC) {
         const NscOutcome f521[2] = {nsc::nsc_filter<double>(cs, q, NscVariant::Faithful, nullptr, true),
                                     nsc_filter_exact(cs, q, NscVariant::Faithful, nullptr, true)};
         for (int s = 0; s < 2; ++s)
@@ -578,7 +579,7 @@ TEST(NscFilter, CorpusCrossChecksAndSoundness) {
           }
       }
       // Corrected exact: sound against the oracle (asserted below) and against the ideal condition.
-      if (ver == orc::Verdict::FC) {
+      if (ver == Verdict::FC) {
         EXPECT_TRUE(oe[1].pass) << obj << " " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << ": "
                                 << key(oe[1]);
       }
@@ -586,8 +587,8 @@ TEST(NscFilter, CorpusCrossChecksAndSoundness) {
       const bool ideal = id.force && id.torque[0] && id.torque[1] && id.torque[2] && id.torque[3];
       if (!id.force) ++t.ideal_force_reject;
       if (!ideal) ++t.ideal_reject;
-      if (!ideal && ver == orc::Verdict::NotFC) ++t.ideal_rej_notfc;
-      if (ver == orc::Verdict::FC && !ideal) {
+      if (!ideal && ver == Verdict::NotFC) ++t.ideal_rej_notfc;
+      if (ver == Verdict::FC && !ideal) {
         ++t.ideal_violation;
         ADD_FAILURE() << obj << ": the oracle's FC grasp fails the ideal necessary condition (oracle or reference bug)";
       }
@@ -748,23 +749,23 @@ TEST(NscFilter, LatticeAndOtherFrictionsCorrectedIsSound) {
     std::map<std::string, long> branches;
     for (int g = 0; g < 400; ++g) {
       const Quad q = random_quad(rng, static_cast<std::uint32_t>(cs.size()));
-      const orc::Verdict ver = oracle.verdict(q);
+      const Verdict ver = oracle.verdict(q);
       const NscOutcome oc = nsc_filter_exact(cs, q, NscVariant::Corrected);
       const NscOutcome of = nsc_filter_exact(cs, q, NscVariant::Faithful);
       const NscIdeal id = nsc_ideal_exact(cs, q);
       const bool ideal = id.force && id.torque[0] && id.torque[1] && id.torque[2] && id.torque[3];
       ++branches[key(oc)];
-      fc += ver == orc::Verdict::FC;
-      notfc += ver == orc::Verdict::NotFC;
-      if (ver == orc::Verdict::FC && !oc.pass) ++viol_c;
-      if (ver == orc::Verdict::FC && !of.pass) ++viol_f;
-      if (ver == orc::Verdict::NotFC && !oc.pass) ++rej_c;
-      if (!ideal && ver == orc::Verdict::NotFC) ++ideal_rej;
+      fc += ver == Verdict::FC;
+      notfc += ver == Verdict::NotFC;
+      if (ver == Verdict::FC && !oc.pass) ++viol_c;
+      if (ver == Verdict::FC && !of.pass) ++viol_f;
+      if (ver == Verdict::NotFC && !oc.pass) ++rej_c;
+      if (!ideal && ver == Verdict::NotFC) ++ideal_rej;
       if (ideal && !oc.pass) ++not_ideal;
-      EXPECT_FALSE(ver == orc::Verdict::FC && !ideal) << cs.object;
+      EXPECT_FALSE(ver == Verdict::FC && !ideal) << cs.object;
       EXPECT_FALSE(ideal && !oc.pass) << cs.object << " " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << " "
                                       << key(oc);
-      EXPECT_FALSE(ver == orc::Verdict::FC && !oc.pass) << cs.object << " " << key(oc);
+      EXPECT_FALSE(ver == Verdict::FC && !oc.pass) << cs.object << " " << key(oc);
     }
     std::printf("[nsc] %-18s FC %ld notFC %ld | corrected exact: violations %ld, specificity %.3f (ideal %.3f) | "
                 "faithful exact violations %ld\n",

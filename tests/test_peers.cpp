@@ -3,8 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "exact/planar_fc_memo.hpp"
-#include "float/qhull_peer.hpp"
+#include "peers/qhull_peer.hpp"
 #include "harness/compare.hpp"
+#include "harness/registry.hpp"
 #include "harness/embedded_corpus.hpp"
 #include "model/contacts_io.hpp"
 #include "model/sample.hpp"
@@ -22,11 +23,11 @@ ContactSet on_facet() { return make_planar("facet", {{0, -1, 1, 0}, {1, 0, 0, 1}
 }  // namespace
 
 TEST(QD, KnownVerdictsAndExactEvaluation) {
-  EXPECT_TRUE(flt::qd.decide(pinwheel(), kQ));
-  EXPECT_FALSE(flt::qd.decide(not_fc(), kQ));
-  EXPECT_FALSE(flt::qd.decide(flat(), kQ));
-  EXPECT_FALSE(flt::qd.decide(on_facet(), kQ));
-  EXPECT_FALSE(flt::qd.decide_exactly(on_facet(), kQ));
+  EXPECT_TRUE(decides_fc((*find_method("qd")), pinwheel(), kQ));
+  EXPECT_FALSE(decides_fc((*find_method("qd")), not_fc(), kQ));
+  EXPECT_FALSE(decides_fc((*find_method("qd")), flat(), kQ));
+  EXPECT_FALSE(decides_fc((*find_method("qd")), on_facet(), kQ));
+  EXPECT_FALSE((*find_method("qd")).exactly(on_facet(), kQ));
   SplitMix64 rng(8);
   for (int it = 0; it < 5000; ++it) {  // exactly evaluated, QD is the positive-span test
     ContactSet cs;
@@ -37,27 +38,29 @@ TEST(QD, KnownVerdictsAndExactEvaluation) {
       while (c.n[0] == 0 && c.n[1] == 0);
       cs.contacts.push_back(c);
     }
-    ASSERT_EQ(flt::qd.decide_exactly(cs, kQ), ex::planar_fc_exact(cs, kQ)) << format_contacts(cs);
+    ASSERT_EQ((*find_method("qd")).exactly(cs, kQ), ex::planar_fc_exact(cs, kQ)) << format_contacts(cs);
   }
 }
 
 TEST(Peers, KnownVerdictsAndFlatHullsFail) {
-  using flt::kFC;
-  using flt::kHullFailed;
-  using flt::kNotFC;
-  for (auto st : {flt::qhull_graspit_status, flt::qhull_openrave_status, flt::qhull_simox_status}) {
-    EXPECT_EQ(st(pinwheel(), kQ), kFC);
-    EXPECT_EQ(st(not_fc(), kQ), kNotFC);
+  auto st = [](const char* name, const ContactSet& cs) {
+    std::vector<Verdict> v;
+    find_method(name)->decide(cs, {kQ}, v);
+    return v.at(0);
+  };
+  for (const char* m : {"qhull-graspit", "qhull-openrave", "qhull-simox"}) {
+    EXPECT_EQ(st(m, pinwheel()), Verdict::FC);
+    EXPECT_EQ(st(m, not_fc()), Verdict::NotFC);
   }
-  EXPECT_EQ(flt::qhull_graspit_status(flat(), kQ), kHullFailed);   // qhull: initial simplex is flat
-  EXPECT_EQ(flt::qhull_openrave_status(flat(), kQ), kHullFailed);
-  EXPECT_NE(flt::qhull_simox_status(flat(), kQ), kHullFailed);     // QJ joggles it into a hull
+  EXPECT_EQ(st("qhull-graspit", flat()), Verdict::Failed);   // qhull: initial simplex is flat
+  EXPECT_EQ(st("qhull-openrave", flat()), Verdict::Failed);
+  EXPECT_NE(st("qhull-simox", flat()), Verdict::Failed);     // QJ joggles it into a hull
   // the origin on a facet: GraspIt! counts offset 0 as inside; OpenRAVE rejects |offset| < 1e-15
-  EXPECT_EQ(flt::qhull_graspit_status(on_facet(), kQ), kFC);
-  EXPECT_EQ(flt::qhull_openrave_status(on_facet(), kQ), kNotFC);
-  EXPECT_TRUE(flt::qhull_graspit.decide_exactly(on_facet(), kQ));    // the closed-hull rule, exactly: FC
-  EXPECT_FALSE(flt::qhull_openrave.decide_exactly(on_facet(), kQ));
-  EXPECT_TRUE(flt::qhull_simox.decide_exactly(on_facet(), kQ));      // within 1e-4
+  EXPECT_EQ(st("qhull-graspit", on_facet()), Verdict::FC);
+  EXPECT_EQ(st("qhull-openrave", on_facet()), Verdict::NotFC);
+  EXPECT_TRUE((*find_method("qhull-graspit")).exactly(on_facet(), kQ));    // the closed-hull rule, exactly: FC
+  EXPECT_FALSE((*find_method("qhull-openrave")).exactly(on_facet(), kQ));
+  EXPECT_TRUE((*find_method("qhull-simox")).exactly(on_facet(), kQ));      // within 1e-4
   EXPECT_FALSE(ex::planar_fc_exact(on_facet(), kQ));
 }
 
@@ -68,8 +71,8 @@ TEST(Peers, SimoxJoggleRepeats) {
   SplitMix64 rng(4);
   for (int it = 0; it < 2000; ++it) {
     const Quad q = random_quad(rng, 200);
-    const auto a = flt::qhull_simox_status(hex, q);
-    EXPECT_EQ(a, flt::qhull_simox_status(hex, q));
+    const bool a = decides_fc(*find_method("qhull-simox"), hex, q);
+    EXPECT_EQ(a, decides_fc(*find_method("qhull-simox"), hex, q));
   }
 }
 
@@ -88,19 +91,21 @@ TEST(Peers, CompareCountsHullFailuresApart) {
   for (const auto& m : r.methods) {
     std::uint64_t failed = 0, failed_fc = 0, fp = 0, fn = 0;
     for (const auto& q : sample) {
-      const bool truth = ex->decide(rect, q);
-      const std::uint8_t st = m.method->status ? m.method->status(rect, q) : (m.method->decide(rect, q) ? 1 : 0);
-      failed += st == flt::kHullFailed;
-      failed_fc += st == flt::kHullFailed && truth;
-      fp += st == flt::kFC && !truth;
-      fn += st != flt::kFC && truth;
+      const bool truth = decides_fc(*ex, rect, q);
+      std::vector<Verdict> v;
+      m.method->decide(rect, {q}, v);
+      const Verdict st = v.at(0);
+      failed += st == Verdict::Failed;
+      failed_fc += st == Verdict::Failed && truth;
+      fp += st == Verdict::FC && !truth;
+      fn += st != Verdict::FC && truth;
     }
-    EXPECT_EQ(m.hull_failed, failed) << m.method->name;
-    EXPECT_EQ(m.hull_failed_fc, failed_fc) << m.method->name;
-    EXPECT_EQ(m.false_positive, fp) << m.method->name;
-    EXPECT_EQ(m.false_negative, fn) << m.method->name;
+    EXPECT_EQ(m.failed, failed) << m.method->name();
+    EXPECT_EQ(m.failed_fc, failed_fc) << m.method->name();
+    EXPECT_EQ(m.false_positive, fp) << m.method->name();
+    EXPECT_EQ(m.false_negative, fn) << m.method->name();
     EXPECT_EQ(m.fp_attr.input + m.fp_attr.rounding + m.fp_attr.algorithmic, fp);
   }
-  EXPECT_GT(r.methods[0].hull_failed, 0u);  // rectangles have flat wrench sets: qhull fails on them
-  EXPECT_EQ(r.methods[3].hull_failed, 0u);
+  EXPECT_GT(r.methods[0].failed, 0u);  // rectangles have flat wrench sets: qhull fails on them
+  EXPECT_EQ(r.methods[3].failed, 0u);
 }

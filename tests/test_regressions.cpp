@@ -42,21 +42,20 @@ TEST(Regressions, ExactVerdictsHold) {
       // the corrected filter evaluated exactly, a necessary condition, must pass it when it is FC
       const orc::CompleteOracle oracle(cs);
       const orc::Certificate c = oracle.decide({0, 1, 2, 3});
-      ASSERT_NE(c.verdict, orc::Verdict::Undecided) << f;
+      ASSERT_NE(c.verdict, Verdict::Undecided) << f;
       const auto pc = testing_support::python_check_certificates(cs, {q});  // the independent checker
       EXPECT_EQ(pc.status, 0) << f << ": " << pc.output;
-      EXPECT_EQ(c.verdict == orc::Verdict::FC, expected) << f << " / complete";
+      EXPECT_EQ(c.verdict == Verdict::FC, expected) << f << " / complete";
       if (expected) {
-        std::vector<std::uint8_t> st;
-        find_method("nsc-filter-corrected-exact")->status_batch(cs, {q}, st);
-        EXPECT_EQ(st.at(0), 1) << f << " / nsc-filter-corrected-exact rejects an FC grasp";
+        EXPECT_TRUE(decides_fc(*find_method("nsc-filter-corrected-exact"), cs, q))
+            << f << " / nsc-filter-corrected-exact rejects an FC grasp";
       }
       std::string floats;
       for (const auto& m : registry())
-        if (m.tier == Tier::Float && m.spatial() && m.is_available()) {
-          std::vector<std::uint8_t> st;
-          m.status_batch(cs, {q}, st);
-          floats += " " + m.name + "=" + (st.at(0) == 1 ? "fc" : st.at(0) == 2 ? "failed" : "not-fc");
+        if (m.info.tier == Tier::Float && m.spatial() && m.is_available()) {
+          std::vector<Verdict> st;
+          m.decide(cs, {q}, st);
+          floats += " " + m.name() + "=" + (st.at(0) == Verdict::FC ? "fc" : st.at(0) == Verdict::Failed ? "failed" : "not-fc");
         }
       std::printf("  %s: complete %s;%s\n", std::filesystem::path(f).filename().c_str(), expected ? "fc" : "not-fc",
                   floats.c_str());
@@ -64,7 +63,7 @@ TEST(Regressions, ExactVerdictsHold) {
       continue;
     }
     for (const char* name : {"exact", "exact-gmp", "quickhull", "lp", "findints-exact"})
-      EXPECT_EQ(find_method(name)->decide(cs, q), expected) << f << " / " << name;
+      EXPECT_EQ(decides_fc(*find_method(name), cs, q), expected) << f << " / " << name;
     // and through the batch paths (sign table, findints-exact's pencils), with every exact path cross-checked
     CompareOptions co;
     co.progress = false;
@@ -74,8 +73,8 @@ TEST(Regressions, ExactVerdictsHold) {
     EXPECT_TRUE(cr.check.ok()) << f << ": " << (cr.check.bugs.empty() ? "" : cr.check.bugs[0]);
     std::string floats;
     for (const auto& m : registry())
-      if (m.tier == Tier::Float && !m.spatial() && m.is_available())
-        floats += " " + m.name + "=" + (m.decide(cs, q) ? "fc" : "not-fc");
+      if (m.info.tier == Tier::Float && !m.spatial() && m.is_available())
+        floats += " " + m.name() + "=" + (decides_fc(m, cs, q) ? "fc" : "not-fc");
     std::printf("  %s: exact %s;%s\n", std::filesystem::path(f).filename().c_str(), expected ? "fc" : "not-fc",
                 floats.c_str());
   }

@@ -536,7 +536,7 @@ def face5(tmp_path):
 
 def write_compare(path, contacts_file, n, queries, oracle='complete', counts=(0, None, None), sample=None,
                   obj='obj', dim=3, mu=0.25):
-    """A compare JSON shaped like the one of `fcv compare FILE3D --json PATH` (harness/compare3d.cpp)."""
+    """A compare JSON shaped like the one of `fcv compare FILE3D --json PATH` (harness/compare_render.cpp, the spatial layout)."""
     doc = {'input': {'file': str(contacts_file), 'object': obj, 'dim': dim, 'n': n, 'mu': mu}, 'queries': queries}
     if sample is not None:
         doc['sample'] = sample

@@ -280,3 +280,64 @@ def test_shrink_writes_a_minimal_regression(fcv, tmp_path):
     # a method that agrees everywhere cannot be shrunk
     ok = run(fcv, 'shrink', f, '--method', 'naive-corrected', '--out', tmp_path / 'reg2')
     assert ok.returncode == 2 and 'agrees with exact' in ok.stderr
+
+
+@pytest.mark.parametrize('cmd', ['compare', 'enumerate', 'classify', 'report', 'fuzz', 'shrink', 'methods'])
+def test_every_command_has_help(fcv, cmd):
+    out = run(fcv, cmd, '--help')
+    assert out.returncode == 0, out.stderr
+    assert 'Usage: fcv %s' % cmd in out.stdout, out.stdout
+    if cmd != 'methods':
+        assert '--threads' in out.stdout, out.stdout
+
+
+def test_option_forms_and_repeats(fcv, tmp_path):
+    f = subset(tmp_path, 'hexagon', 9, 14)
+    a, b = tmp_path / 'a.json', tmp_path / 'b.json'
+    r1 = run(fcv, 'compare', f, '--methods', 'naive,qd', '--json', a, '--no-timing', '--quiet')
+    r2 = run(fcv, 'compare', f, '--methods=naive,qd', '--json=%s' % b, '--no-timing', '--quiet')
+    assert r1.returncode == 0 and r2.returncode == 0, (r1.stderr, r2.stderr)
+    assert a.read_bytes() == b.read_bytes()
+    for twice in (['--methods', 'naive', '--methods', 'qd'], ['--methods', 'naive', '--quiet', '--quiet'],
+                  ['--methods', 'naive', '--seed', '1', '--seed=2']):
+        out = run(fcv, 'compare', f, *twice)
+        assert out.returncode == 2 and out.stderr.startswith('fcv: '), (twice, out.stderr)
+    out = run(fcv, 'frobnicate')
+    assert out.returncode == 2 and "unknown command 'frobnicate'" in out.stderr
+
+
+def test_no_timing_leaves_times_out(fcv, tmp_path):
+    f = subset(tmp_path, 'star', 11, 12)
+    js = tmp_path / 'c.json'
+    out = run(fcv, 'compare', f, '--methods', 'naive', '--json', js, '--no-timing', '--quiet')
+    assert out.returncode == 0, out.stderr
+    d = json.loads(js.read_text())
+    assert 'oracle_seconds' not in d and d['methods'][0]['seconds'] is None
+
+
+@pytest.mark.parametrize('dim', [2, 3])
+def test_threads_do_not_change_outputs(fcv, tmp_path, dim):
+    if dim == 2:
+        f = subset(tmp_path, 'hexagon', 7, 20)
+        args = ['--methods', 'naive,findints,qhull-graspit,exact-gmp,quickhull', '--check-oracles']
+    else:
+        f = ROOT / 'corpus' / '3d' / 'cube.contacts'
+        args = ['--methods', 'linearized-4,qhull6-8,nsc-filter,nsc-filter-exact', '--sample', '300']
+    docs = []
+    for k in ('1', '2', '3'):
+        js = tmp_path / ('t%s.json' % k)
+        out = run(fcv, 'compare', f, *args, '--json', js, '--no-timing', '--quiet', '--threads', k)
+        assert out.returncode == 0, out.stderr
+        docs.append(js.read_bytes())
+    assert docs[0] == docs[1] == docs[2]
+
+
+def test_json_doubles_round_trip(fcv, tmp_path):
+    f = ROOT / 'corpus' / '3d' / 'sphere.contacts'
+    js = tmp_path / 's.json'
+    out = run(fcv, 'compare', f, '--methods', 'linearized-4', '--sample', '40', '--json', js, '--quiet')
+    assert out.returncode == 0, out.stderr
+    mu_text = re.search(r'"mu":([^,}]+)', js.read_text()).group(1)
+    header_mu = [l.split()[1] for l in f.read_text().splitlines() if l.startswith('mu ')][0]
+    expected = float.fromhex(header_mu) if header_mu.startswith(('0x', '-0x')) else float(header_mu)
+    assert float(mu_text) == expected, (mu_text, header_mu)  # 17 significant digits at most, read back exactly

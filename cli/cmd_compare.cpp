@@ -1,0 +1,93 @@
+// cli/cmd_compare.cpp — `fcv compare FILE --methods a,b,c` (docs/cli.md §compare): every method beside the oracle on
+// every quadruple of FILE (or a sample), the table on stdout, the JSON contract with --json.
+#include <cstdio>
+
+#include "cli/commands.hpp"
+#include "harness/compare.hpp"
+#include "harness/compare_render.hpp"
+#include "model/contacts_io.hpp"
+#include "peers/python_peer.hpp"
+
+namespace fcv::cli {
+
+namespace {
+
+struct CompareArgs {
+  std::string file, methods, oracle, json, certificates, geometry;
+  std::uint64_t sample = 0, seed = 1;
+  bool check = false;
+};
+
+// The checks' bugs on stderr; the exit status (1 when a check found one).
+int report_checks(const CompareResult& r, const CompareOptions& co, const CompareArgs& a, const ContactSet& cs) {
+  int status = 0;
+  if (a.check && !co.certificates.empty()) {
+    // the independent checker (Python, exact rationals, no shared code) on every certificate just written
+    std::fflush(stdout);
+    const int rc = run_peer_script("check_certificates.py", {co.certificates, "--contacts", cs.file, "--quiet",
+                                                             "--max-undecided", std::to_string(r.oracle_undecided)});
+    if (rc != 0) {
+      std::fprintf(stderr, "fcv: BUG: scripts/check_certificates.py rejects the certificates in %s (exit %d)\n",
+                   co.certificates.c_str(), rc);
+      status = 1;
+    }
+  }
+  for (const auto& b : r.spatial_check.bugs) std::fprintf(stderr, "fcv: BUG: %s", b.c_str());
+  if (r.spatial_check.violations) status = 1;
+  if (r.checked && !r.check.ok()) {
+    for (const auto& b : r.check.bugs) std::fprintf(stderr, "fcv: BUG: %s", b.c_str());
+    std::fprintf(stderr, "fcv: BUG: exact paths disagree on %llu of %llu queries\n",
+                 static_cast<unsigned long long>(r.check.disagreements),
+                 static_cast<unsigned long long>(r.check.queries));
+    return 1;
+  }
+  return status;
+}
+
+int run_compare(const CompareArgs& a, const Common& common) {
+  const ContactSet cs = read_contacts_file(a.file);
+  const auto methods = split_commas(a.methods);
+  if (methods.empty()) throw UsageError("--methods needs at least one method");
+  ContactSet geometry;
+  if (!a.geometry.empty()) geometry = read_contacts_file(a.geometry);
+  if (cs.dim != 3 && !a.certificates.empty())
+    throw UsageError("--certificates is for dim-3 contacts (the certificates of the oracle 'complete')");
+  CompareOptions co;
+  co.sample = a.sample;
+  co.seed = a.seed;
+  co.oracle = a.oracle;  // "": the domain's judge
+  co.progress = !common.quiet;
+  co.certificates = a.certificates;
+  co.check_oracles = a.check;
+  co.geometry = a.geometry.empty() ? nullptr : &geometry;
+  const CompareResult r = compare(cs, methods, co);
+  std::fputs(compare_table(r).c_str(), stdout);
+  if (!a.json.empty()) {
+    Json j;
+    compare_json(j, r, !common.no_timing);
+    write_text(a.json, j.str() + "\n");
+  }
+  return report_checks(r, co, a, cs);
+}
+
+}  // namespace
+
+void add_compare(CLI::App& app, Commands& c) {
+  static CompareArgs args;  // one parse per process
+  CompareArgs* a = &args;
+  CLI::App* s = app.add_subcommand("compare", "every method beside the oracle on every quadruple of FILE (or a sample)");
+  s->add_option("FILE", a->file, "a contacts file (docs/formats.md)")->required();
+  s->add_option("--methods", a->methods, "methods to compare, comma-separated (fcv methods lists them)")->required();
+  s->add_option("--oracle", a->oracle, "the judge (default: exact in 2D, complete in 3D)");
+  s->add_option("--json", a->json, "write the compare JSON (docs/cli.md) to this file");
+  s->add_option("--sample", a->sample, "K distinct quadruples drawn with a fixed seed instead of all C(n,4)");
+  s->add_option("--seed", a->seed, "the sample's seed");
+  s->add_option("--certificates", a->certificates, "3D: write the oracle's certificates (JSON) to this file");
+  s->add_flag("--check-oracles", a->check, "cross-check every exact path on the queries (a disagreement: exit 1)");
+  s->add_option("--geometry", a->geometry, "the object's exact geometry: the third reference (docs/exact-geometry.md)");
+  Common& common = c.common_for("compare");
+  add_common(s, common, true);
+  c.runners["compare"] = [a, &common] { return run_compare(*a, common); };
+}
+
+}  // namespace fcv::cli

@@ -1,0 +1,27 @@
+// report/report.cpp — see report.hpp: compute (report/compute.cpp), render (report/render_*.cpp), write.
+#include "report/report.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+#include "report/report_result.hpp"
+
+namespace fcv {
+
+std::string run_report(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d,
+                       const ReportOptions& opt, const std::vector<ExactVariant>& exact2d,
+                       const std::vector<ExactVariant>& exact3d) {
+  const report::ReportResult r = report::compute_report(objects, objects3d, opt, exact2d, exact3d);
+  const std::string md = report::render_markdown(r), json = report::render_json(r);
+  auto write = [&](const std::string& name, const std::string& text) {
+    const std::string path = opt.out_dir + "/" + name;
+    std::ofstream f(path, std::ios::binary);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + path);
+  };
+  write("report.md", md);
+  write("report.json", json);
+  return md;
+}
+
+}  // namespace fcv
