@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the default report on the embedded corpus: report/report.md and report/report.json.
+# Installs, builds and runs the default report on the embedded corpus: out/report.md and out/report.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-./build/fcv report --out report "$@"
+./build/fcv report --out out "$@"

@@ -1,0 +1,100 @@
+// report/report_result.hpp — what `fcv report` computes (report/compute.cpp, report/compute3d.cpp), before any of
+// it is written: the renderers (report/render_markdown.cpp, report/render_json.cpp) turn this into report.md and
+// report.json, and nothing in them runs a method.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fuzz/campaign.hpp"
+#include "harness/compare.hpp"
+#include "report/report.hpp"
+
+namespace fcv::report {
+
+// The kernel checker's agreements on one run: the spread sample and, per path, how many it agreed on.
+struct CheckAgreement {
+  std::uint64_t sample = 0, qh_agree = 0, gmp_agree = 0, lp_agree = 0, batch_agree = 0;
+};
+CheckAgreement agreement(const CompareResult& cmp);
+
+// One planar corpus object: every report method on all its quadruples; the hull peers on a sample.
+struct ObjectRun {
+  CompareResult cmp;
+  CompareResult peers;
+  CheckAgreement check;
+  const MethodResult* m(const Method* method) const;
+};
+
+// The third reference: one exact-geometry object, judged on itself and on its unit-normal twin; `rounded` is the
+// corpus/2d run of the same object with the same count, when there is one.
+struct ExactRun {
+  std::string name;  // the corpus object's name
+  CompareResult exact, unit;
+  CheckAgreement check;  // on the exact file
+  const ObjectRun* rounded = nullptr;
+};
+
+// A shrunk reproducer of corpus/regressions: the judge's verdict and the float methods that disagree.
+struct RegressionRow {
+  std::string file;
+  Verdict truth = Verdict::NotFC;
+  std::string wrong;  // "`a`, `b` (failed)", or empty
+};
+
+// 3D: a solid and its twin (the third reference).
+struct ExactRun3D {
+  CompareResult exact, unit;
+};
+
+// 3D: seed 000's Table 1 on one object.
+struct Table1Row {
+  std::string object;
+  std::size_t n = 0;
+  CompareResult cmp;
+  double unfiltered = 0, filter_seconds = 0, complete_on_passes = 0;
+  std::uint64_t passes = 0, fc_kept = 0;
+};
+
+// The methods of each part, chosen by tier, domain and tags (report/compute.cpp says which).
+struct ReportMethods {
+  const Method* judge = nullptr;                 // planar judge (tag "judge")
+  std::vector<const Method*> planar;             // the planar runs: the judge, then tag "report" by family
+  std::vector<const Method*> peers;              // the sample runs: thesis methods that decide per quadruple, peers
+  std::vector<const Method*> spatial_peers;      // 3D: complete, then the spatial peers
+  std::vector<const Method*> spatial_filters;    // 3D: the report's filters (tag "report")
+  const Method* table1_filter = nullptr;         // 3D: the paper's filter (tag "table1")
+};
+
+struct ReportResult {
+  ReportOptions opt;
+  ReportMethods methods;
+  std::size_t objects = 0, objects3d = 0;
+  std::vector<ObjectRun> runs;
+  std::vector<ExactRun> xruns;
+  bool fuzz = false, fuzz3 = false;
+  fuzz::FuzzResult fz, fz3;
+  std::vector<RegressionRow> regressions, regressions3d;
+  std::vector<CompareResult> linearized;  // 3D: complete against the peers, per object
+  std::vector<ExactRun3D> xruns3d;
+  std::vector<Table1Row> table1;
+};
+
+// The class-by-method fault table of a fuzz campaign (both dims; report/render_markdown.cpp).
+std::string fuzz_class_table(const fuzz::FuzzResult& fz, bool spatial);
+std::string exact_geometry_section(const ReportResult& r);
+
+// report/compute.cpp
+ReportResult compute_report(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d,
+                            const ReportOptions& opt, const std::vector<ExactVariant>& exact2d,
+                            const std::vector<ExactVariant>& exact3d);
+// report/compute3d.cpp
+void compute_spatial(const std::vector<ContactSet>& objects, const std::vector<ExactVariant>& exact3d,
+                     ReportResult& r);
+// report/render_markdown.cpp, report/render_markdown3d.cpp, report/render_json.cpp
+std::string render_markdown(const ReportResult& r);
+std::string render_markdown_3d(const ReportResult& r);
+std::string render_json(const ReportResult& r);
+void render_json_3d(const ReportResult& r, Json& j);
+
+}  // namespace fcv::report
