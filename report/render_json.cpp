@@ -42,6 +42,14 @@ void object_json(Json& j, const ReportResult& r, const ObjectRun& run) {
   j.end_object();
 }
 
+// An exact-geometry object and its unit-normal twin (the members of one object of "exact_geometry").
+void exact_pair_json(Json& j, const CompareResult& exact, const CompareResult& unit, bool timing) {
+  j.key("exact");
+  compare_json(j, exact, timing);
+  j.key("unit_normals");
+  compare_json(j, unit, timing);
+}
+
 void exact_geometry_json(Json& j, const ReportResult& r) {
   j.key("exact_geometry");
   j.begin_array();
@@ -51,10 +59,7 @@ void exact_geometry_json(Json& j, const ReportResult& r) {
     j.key("rounded_corpus_fc");
     if (x.rounded) j.value(x.rounded->cmp.oracle_fc);
     else j.null();
-    j.key("exact");
-    compare_json(j, x.exact, r.opt.timing);
-    j.key("unit_normals");
-    compare_json(j, x.unit, r.opt.timing);
+    exact_pair_json(j, x.exact, x.unit, r.opt.timing);
     j.end_object();
   }
   j.end_array();
@@ -110,10 +115,7 @@ void render_json_3d(const ReportResult& r, Json& j) {
       j.begin_array();
       for (const auto& x : r.xruns3d) {
         j.begin_object();
-        j.key("exact");
-        compare_json(j, x.exact, r.opt.timing);
-        j.key("unit_normals");
-        compare_json(j, x.unit, r.opt.timing);
+        exact_pair_json(j, x.exact, x.unit, r.opt.timing);
         j.end_object();
       }
       j.end_array();

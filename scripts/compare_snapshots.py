@@ -2,11 +2,12 @@
 OLD one the deliberate changes listed below (each a documented change of the output, not of a result):
 
   * citations of DESIGN.md (outside the repository) now point into docs/;
+  * the snapshots' own directories (where the helper contact sets they compare lie) are the same name;
   * a file moved: float/nsc_filter_algorithm.hpp is algo/nsc_filter_algorithm.hpp;
   * the report's Table 1 prose no longer says "2 threads" (the thread count is --threads now; outputs are the same
     for any count);
   * JSON timing fields are absent from old compare/fuzz JSON (stripped by scripts/strip_timing.py) and null or
-    absent in new --no-timing JSON (stripped the same way);
+    absent in new --no-timing JSON (stripped the same way); the seconds column of the stdout tables is masked;
   * JSON doubles were written with 10 significant digits and are now the shortest decimal that round-trips: with
     --digits10, a JSON file is equal when both parse to the same document (same keys in the same order) whose
     numbers agree once the new ones are rounded to 10 significant digits.
@@ -26,15 +27,19 @@ SUBST = [
     ('Both on 2 threads.', 'Both on the same threads (`--threads`, default every core).'),
 ]
 SECONDS = re.compile(r'(,"[a-z_]*seconds":(-?[0-9.eE+-]+|null))|("[a-z_]*seconds":(-?[0-9.eE+-]+|null),)')
-TABLE_SECONDS = re.compile(r'^(\S+ +\S+ +\S+( +\S+){4}) +[0-9.]+ ', re.M)
+TABLE_TIME = re.compile(r' +[0-9]+\.[0-9]{3} +')
 
 
-def normal(path, text, old):
+def normal(path, text, old, root=None):
+    if root:  # inputs written into the snapshot itself are named by its directory
+        text = text.replace(str(root), 'SNAPSHOT')
     if old:
         for a, b in SUBST:
             text = text.replace(a, b)
     if path.suffix == '.json':
         text = SECONDS.sub('', text)
+    if path.suffix == '.txt' and path.name.startswith(('c2-', 'c3-', 'fuzz')):
+        text = TABLE_TIME.sub(' T ', text)  # the tables on stdout carry each run's seconds (%9.3f)
     return text
 
 
@@ -76,12 +81,11 @@ def main(old, new):
     bad = []
     for n in names:
         a, b = old / n, new / n
-        if n.suffix == '.txt' and n.name.startswith(('c2-', 'c3-', 'fuzz')):
-            continue  # the tables on stdout carry times; their numbers are the JSON's
         if not a.exists() or not b.exists():
             bad.append('%s: only in %s' % (n, old if a.exists() else new))
             continue
-        ta, tb = normal(n, a.read_text(errors='replace'), True), normal(n, b.read_text(errors='replace'), False)
+        ta = normal(n, a.read_text(errors='replace'), True, old.resolve())
+        tb = normal(n, b.read_text(errors='replace'), False, new.resolve())
         if ta == tb:
             continue
         if DIGITS10 and n.suffix == '.json':

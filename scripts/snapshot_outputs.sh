@@ -38,17 +38,27 @@ cmp2 c3-sphere corpus/3d/sphere.contacts --methods $F3 --sample 1500 --seed 2 --
 cmp2 c3-geo corpus/3d-exact/unit/cylinder.contacts --methods linearized-4,nsc-filter --geometry corpus/3d-exact/cylinder.contacts --sample 800
 "$FCV" compare corpus/3d/tetrahedron.contacts --methods linearized-4 --sample 3000 --certificates "$OUT/cert3.json" "${notime[@]}" "${EXTRA[@]}" --quiet > /dev/null 2>&1 || true
 for f in fuzz2:2:300 fuzz3:3:24; do n=${f%%:*}; d=${f#*:}; d=${d%%:*}; k=${f##*:};
+  [ -s "$OUT/$n.json" ] && continue
   "$FCV" fuzz --dim $d --count $k --seed 11 --json "$OUT/$n.json" "${EXTRA[@]}" --quiet > "$OUT/$n.txt" 2>/dev/null || echo "exit $?" >> "$OUT/$n.txt"
   $PY scripts/strip_timing.py "$OUT/$n.json"; done
-"$FCV" fuzz --dim 2 --count 300 --seed 4 --whole-sets 3 --json "$OUT/fuzz2w.json" "${EXTRA[@]}" --quiet > "$OUT/fuzz2w.txt" 2>/dev/null || true
+[ -s "$OUT/fuzz2w.json" ] || "$FCV" fuzz --dim 2 --count 300 --seed 4 --whole-sets 3 --json "$OUT/fuzz2w.json" "${EXTRA[@]}" --quiet > "$OUT/fuzz2w.txt" 2>/dev/null || true
 $PY scripts/strip_timing.py "$OUT/fuzz2w.json"
 for m in naive findints findints-exact exact qhull-graspit; do
+  [ -s "$OUT/enum-rect-$m.sha" ] && continue
   "$FCV" enumerate "$OUT/hex40.contacts" --method $m --out "$OUT/enum-hex40-$m.txt" "${EXTRA[@]}" --quiet 2>/dev/null || true
   [ $m = qhull-graspit ] && continue
   "$FCV" enumerate corpus/2d/rectangle.contacts --method $m --out "$OUT/enum-rect-$m.txt" "${EXTRA[@]}" --quiet 2>/dev/null || true
   sha256sum < "$OUT/enum-rect-$m.txt" > "$OUT/enum-rect-$m.sha"; rm -f "$OUT/enum-rect-$m.txt"
 done
-"$FCV" enumerate corpus/3d/tetrahedron.contacts --method complete --out "$OUT/enum3-tet.txt" "${EXTRA[@]}" --quiet 2>/dev/null || true
+$PY - "$OUT/tet12.contacts" <<'PYEOF'
+import sys
+rows = [l for l in open('corpus/3d/tetrahedron.contacts').read().splitlines() if not l.startswith('#')]
+head, body = rows[:5], rows[5:]
+head[4] = 'count 12'
+open(sys.argv[1], 'w').write('\n'.join(head + body[::8][:12]) + '\n')
+PYEOF
+[ -s "$OUT/enum3-tet12.txt" ] || "$FCV" enumerate "$OUT/tet12.contacts" --method complete --out "$OUT/enum3-tet12.txt" "${EXTRA[@]}" --quiet 2>/dev/null || true
+[ -s "$OUT/classify.txt" ] || "$FCV" classify corpus/2d/hexagon.contacts --method naive --quads "$OUT/enum-hex40-naive.txt" > "$OUT/classify.txt" 2>/dev/null || true
 "$FCV" methods > "$OUT/methods.txt"
 echo "snapshot (compare/fuzz/enumerate) written to $OUT" >&2
 if [ "${SNAPSHOT_REPORT:-1}" = 1 ]; then
