@@ -38,7 +38,9 @@ auto filtered(Fast&& fast, Exact&& exact, StageCounter exact_stage) -> decltype(
 // answer itself); then exact(i) for the uncertain ones, in order.
 template <class Fast, class Exact>
 void filtered_batch(std::uint64_t n, Fast&& fast, Exact&& exact, StageCounter exact_stage) {
-  std::vector<std::uint64_t> uncertain;
+  thread_local std::vector<std::uint64_t> uncertain;  // reused (FINDINTS calls this per anchor pair); so exact()
+                                                      // must not call filtered_batch itself
+  uncertain.clear();
   {
     CGAL::Protect_FPU_rounding<true> guard;
     for (std::uint64_t i = 0; i < n; ++i)
