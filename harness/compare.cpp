@@ -10,6 +10,7 @@
 
 #include "exact/planar_boundary.hpp"
 #include "exact/planar_fc_memo.hpp"
+#include "harness/json.hpp"
 #include "harness/progress.hpp"
 #include "harness/registry.hpp"
 #include "model/exact_number.hpp"
@@ -116,7 +117,7 @@ Verdicts run_oracle(const ContactSet& cs, const Queries& qs, const CompareOption
   if (certs) {
     out.open(opt.certificates, std::ios::binary);
     if (!out) throw std::runtime_error("cannot write " + opt.certificates);
-    out << "{\"input\":{\"file\":\"" << cs.file << "\",\"object\":\"" << cs.object << "\",\"dim\":3,\"n\":"
+    out << "{\"input\":{\"file\":" << Json::quote(cs.file) << ",\"object\":" << Json::quote(cs.object) << ",\"dim\":3,\"n\":"
         << cs.size() << ",\"mu\":" << mu_text(cs.mu) << "},\"mu\":\"" << rational_string(exact_q(cs.mu))
         << "\",\"certificates\":[";
   }

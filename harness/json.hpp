@@ -40,6 +40,12 @@ class Json {
   template <class T>
   void field(const std::string& k, const T& v) { key(k); value(v); }
   const std::string& str() const { return out_; }
+  // s as a JSON string literal, quotes included (for documents streamed by hand, as the certificates file).
+  static std::string quote(const std::string& s) {
+    Json j;
+    j.str_raw(s);
+    return j.out_;
+  }
 
  private:
   void sep() {

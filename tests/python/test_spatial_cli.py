@@ -167,3 +167,15 @@ def test_fuzz_spatial_campaign(fcv, tmp_path):
     for bad in (['--dim', '4'], ['--dim', '3', '--methods', 'naive'], ['--dim', '2', '--methods', 'nsc-filter']):
         r = run(fcv, 'fuzz', '--count', '1', *bad)
         assert r.returncode == 2 and r.stderr.startswith('fcv: ')  # one line, then the usage
+
+
+def test_certificates_file_is_json_whatever_the_path(fcv, tmp_path):
+    d = tmp_path / 'a "quoted" \\ dir'
+    d.mkdir()
+    f = d / 'cube.contacts'
+    f.write_text((ROOT / 'corpus' / '3d' / 'cube.contacts').read_text())
+    certs = tmp_path / 'c.json'
+    r = run(fcv, 'compare', f, '--methods', 'linearized-4', '--sample', '12', '--certificates', certs, '--quiet')
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(certs.read_text())
+    assert doc['input']['file'] == str(f) and len(doc['certificates']) == 12
