@@ -159,6 +159,12 @@ std::uint64_t MethodResult::geo_faults() const {
   return geo_false_positive + geo_false_negative;
 }
 
+const MethodResult* CompareResult::result_of(const Method* m) const {
+  for (const auto& x : methods)
+    if (x.method == m) return &x;
+  return nullptr;
+}
+
 bool CompareResult::ok() const { return !checked || (check.ok() && spatial_check.violations == 0); }
 
 std::uint64_t run_method_check(const Method& m, const ContactSet& cs, bool all_quadruples) {

@@ -112,6 +112,7 @@ struct CompareResult {
   // the float wrenches of M", "oracle check"; runs that computed no sign are absent
   std::vector<std::pair<std::string, StageCounts>> stages;
   bool ok() const;  // the kernel checker found no disagreement
+  const MethodResult* result_of(const Method* m) const;  // null when m was not compared
 };
 
 // Throws std::invalid_argument for unknown/unavailable methods or input they do not take (message for the CLI).

@@ -94,6 +94,12 @@ const Method* find_method(const std::string& name) {
   return nullptr;
 }
 
+std::vector<std::string> names_of(const std::vector<const Method*>& ms) {
+  std::vector<std::string> out;
+  for (const Method* m : ms) out.push_back(m->name());
+  return out;
+}
+
 const Method& judge_of(Domain d) {
   for (const auto& m : registry())
     if (m.info.domain == d && m.info.has_tag("judge")) return m;

@@ -18,6 +18,8 @@ const Method* find_method(const std::string& name);  // null when unknown
 // name must be new (std::invalid_argument otherwise). Every comparison, campaign and report made afterwards sees
 // it like any other, by its tier, domain and tags.
 const Method& register_method(Method m);
+// The names of methods, in order (what compare() takes).
+std::vector<std::string> names_of(const std::vector<const Method*>& ms);
 // The domain's judge (the method tagged "judge"): the default oracle of every comparison.
 const Method& judge_of(Domain d);
 // The available methods of a domain with a tag, in registry order ("" : every tag).

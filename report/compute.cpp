@@ -62,12 +62,6 @@ ReportMethods choose_methods() {
   return c;
 }
 
-std::vector<std::string> names(const std::vector<const Method*>& ms) {
-  std::vector<std::string> out;
-  for (const Method* m : ms) out.push_back(m->name());
-  return out;
-}
-
 CompareOptions checked_options(const ReportOptions& opt) {
   CompareOptions co;
   co.progress = opt.progress;
@@ -91,13 +85,13 @@ void planar_runs(const std::vector<ContactSet>& objects, ReportResult& r) {
     const ContactSet& cs = objects[oi];
     if (opt.progress) std::fprintf(stderr, "fcv report: %s (%zu contacts)\n", cs.object.c_str(), cs.size());
     const CompareOptions co = checked_options(opt);
-    ObjectRun run{compare(cs, names(r.methods.planar), co), {}, {}};
+    ObjectRun run{compare(cs, names_of(r.methods.planar), co), {}, {}};
     throw_if_bug(run.cmp, cs.object);
     if (opt.peer_sample) {
       CompareOptions po = co;
       po.sample = opt.peer_sample;
       po.seed = 0xfcULL + oi;
-      run.peers = compare(cs, names(r.methods.peers), po);
+      run.peers = compare(cs, names_of(r.methods.peers), po);
     }
     run.check = agreement(run.cmp);
     r.runs.push_back(std::move(run));
@@ -119,11 +113,11 @@ void exact_geometry_runs(const std::vector<ExactVariant>& exact2d, ReportResult&
       std::fprintf(stderr, "fcv report: %s (exact geometry and its unit-normal twin)\n", v.exact.object.c_str());
     CompareOptions co = checked_options(r.opt);  // the exact paths on exactly degenerate data
     co.geometry = &v.exact;
-    x.exact = compare(v.exact, names(r.methods.planar), co);
+    x.exact = compare(v.exact, names_of(r.methods.planar), co);
     throw_if_bug(x.exact, v.exact.object);
     x.check = agreement(x.exact);
     co.check_oracles = false;
-    x.unit = compare(v.unit, names(r.methods.planar), co);
+    x.unit = compare(v.unit, names_of(r.methods.planar), co);
     for (const auto& run : r.runs)
       if (run.cmp.object == x.name && run.cmp.n == x.exact.n) x.rounded = &run;  // other points, same count
     r.xruns.push_back(std::move(x));
@@ -201,11 +195,7 @@ CheckAgreement agreement(const CompareResult& cmp) {
   return a;
 }
 
-const MethodResult* ObjectRun::m(const Method* method) const {
-  for (const auto& x : cmp.methods)
-    if (x.method == method) return &x;
-  return nullptr;
-}
+const MethodResult* ObjectRun::m(const Method* method) const { return cmp.result_of(method); }
 
 ReportResult compute_report(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d,
                             const ReportOptions& opt, const std::vector<ExactVariant>& exact2d,

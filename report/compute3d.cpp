@@ -3,6 +3,7 @@
 // complete test, on all grasps of a fixed-seed subsample).
 #include <cstdio>
 
+#include "harness/registry.hpp"
 #include "model/sample.hpp"
 #include "oracle/complete.hpp"
 #include "report/report_result.hpp"
@@ -12,12 +13,6 @@ namespace fcv::report {
 
 namespace {
 
-std::vector<std::string> names(const std::vector<const Method*>& ms) {
-  std::vector<std::string> out;
-  for (const Method* m : ms) out.push_back(m->name());
-  return out;
-}
-
 void linearized_runs(const std::vector<ContactSet>& objects, ReportResult& r) {
   for (std::size_t oi = 0; oi < objects.size(); ++oi) {
     if (r.opt.progress) std::fprintf(stderr, "fcv report: 3D %s, linearized peers\n", objects[oi].object.c_str());
@@ -25,14 +20,14 @@ void linearized_runs(const std::vector<ContactSet>& objects, ReportResult& r) {
     so.progress = r.opt.progress;
     so.sample = r.opt.spatial_sample;
     so.seed = 0x3dULL + oi;
-    r.linearized.push_back(compare(objects[oi], names(r.methods.spatial_peers), so));
+    r.linearized.push_back(compare(objects[oi], names_of(r.methods.spatial_peers), so));
   }
 }
 
 // Each exact-geometry solid and its unit-normal twin, judged against `complete` on the exact solid, on the same
 // fixed-seed grasps, by the peers and the report's filters.
 void exact_geometry_runs(const std::vector<ExactVariant>& exact3d, ReportResult& r) {
-  std::vector<std::string> ms = names(r.methods.spatial_peers);
+  std::vector<std::string> ms = names_of(r.methods.spatial_peers);
   for (const Method* f : r.methods.spatial_filters) ms.push_back(f->name());
   for (std::size_t oi = 0; oi < exact3d.size(); ++oi) {
     const ExactVariant& v = exact3d[oi];
@@ -55,7 +50,7 @@ Table1Row table1_row(const ContactSet& cs, const ReportResult& r) {
   t.n = cs.size();
   CompareOptions so;
   so.progress = r.opt.progress;
-  t.cmp = compare(cs, names(r.methods.spatial_filters), so);
+  t.cmp = compare(cs, names_of(r.methods.spatial_filters), so);
   t.unfiltered = t.cmp.oracle_seconds;
   const auto qs = sample_quads(static_cast<std::uint32_t>(cs.size()), quad_count(cs.size()), 1);
   std::vector<Verdict> st;

@@ -20,8 +20,7 @@ std::vector<const Method*> float_methods(const ReportResult& r) {
   return out;
 }
 const MethodResult& result(const CompareResult& c, const Method* m) {
-  for (const auto& x : c.methods)
-    if (x.method == m) return x;
+  if (const MethodResult* x = c.result_of(m)) return *x;
   throw std::logic_error("report: no result for " + m->name());
 }
 

@@ -15,11 +15,7 @@ using report_text::fmt;
 using report_text::num;
 std::string pct(std::uint64_t a, std::uint64_t q) { return report_text::pct(a, q, "%.4f"); }
 
-const MethodResult* row(const CompareResult& r, const Method* m) {
-  for (const auto& x : r.methods)
-    if (x.method == m) return &x;
-  return nullptr;
-}
+const MethodResult* row(const CompareResult& r, const Method* m) { return r.result_of(m); }
 
 std::string linearized_section(const ReportResult& r) {
   std::string md = prose("linearized", {{"sample", num(r.opt.spatial_sample)}});
