@@ -69,8 +69,10 @@ target_link_libraries(fcv_oracle PUBLIC fcv_model CGAL::CGAL Eigen3::Eigen ${MPF
 # linearized friction cones).
 add_library(fcv_peers STATIC peers/qhull_peer.cpp peers/qhull_graspit.cpp peers/qhull_openrave.cpp
             peers/qhull_simox.cpp peers/qhull6_8.cpp peers/linearized.cpp peers/scipy_hull.cpp peers/socp.cpp
-            peers/python_peer.cpp)
-target_link_libraries(fcv_peers PUBLIC fcv_float fcv_exact fcv_oracle ${QHULL_R_LIB})
+            peers/python_peer.cpp peers/external_method.cpp peers/plugin.cpp peers/subprocess.cpp)
+target_link_libraries(fcv_peers PUBLIC fcv_float fcv_exact fcv_oracle ${QHULL_R_LIB} ${CMAKE_DL_LIBS})
+# include/: the installed headers of external methods (fcv/predicate.h, fcv/client.hpp)
+target_include_directories(fcv_peers PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(fcv_peers PRIVATE FCV_DEFAULT_PYTHON="${FCV_PYTHON}"
                            FCV_DEFAULT_SCRIPTS="${CMAKE_SOURCE_DIR}/scripts")
 
@@ -106,7 +108,7 @@ file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp CONTENT 
 # harness/: the registry, the one comparison, fault classification, JSON, the embedded corpus.
 add_library(fcv_harness STATIC harness/registry.cpp harness/compare.cpp harness/compare_render.cpp
             harness/queries.cpp harness/geometry_reference.cpp harness/oracle_check.cpp harness/progress.cpp
-            harness/embedded_corpus.cpp ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)
+            harness/embedded_corpus.cpp harness/external.cpp harness/verdicts_file.cpp ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)
 target_link_libraries(fcv_harness PUBLIC fcv_peers)
 
 # fuzz/: degeneracy generators, the fcv fuzz campaign, the shrinker (libFuzzer targets: fuzz/build.sh).
@@ -139,8 +141,37 @@ if(FCV_FUZZ_TARGETS)
   endforeach()
 endif()
 
-add_executable(fcv cli/fcv.cpp cli/cmd_compare.cpp cli/cmd_enumerate.cpp cli/cmd_report.cpp cli/cmd_fuzz.cpp)
-target_link_libraries(fcv PRIVATE fcv_report CLI11::CLI11)
+# gate/: the CI gate (above report/: its pictures share the report's plotting script).
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+add_library(fcv_gate STATIC gate/config.cpp gate/gate.cpp gate/outputs.cpp)
+target_link_libraries(fcv_gate PUBLIC fcv_report nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+
+add_executable(fcv cli/fcv.cpp cli/cmd_compare.cpp cli/cmd_enumerate.cpp cli/cmd_report.cpp cli/cmd_fuzz.cpp
+               cli/cmd_gate.cpp cli/cmd_import.cpp)
+target_link_libraries(fcv PRIVATE fcv_gate CLI11::CLI11)
+
+# The CMake package (docs/gate.md §CMake): find_package(fcv) gives fcv::fcv, fcv::predicate and fcv_add_gate(),
+# from an install prefix (cmake --install build --prefix P) or from this build tree (fcv_DIR=build).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+add_library(fcv_predicate INTERFACE)
+target_include_directories(fcv_predicate INTERFACE $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(fcv_predicate PROPERTIES EXPORT_NAME predicate)
+add_library(fcv::predicate ALIAS fcv_predicate)
+add_executable(fcv::fcv ALIAS fcv)
+install(TARGETS fcv fcv_predicate EXPORT fcvTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES include/fcv/predicate.h include/fcv/client.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fcv)
+set(FCV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fcv)
+install(EXPORT fcvTargets NAMESPACE fcv:: DESTINATION ${FCV_CMAKE_DIR})
+configure_package_config_file(cmake/fcvConfig.cmake.in ${CMAKE_BINARY_DIR}/fcvConfig.cmake INSTALL_DESTINATION ${FCV_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/fcvConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/fcvConfig.cmake ${CMAKE_BINARY_DIR}/fcvConfigVersion.cmake cmake/fcvGate.cmake
+        DESTINATION ${FCV_CMAKE_DIR})
+export(EXPORT fcvTargets NAMESPACE fcv:: FILE ${CMAKE_BINARY_DIR}/fcvTargets.cmake)
+configure_file(cmake/fcvGate.cmake ${CMAKE_BINARY_DIR}/fcvGate.cmake COPYONLY)
 
 # bench/: printed ratios, never asserted.
 add_executable(fcv_bench_exact bench/bench_exact_vs_naive.cpp)
@@ -150,6 +181,13 @@ target_link_libraries(fcv_bench_findints PRIVATE fcv_harness)
 add_executable(fcv_bench_complete bench/bench_complete.cpp)
 target_link_libraries(fcv_bench_complete PRIVATE fcv_harness)
 add_executable(fcv_bench_nsc bench/bench_nsc.cpp)
+# fcv's naive behind the plugin ABI (tests/python/test_external.py, bench/bench_external.sh), and a C++ subprocess
+# client (the reference client include/fcv/client.hpp with the textbook test) for the protocol's throughput.
+add_library(fcv_naive_plugin MODULE bench/naive_plugin.cpp)
+target_include_directories(fcv_naive_plugin PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/include)
+set_target_properties(fcv_naive_plugin PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
+add_executable(fcv_external_client bench/external_client.cpp)
+target_include_directories(fcv_external_client PRIVATE ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(fcv_bench_nsc PRIVATE fcv_harness)
 
 if(BUILD_TESTING)

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "harness/compare.hpp"
 #include "harness/compare_render.hpp"
+#include "harness/verdicts_file.hpp"
 #include "model/contacts_io.hpp"
 #include "peers/python_peer.hpp"
 
@@ -13,7 +14,8 @@ namespace fcv::cli {
 namespace {
 
 struct CompareArgs {
-  std::string file, methods, oracle, json, certificates, geometry;
+  std::string file, methods, oracle, json, certificates, geometry, verdicts;
+  ExternalArgs external;
   std::uint64_t sample = 0, seed = 1;
   bool check = false;
 };
@@ -46,8 +48,9 @@ int report_checks(const CompareResult& r, const CompareOptions& co, const Compar
 
 int run_compare(const CompareArgs& a, const Common& common) {
   const ContactSet cs = read_contacts_file(a.file);
-  const auto methods = split_commas(a.methods);
-  if (methods.empty()) throw UsageError("--methods needs at least one method");
+  auto methods = split_commas(a.methods);
+  for (const auto& n : register_external_args(a.external)) methods.push_back(n);
+  if (methods.empty()) throw UsageError("--methods or --method: at least one method");
   ContactSet geometry;
   if (!a.geometry.empty()) geometry = read_contacts_file(a.geometry);
   if (cs.dim != 3 && !a.certificates.empty())
@@ -60,7 +63,10 @@ int run_compare(const CompareArgs& a, const Common& common) {
   co.certificates = a.certificates;
   co.check_oracles = a.check;
   co.geometry = a.geometry.empty() ? nullptr : &geometry;
+  co.keep_verdicts = !a.verdicts.empty();
+  co.keep_oracle = co.keep_verdicts;
   const CompareResult r = compare(cs, methods, co);
+  if (!a.verdicts.empty()) write_verdicts_file(a.verdicts, cs, r);
   std::fputs(compare_table(r).c_str(), stdout);
   if (!a.json.empty()) {
     Json j;
@@ -77,7 +83,9 @@ void add_compare(CLI::App& app, Commands& c) {
   CompareArgs* a = &args;
   CLI::App* s = app.add_subcommand("compare", "every method beside the oracle on every quadruple of FILE (or a sample)");
   s->add_option("FILE", a->file, "a contacts file (docs/formats.md)")->required();
-  s->add_option("--methods", a->methods, "methods to compare, comma-separated (fcv methods lists them)")->required();
+  s->add_option("--methods", a->methods, "methods to compare, comma-separated (fcv methods lists them)");
+  add_external(s, a->external);
+  s->add_option("--verdicts", a->verdicts, "write every query's verdict of the oracle and each method (docs/formats.md §Verdicts)");
   s->add_option("--oracle", a->oracle, "the judge (default: exact in 2D, complete in 3D)");
   s->add_option("--json", a->json, "write the compare JSON (docs/cli.md) to this file");
   s->add_option("--sample", a->sample, "K distinct quadruples drawn with a fixed seed instead of all C(n,4)");

@@ -17,6 +17,7 @@ namespace {
 
 struct EnumerateArgs {
   std::string file, method, out, quads;
+  ExternalArgs external;
 };
 
 // Streamed: quadruples arrive grouped by anchor (i, j) in lexicographic order; each group is sorted and written.
@@ -80,7 +81,7 @@ void enumerate_batches(const Method& m, const ContactSet& cs, bool progress, Wri
 
 int run_enumerate(const EnumerateArgs& a, const Common& common) {
   const ContactSet cs = read_contacts_file(a.file);
-  const Method& m = method_or_usage(a.method);
+  const Method& m = method_or_spec(a.method, a.external);
   std::ofstream f(a.out, std::ios::binary);
   if (!f) throw InputError(a.out, 0, "cannot write file");
   const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
@@ -140,7 +141,7 @@ std::vector<Quad> read_quads(const std::string& path, std::uint32_t n) {
 
 int run_classify(const EnumerateArgs& a) {
   const ContactSet cs = read_contacts_file(a.file);
-  const Method& m = method_or_usage(a.method);
+  const Method& m = method_or_spec(a.method, a.external);
   if (!m.is_available()) throw UsageError("method '" + m.name() + "' is not available: " + m.why_unavailable);
   if (!domain_accepts(m.info.domain, cs))
     throw UsageError("method '" + m.name() + "' takes " +
@@ -166,7 +167,8 @@ void add_enumerate(CLI::App& app, Commands& c) {
   EnumerateArgs* a = &args;
   CLI::App* s = app.add_subcommand("enumerate", "the FC quadruples of FILE as a quadruple list");
   s->add_option("FILE", a->file, "a contacts file")->required();
-  s->add_option("--method", a->method, "the method that decides")->required();
+  s->add_option("--method", a->method, "the method that decides: a name, or plugin:NAME=PATH / cmd:NAME=COMMAND")->required();
+  add_declare(s, a->external);
   s->add_option("--out", a->out, "the quadruple list to write")->required();
   Common& common = c.common_for("enumerate");
   add_common(s, common, false);
@@ -178,7 +180,8 @@ void add_classify(CLI::App& app, Commands& c) {
   EnumerateArgs* a = &args;
   CLI::App* s = app.add_subcommand("classify", "one verdict (1 FC, 0 not) per quadruple of QFILE");
   s->add_option("FILE", a->file, "a contacts file")->required();
-  s->add_option("--method", a->method, "the method that decides")->required();
+  s->add_option("--method", a->method, "the method that decides: a name, or plugin:NAME=PATH / cmd:NAME=COMMAND")->required();
+  add_declare(s, a->external);
   s->add_option("--quads", a->quads, "a quadruple list (i j k l per line)")->required();
   s->add_option("--out", a->out, "write here instead of stdout");
   Common& common = c.common_for("classify");

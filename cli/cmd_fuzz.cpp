@@ -21,6 +21,7 @@ struct FuzzArgs {
   std::uint64_t whole_sets = 0;
   CLI::Option* whole_opt = nullptr;
   std::string methods, json, reproducers;
+  ExternalArgs external;
 };
 
 fuzz::FuzzOptions fuzz_options(const FuzzArgs& a, const Common& common) {
@@ -39,6 +40,7 @@ fuzz::FuzzOptions fuzz_options(const FuzzArgs& a, const Common& common) {
   fo.seconds = static_cast<double>(a.seconds);
   fo.progress = !common.quiet;
   fo.methods = split_commas(a.methods);
+  for (const auto& n : register_external_args(a.external)) fo.methods.push_back(n);
   for (const auto& m : fo.methods) {
     const Method& mm = method_or_usage(m);
     if (mm.info.tier != Tier::Float) throw UsageError("fuzz compares float methods with the oracle; '" + m + "' is not one");
@@ -87,11 +89,12 @@ int run_fuzz_cmd(const FuzzArgs& a, const Common& common) {
 
 struct ShrinkArgs {
   std::string file, method, out = "corpus/regressions";
+  ExternalArgs external;
 };
 
 int run_shrink(const ShrinkArgs& a) {
   const ContactSet cs = read_contacts_file(a.file);
-  const Method& m = method_or_usage(a.method);
+  const Method& m = method_or_spec(a.method, a.external);
   if (m.info.tier != Tier::Float)
     throw UsageError("shrink reduces a float method's disagreement; '" + m.name() + "' is not one");
   run_method_check(m, cs);
@@ -114,6 +117,7 @@ void add_fuzz(CLI::App& app, Commands& c) {
   s->add_option("--count", a->count, "contact sets per class (default 200 without --seconds)");
   s->add_option("--seed", a->seed, "the campaign's seed")->capture_default_str();
   s->add_option("--methods", a->methods, "float methods, comma-separated (default: every available one)");
+  add_external(s, a->external);
   a->whole_opt = s->add_option("--whole-sets", a->whole_sets, "whole contact sets per whole-set class (dim 2)");
   s->add_option("--whole-max-contacts", a->whole_max, "the whole sets' largest size (5 to 40)")->capture_default_str();
   s->add_option("--whole-oracle-quads", a->whole_oracle_quads, "quadruples per whole set for the slow exact paths")
@@ -130,7 +134,8 @@ void add_shrink(CLI::App& app, Commands& c) {
   ShrinkArgs* a = &args;
   CLI::App* s = app.add_subcommand("shrink", "a minimal disagreeing contact set, written as a regression");
   s->add_option("FILE", a->file, "a contacts file on which the method disagrees with the oracle")->required();
-  s->add_option("--method", a->method, "the float method")->required();
+  s->add_option("--method", a->method, "the float method: a name, or plugin:NAME=PATH / cmd:NAME=COMMAND")->required();
+  add_declare(s, a->external);
   s->add_option("--out", a->out, "the directory of the regression file")->capture_default_str();
   Common& common = c.common_for("shrink");
   add_common(s, common, false);

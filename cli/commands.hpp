@@ -41,6 +41,20 @@ void add_classify(CLI::App& app, Commands& c);   // cli/cmd_enumerate.cpp
 void add_report(CLI::App& app, Commands& c);     // cli/cmd_report.cpp
 void add_fuzz(CLI::App& app, Commands& c);       // cli/cmd_fuzz.cpp
 void add_shrink(CLI::App& app, Commands& c);     // cli/cmd_fuzz.cpp
+void add_gate(CLI::App& app, Commands& c);       // cli/cmd_gate.cpp
+void add_import(CLI::App& app, Commands& c);     // cli/cmd_import.cpp
+
+// External methods (docs/external-methods.md): --method SPEC (repeated), --declare NAME:KEY=VALUE,…, --timeout.
+struct ExternalArgs {
+  std::vector<std::string> specs, declarations;
+  double timeout = 60;
+};
+void add_external(CLI::App* c, ExternalArgs& e);
+void add_declare(CLI::App* c, ExternalArgs& e);  // --declare and --timeout only (commands whose --method is one)
+// A built-in method's name, or an external method's spec (plugin:…, cmd:…) with the declarations of e.
+const Method& method_or_spec(const std::string& s, const ExternalArgs& e);
+// Loads or starts the declared methods and registers them; their names, in order.
+std::vector<std::string> register_external_args(const ExternalArgs& e);
 
 // helpers (cli/fcv.cpp)
 void add_common(CLI::App* c, Common& o, bool timing);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "harness/external.hpp"
 #include "model/contacts_io.hpp"
 #include "support/parallel.hpp"
 
@@ -38,6 +39,31 @@ const Method& method_or_usage(const std::string& name) {
   const Method* m = find_method(name);
   if (!m) throw UsageError("unknown method '" + name + "' (fcv methods lists them)");
   return *m;
+}
+
+void add_external(CLI::App* c, ExternalArgs& e) {
+  c->add_option("--method", e.specs, "an external method: plugin:NAME=PATH or cmd:NAME=COMMAND (repeatable; "
+                                     "docs/external-methods.md)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->allow_extra_args(false);
+  add_declare(c, e);
+}
+
+void add_declare(CLI::App* c, ExternalArgs& e) {
+  c->add_option("--declare", e.declarations, "NAME:KEY=VALUE[,KEY=VALUE...]: an external method's contract, "
+                                             "boundary, dim or arg (repeatable)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->allow_extra_args(false);
+  c->add_option("--timeout", e.timeout, "cmd methods: seconds to wait for each answer")->check(CLI::PositiveNumber);
+}
+
+const Method& method_or_spec(const std::string& s, const ExternalArgs& e) {
+  if (s.rfind("plugin:", 0) == 0 || s.rfind("cmd:", 0) == 0)
+    return *find_method(register_externals({s}, e.declarations, e.timeout).at(0));
+  if (!e.declarations.empty()) throw UsageError("--declare is for external methods (--method plugin:... or cmd:...)");
+  return method_or_usage(s);
+}
+
+std::vector<std::string> register_external_args(const ExternalArgs& e) {
+  return register_externals(e.specs, e.declarations, e.timeout);
 }
 
 void add_common(CLI::App* c, Common& o, bool timing) {
@@ -76,6 +102,8 @@ int run(int argc, char** argv) {
   add_report(app, cmds);
   add_fuzz(app, cmds);
   add_shrink(app, cmds);
+  add_gate(app, cmds);
+  add_import(app, cmds);
   app.add_subcommand("methods", "list every method: name, tier, contract, input domain, source");
   const auto known = app.get_subcommands([&](const CLI::App* s) { return argc >= 2 && s->get_name() == argv[1]; });
   if (argc >= 2 && argv[1][0] != '-' && known.empty()) {
@@ -103,7 +131,13 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   using fcv::InputError;
   try {
-    return run(argc, argv);
+    const int rc = run(argc, argv);
+    fcv::shutdown_external_methods();
+    return rc;
+  } catch (const fcv::ExternalFailure& e) {
+    std::fprintf(stderr, "fcv: %s\n", e.what());
+    fcv::shutdown_external_methods();
+    return 1;
   } catch (const InputError& e) {
     std::fprintf(stderr, "fcv: %s:%ld: %s\n", e.file().c_str(), e.line(), e.message().c_str());
     return 2;

@@ -73,9 +73,11 @@ void add_tally(ClassTally& tally, const CompareResult& r, const ContactSet& set,
     if (m.method->info.tier != Tier::Float) continue;
     for (auto& mt : tally.methods) {
       if (mt.name != m.method->name()) continue;
-      if (!m.method->filter()) mt.false_positive += m.false_positive;
-      mt.false_negative += m.false_negative;
+      if (m.method->info.contract != Contract::Necessary) mt.false_positive += m.false_positive;
+      if (m.method->info.contract != Contract::Sufficient) mt.false_negative += m.false_negative;
       mt.hull_failed += m.failed;
+      mt.boundary_faults += m.boundary_faults;
+      mt.boundary_grasps += m.boundary_grasps;
       for (std::size_t e = 0; e < m.examples.size() && mt.reproducers.size() < opt.reproducers; ++e) {
         Reproducer rep;
         for (auto i : m.examples[e]) rep.contacts.push_back(set.contacts[i]);
@@ -244,7 +246,7 @@ std::vector<ClassTally> empty_tallies(const std::vector<GeneratorClass>& classes
     ClassTally t;
     t.name = c.name;
     t.what = c.what;
-    for (const auto& m : ms) t.methods.push_back(MethodTally{m, 0, 0, 0, {}});
+    for (const auto& m : ms) t.methods.push_back(MethodTally{m, 0, 0, 0, 0, 0, {}});
     out.push_back(t);
   }
   return out;
@@ -278,6 +280,15 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
   const auto methods = opt.methods.empty() ? default_fuzz_methods(opt.dim) : opt.methods;
   const auto& classes = opt.dim == 3 ? spatial_generator_classes() : generator_classes();
   res.classes = empty_tallies(classes, methods);
+  std::vector<bool> chosen(classes.size(), opt.classes.empty());
+  for (const auto& name : opt.classes) {
+    std::size_t ci = 0;
+    while (ci < classes.size() && classes[ci].name != name) ++ci;
+    if (ci == classes.size())
+      throw std::invalid_argument("unknown fuzz class '" + name + "' for dim " + std::to_string(opt.dim) +
+                                  " (docs/corpus.md §Fuzz classes)");
+    chosen[ci] = true;
+  }
   const std::uint64_t per_round = opt.dim == 3 ? 16 : 64;
   const std::uint64_t target_sets = opt.count ? opt.count : (opt.seconds > 0 ? ~std::uint64_t{0} : 200);
   const Stopwatch clock;
@@ -286,7 +297,7 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
     bool done = true;
     for (std::size_t ci = 0; ci < classes.size(); ++ci) {
       ClassTally& tally = res.classes[ci];
-      if (tally.sets >= target_sets) continue;
+      if (!chosen[ci] || tally.sets >= target_sets) continue;
       done = false;
       const std::uint64_t seed = opt.seed * 0x9e3779b97f4a7c15ULL + round * 131 + ci;
       const std::uint64_t batch = std::min(per_round, target_sets - tally.sets);
@@ -302,6 +313,10 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
     }
     if (done || out_of_time()) break;
   }
+  std::vector<ClassTally> kept;
+  for (std::size_t ci = 0; ci < classes.size(); ++ci)
+    if (chosen[ci]) kept.push_back(std::move(res.classes[ci]));
+  res.classes = std::move(kept);
   if (opt.dim == 2 && opt.whole_count) whole_sets(methods, opt, clock, res);
   res.seconds = clock.seconds();
   return res;
@@ -328,6 +343,11 @@ void class_json(Json& j, const ClassTally& c, int dim) {
     j.field("false_positive", m.false_positive);
     j.field("false_negative", m.false_negative);
     j.field("hull_failed", m.hull_failed);
+    const Method* me = find_method(m.name);
+    if (me && me->info.boundary != Boundary::Undeclared) {
+      j.field("boundary_grasps", m.boundary_grasps);
+      j.field("boundary_faults", m.boundary_faults);
+    }
     j.key("reproducers");
     j.begin_array();
     for (const auto& rep : m.reproducers) {

@@ -31,6 +31,8 @@ struct FuzzOptions {
   std::uint64_t count = 0;       // contact sets per class (0: none); with neither, 200 sets per class
   std::uint64_t seed = 1;
   std::vector<std::string> methods;  // empty: every available planar float method
+  std::vector<std::string> classes;  // empty: every class of the dimension; otherwise these (std::invalid_argument
+                                     // for an unknown name); each keeps the seeds it has in a full campaign
   bool progress = true;
   std::size_t reproducers = 3;
   int dim = 2;  // 2: planar frictionless classes; 3: spatial frictional classes
@@ -52,6 +54,7 @@ struct Reproducer {
 struct MethodTally {
   std::string name;
   std::uint64_t false_positive = 0, false_negative = 0, hull_failed = 0;
+  std::uint64_t boundary_faults = 0, boundary_grasps = 0;  // methods with a declared boundary convention
   std::uint64_t faults() const { return false_positive + false_negative; }
   std::vector<Reproducer> reproducers;
 };

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <stdexcept>
 
 #include "exact/planar_boundary.hpp"
@@ -57,6 +58,30 @@ struct StageNotes {
   }
 };
 
+// Verdicts of queries i0, i0+1, … into the bit vectors (a word at a time where i0 is word-aligned: the batch sizes
+// are multiples of 64).
+void set_verdict_bits(const std::vector<Verdict>& vs, std::uint64_t i0, Verdicts& v) {
+  std::size_t k = 0;
+  if (i0 % 64 == 0) {
+    auto &fw = v.fc.words(), &ow = v.other.words();
+    for (; k + 64 <= vs.size(); k += 64) {
+      std::uint64_t f = 0, o = 0;
+      for (unsigned b = 0; b < 64; ++b) {
+        const auto x = static_cast<std::uint8_t>(vs[k + b]);
+        f |= static_cast<std::uint64_t>(x == 1) << b;
+        o |= static_cast<std::uint64_t>(x > 1) << b;
+      }
+      fw[(i0 + k) / 64] = f;
+      ow[(i0 + k) / 64] = o;
+    }
+  }
+  for (; k < vs.size(); ++k) {
+    const Verdict x = vs[k];
+    if (x == Verdict::FC) v.fc.set(i0 + k, true);
+    else if (x != Verdict::NotFC) v.other.set(i0 + k, true);
+  }
+}
+
 // The verdicts of a method on the queries, batch by batch (a certifying oracle: with stages and certificates).
 void decide_batches(const Method& m, const ContactSet& cs, const Queries& qs, const CompareOptions& opt,
                     const std::string& label, Verdicts& v, std::ofstream* certs) {
@@ -65,6 +90,27 @@ void decide_batches(const Method& m, const ContactSet& cs, const Queries& qs, co
   v.other = BitVec(qs.count);
   const bool certify = static_cast<bool>(m.certify);
   const std::size_t chunk = certify ? 4096 : m.batch;
+  if (!certify && m.concurrent && chunk % 64 == 0) {  // batches at once, each into its own words
+    const std::uint64_t chunks = (qs.count + chunk - 1) / chunk;
+    std::vector<std::size_t> wrong;
+    std::mutex mu;
+    parallel_for(chunks, [&](std::size_t c) {
+      std::vector<Quad> b;
+      std::vector<Verdict> out;
+      const std::uint64_t i0 = c * chunk, i1 = std::min<std::uint64_t>(qs.count, i0 + chunk);
+      qs.slice(i0, i1, b);
+      m.decide(cs, b, out);
+      if (out.size() != b.size()) {
+        std::lock_guard<std::mutex> lock(mu);
+        wrong.push_back(c);
+        return;
+      }
+      set_verdict_bits(out, i0, v);
+    }, 1);
+    if (!wrong.empty()) throw std::runtime_error("method '" + m.name() + "' answered the wrong number of grasps");
+    pp.hook()(qs.count, qs.count);
+    return;
+  }
   std::vector<Quad> batch;
   CertifiedBatch cb;
   bool first = true;
@@ -75,11 +121,7 @@ void decide_batches(const Method& m, const ContactSet& cs, const Queries& qs, co
     else m.decide(cs, batch, cb.verdicts);
     if (cb.verdicts.size() != batch.size())
       throw std::runtime_error("method '" + m.name() + "' answered the wrong number of grasps");
-    for (std::uint64_t i = i0; i < i1; ++i) {
-      const Verdict x = cb.verdicts[i - i0];
-      if (x == Verdict::FC) v.fc.set(i, true);
-      else if (x != Verdict::NotFC) v.other.set(i, true);
-    }
+    set_verdict_bits(cb.verdicts, i0, v);
     if (certify) v.stages.insert(v.stages.end(), cb.stages.begin(), cb.stages.end());
     if (certs)
       for (const auto& c : cb.certificates) *certs << (first ? "\n" : ",\n") << c, first = false;
@@ -289,8 +331,50 @@ Truth geometry_reference(const ContactSet& cs, const Queries& qs, const Verdicts
   return t;
 }
 
-// Counts of one method's verdicts against the oracle, and against the third reference.
-void count(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, const Truth* truth, bool is_oracle) {
+// The boundary faults of a method with a declared convention (docs/external-methods.md §Boundary grasps): on each
+// boundary grasp the expected answer is the convention's, judged by the contract.
+std::uint64_t boundary_faults(const Method& m, const BitVec& fc, const BitVec& boundary) {
+  const Contract c = m.info.contract;
+  switch (m.info.boundary) {
+    case Boundary::NotFC: return c == Contract::Necessary ? 0 : count_and(fc, boundary);
+    case Boundary::FC: return c == Contract::Sufficient ? 0 : boundary.count_and_not(fc);
+    case Boundary::Either:
+    case Boundary::Undeclared: break;
+  }
+  return 0;
+}
+
+// The boundary grasps of the compared file (docs/external-methods.md §Boundary grasps): planar, the origin in the
+// closed hull of the four wrenches but not FC, decided exactly; spatial, `complete`'s marginal certificates.
+BitVec boundary_grasps(const ContactSet& cs, const Queries& qs, const Verdicts& oracle, const CompareOptions& opt,
+                       CompareResult& r) {
+  BitVec b(qs.count);
+  if (r.domain == Domain::SpatialFrictional) {
+    if (!r.oracle->certify)
+      throw std::invalid_argument("a declared boundary convention in 3D needs the oracle complete (its marginal "
+                                  "certificates tell boundary grasps apart)");
+    for (std::uint64_t i = 0; i < qs.count; ++i)
+      b.set(i, !oracle.fc.get(i) && !oracle.other.get(i) && oracle.stages[i] == "marginal");
+  } else {
+    if (!qs.all()) {
+      std::vector<std::uint8_t> in(qs.count);
+      parallel_for(qs.count, [&](std::size_t i) { in[i] = ex::planar_in_hull(cs, qs.at(i)) ? 1 : 0; }, 64);
+      for (std::uint64_t i = 0; i < qs.count; ++i) b.set(i, in[i] == 1);
+    } else {
+      ProgressPrinter pp("boundary grasps", opt.progress);
+      ex::planar_in_hull_all(cs, b, pp.hook());
+    }
+    for (std::size_t w = 0; w < b.words().size(); ++w) b.words()[w] &= ~oracle.fc.words()[w];
+  }
+  r.boundary_grasps = b.count();
+  r.boundary_computed = true;
+  return b;
+}
+
+// Counts of one method's verdicts against the oracle, and against the third reference. `boundary` (declared
+// conventions only): the boundary grasps, left out of the false positives and judged apart.
+void count(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, const Truth* truth, bool is_oracle,
+           const BitVec* boundary) {
   mr.fc = v.fc.count();
   mr.failed = v.other.count();
   mr.failed_fc = count_and(v.other, oracle.fc);
@@ -298,6 +382,14 @@ void count(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, const Tr
   mr.false_negative = oracle.fc.count_and_not(v.fc);
   mr.fc_on_undecided = is_oracle ? 0 : count_and(v.fc, oracle.other);
   mr.rejected_not_fc = v.fc.size() - oracle.fc.count() - oracle.other.count() - mr.false_positive;
+  if (boundary) {
+    mr.boundary_declared = true;
+    mr.boundary_grasps = boundary->count();
+    mr.boundary_fc = count_and(v.fc, *boundary);
+    mr.false_positive -= mr.boundary_fc;  // boundary grasps are never FC nor undecided for the oracle
+    mr.rejected_not_fc -= mr.boundary_grasps - mr.boundary_fc;
+    mr.boundary_faults = boundary_faults(*mr.method, v.fc, *boundary);
+  }
   if (!truth) return;
   mr.geo_false_positive = count_and_not2(v.fc, truth->v.fc, truth->v.other);
   mr.geo_false_negative = truth->v.fc.count_and_not(v.fc);
@@ -354,9 +446,26 @@ void evaluate_exactly(MethodResult& mr, const Verdicts& v, const Verdicts& oracl
   }
 }
 
+// The first boundary faults of a method with a declared convention, lexicographic.
+void boundary_examples(MethodResult& mr, const Verdicts& v, const BitVec& boundary, const Queries& qs,
+                       const CompareOptions& opt) {
+  const Boundary b = mr.method->info.boundary;
+  std::vector<Quad> ex;
+  for (std::size_t wi = 0; wi < boundary.words().size() && ex.size() < kExamplesScanned; ++wi) {
+    std::uint64_t x = boundary.words()[wi] & (b == Boundary::NotFC ? v.fc.words()[wi] : ~v.fc.words()[wi]);
+    for (; x && ex.size() < kExamplesScanned; x &= x - 1) {
+      const std::uint64_t idx = wi * 64 + static_cast<unsigned>(__builtin_ctzll(x));
+      if (idx < qs.count) ex.push_back(qs.at(idx));
+    }
+  }
+  std::sort(ex.begin(), ex.end());
+  if (ex.size() > opt.max_examples) ex.resize(opt.max_examples);
+  mr.boundary_examples = std::move(ex);
+}
+
 // The faults of one method, in query order: attribution, branches, examples.
 void walk_faults(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, const BitVec* fw, const ContactSet& cs,
-                 const Queries& qs, const CompareOptions& opt) {
+                 const Queries& qs, const CompareOptions& opt, const BitVec* boundary) {
   const Method& m = *mr.method;
   const bool filter = m.filter(), sufficient = m.info.contract == Contract::Sufficient;
   const bool per_quad_exact = !qs.all() && m.exactly;  // explicit quadruples of a large set: no O(n⁴) run
@@ -367,9 +476,11 @@ void walk_faults(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, co
     m.exactly_all(cs, exactly, pp.hook());
   }
   std::vector<std::pair<Quad, bool>> ex;  // (quadruple, the oracle's verdict)
+  if (opt.per_contact) mr.fp_per_contact.assign(cs.size(), 0), mr.fn_per_contact.assign(cs.size(), 0);
   const auto &a = v.fc.words(), &o = oracle.fc.words(), &u = oracle.other.words();
   for (std::size_t wi = 0; wi < a.size(); ++wi) {
     std::uint64_t x = (a[wi] ^ o[wi]) & ~u[wi];
+    if (boundary) x &= ~boundary->words()[wi];  // judged apart (boundary_examples)
     if (filter) x &= ~a[wi];       // a filter's passes of not-FC grasps are its job, not faults
     if (sufficient) x &= a[wi];    // a sufficient test's rejections of FC grasps likewise
     while (x) {
@@ -378,6 +489,8 @@ void walk_faults(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, co
       const Quad q = qs.at(idx);
       const bool said = v.fc.get(idx), truth = oracle.fc.get(idx);
       if (ex.size() < kExamplesScanned) ex.emplace_back(q, truth);
+      if (opt.per_contact)
+        for (std::uint32_t c : q) ++(said ? mr.fp_per_contact : mr.fn_per_contact)[c];
       if (filter && m.explain && !said) ++mr.violations_by_branch[m.explain(cs, q)];
       if (!mr.attributed) continue;
       Attribution& at = said ? mr.fp_attr : mr.fn_attr;
@@ -393,12 +506,13 @@ void walk_faults(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, co
   std::sort(ex.begin(), ex.end());
   if (ex.size() > opt.max_examples) ex.resize(opt.max_examples);
   for (const auto& [q, truth] : ex) mr.examples.push_back(q), mr.example_truth.push_back(truth);
+  if (boundary && mr.boundary_faults) boundary_examples(mr, v, *boundary, qs, opt);
 }
 
 // One method, start to end.
 MethodResult judge(const Method& m, const ContactSet& cs, const Queries& qs, const Verdicts& oracle,
-                   const Truth* truth, const CompareOptions& opt, CompareResult& r, StageNotes& notes,
-                   std::map<std::vector<double>, BitVec>& fw_cache) {
+                   const Truth* truth, const BitVec* boundary, const CompareOptions& opt, CompareResult& r,
+                   StageNotes& notes, std::map<std::vector<double>, BitVec>& fw_cache) {
   MethodResult mr;
   mr.method = &m;
   notes.reset();
@@ -406,10 +520,11 @@ MethodResult judge(const Method& m, const ContactSet& cs, const Queries& qs, con
   const Verdicts v = is_oracle ? oracle : verdicts(m, cs, qs, opt, &mr.seconds);
   if (is_oracle) mr.seconds = r.oracle_seconds;
   else if (m.info.tier != Tier::Float) notes.note(m.name());
-  count(mr, v, oracle, truth, is_oracle);
+  const BitVec* bd = m.info.boundary != Boundary::Undeclared ? boundary : nullptr;
+  count(mr, v, oracle, truth, is_oracle, bd);
   mr.attributed = m.info.tier == Tier::Float && (!m.filter() || opt.attribute_filters);
   const BitVec* fw = nullptr;
-  if (m.rounded_wrenches && mr.attributed) {
+  if (m.rounded_wrenches && mr.attributed && m.rounded_wrenches(cs).size() == cs.size()) {
     fw = &float_wrench_reference(m, cs, qs, opt, fw_cache, notes);
     mr.float_wrench = true;
     mr.fw_fc = fw->count();
@@ -417,8 +532,9 @@ MethodResult judge(const Method& m, const ContactSet& cs, const Queries& qs, con
     mr.fw_false_negative = fw->count_and_not(v.fc);
   }
   if (m.filter() && m.exactly && opt.filters_exactly_everywhere) evaluate_exactly(mr, v, oracle, cs, qs, opt);
-  walk_faults(mr, v, oracle, fw, cs, qs, opt);
+  walk_faults(mr, v, oracle, fw, cs, qs, opt, bd);
   notes.reset();  // attribution's exact evaluations are not a judge's run: not tallied
+  if (opt.keep_verdicts) mr.verdict_fc = v.fc, mr.verdict_failed = v.other;
   return mr;
 }
 
@@ -456,9 +572,16 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
     r.spatial_check = check_spatial_oracles(cs, list, tv, opt.check_budget, opt.progress);
     r.checked = true;
   }
+  BitVec boundary;
+  if (std::any_of(ms.begin(), ms.end(), [](const Method* m) { return m->info.boundary != Boundary::Undeclared; })) {
+    boundary = boundary_grasps(cs, qs, oracle, opt, r);
+    notes.reset();
+  }
   std::map<std::vector<double>, BitVec> fw_cache;  // exact verdicts on a given set of float wrenches
   for (const Method* m : ms)
-    r.methods.push_back(judge(*m, cs, qs, oracle, opt.geometry ? &truth : nullptr, opt, r, notes, fw_cache));
+    r.methods.push_back(
+        judge(*m, cs, qs, oracle, opt.geometry ? &truth : nullptr, &boundary, opt, r, notes, fw_cache));
+  if (opt.keep_verdicts && !qs.all()) r.query_list = list;
   return r;
 }
 

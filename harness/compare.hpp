@@ -64,6 +64,15 @@ struct MethodResult {
   // against the third reference (CompareOptions::geometry), counted by the contract like the faults
   std::uint64_t geo_false_positive = 0, geo_false_negative = 0;
   std::uint64_t geo_boundary_fc = 0;  // FC answers on boundary grasps of the exact geometry
+  // A declared boundary convention (external methods, docs/external-methods.md §Boundary grasps): the boundary
+  // grasps of the compared file are judged against the convention, apart; the counts above leave them out.
+  bool boundary_declared = false;
+  std::uint64_t boundary_grasps = 0, boundary_fc = 0, boundary_faults = 0;
+  std::vector<Quad> boundary_examples;        // the first boundary faults (lexicographic)
+  // CompareOptions::per_contact: per contact, how many faulting quadruples it takes part in (FP, FN apart)
+  std::vector<std::uint64_t> fp_per_contact, fn_per_contact;
+  // CompareOptions::keep_verdicts: per query, the FC bit and the Failed bit
+  BitVec verdict_fc, verdict_failed;
   std::uint64_t faults() const;
   std::uint64_t geo_faults() const;
 };
@@ -85,6 +94,8 @@ struct CompareOptions {
   bool filters_exactly_everywhere = true;
   bool attribute_filters = true;  // false: a filter's faults are not re-evaluated exactly
   bool keep_oracle = false;       // the oracle's verdict (and certificate stage) per query, in the result
+  bool per_contact = false;       // MethodResult::fp_per_contact / fn_per_contact
+  bool keep_verdicts = false;     // MethodResult::verdict_fc / verdict_failed, CompareResult::query_list
 };
 
 struct CompareResult {
@@ -103,6 +114,11 @@ struct CompareResult {
   // CompareOptions::keep_oracle: per query, the oracle's verdict and (certifying oracles) its certificate's stage
   std::vector<Verdict> oracle_verdicts;
   std::vector<std::string> oracle_stages;
+  // CompareOptions::keep_verdicts with explicit or sampled queries: the queries (empty: every quadruple, colex)
+  std::vector<Quad> query_list;
+  // boundary grasps of the compared file (when a method declares a convention): how many
+  std::uint64_t boundary_grasps = 0;
+  bool boundary_computed = false;
   // the kernel checker: planar (every exact path) or spatial (the corrected filter, exactly, on complete's FC)
   bool checked = false;
   OracleCheck check;

@@ -69,8 +69,52 @@ void branches_json(Json& j, const std::map<std::string, std::uint64_t>& b) {
   j.end_object();
 }
 
+bool external(const MethodResult& m) { return m.method->info.has_tag("external"); }
+
+// An external method's attribution (docs/external-methods.md §Attribution): input (when it reports its wrenches)
+// and the rest; fcv cannot tell rounding from algorithm in code it does not have.
+void external_attribution_json(Json& j, const MethodResult& m) {
+  j.key("attribution");
+  j.begin_object();
+  for (int s = 0; s < 2; ++s) {
+    const Attribution& a = s == 0 ? m.fp_attr : m.fn_attr;
+    j.key(s == 0 ? "false_positive" : "false_negative");
+    j.begin_object();
+    j.field("input", a.input);
+    j.field("rest", a.rounding + a.algorithmic);
+    j.end_object();
+  }
+  j.end_object();
+}
+
+// A declared boundary convention: the boundary grasps, judged apart.
+void boundary_json(Json& j, const MethodResult& m) {
+  j.field("boundary_convention", boundary_name(m.method->info.boundary));
+  if (!m.boundary_declared) return;
+  j.key("boundary");
+  j.begin_object();
+  j.field("grasps", m.boundary_grasps);
+  j.field("fc", m.boundary_fc);
+  j.field("faults", m.boundary_faults);
+  j.key("examples");
+  json_quads(j, m.boundary_examples);
+  j.end_object();
+}
+
 // planar: attribution input / rounding / algorithmic, and the float-wrench reference
 void planar_attribution_json(Json& j, const CompareResult& r, const MethodResult& m) {
+  if (external(m)) {
+    external_attribution_json(j, m);
+    if (!m.float_wrench) return;
+    j.key("float_wrench_reference");
+    j.begin_object();
+    j.field("fc", m.fw_fc);
+    j.field("false_positive", m.fw_false_positive);
+    j.field("false_negative", m.fw_false_negative);
+    j.field("fault_ratio", ratio(m.fw_false_positive + m.fw_false_negative, r.queries));
+    j.end_object();
+    return;
+  }
   j.key("attribution");
   j.begin_object();
   for (int s = 0; s < 2; ++s) {
@@ -104,6 +148,7 @@ void planar_method_json(Json& j, const CompareResult& r, const MethodResult& m, 
   j.field("hull_failed", m.failed);
   if (m.method->can_fail) j.field("hull_failed_fc", m.failed_fc);
   if (m.attributed) planar_attribution_json(j, r, m);
+  if (m.method->info.boundary != Boundary::Undeclared) boundary_json(j, m);
   tail_json(j, r, m);
   j.end_object();
 }
@@ -169,7 +214,8 @@ void spatial_method_json(Json& j, const CompareResult& r, const MethodResult& m,
   faults_per_fc_json(j, m.faults(), r.oracle_fc);
   j.field("fc_where_oracle_undecided", m.fc_on_undecided);
   if (me.filter()) filter_json(j, r, m, with_timing);
-  if (m.attributed) {
+  if (m.attributed && external(m)) external_attribution_json(j, m);
+  else if (m.attributed) {
     j.key("attribution");
     j.begin_object();
     for (int s = 0; s < 2; ++s) {
@@ -183,6 +229,7 @@ void spatial_method_json(Json& j, const CompareResult& r, const MethodResult& m,
     j.end_object();
   }
   seconds_json(j, m.seconds, with_timing);
+  if (me.info.boundary != Boundary::Undeclared) boundary_json(j, m);
   tail_json(j, r, m);
   j.end_object();
 }
@@ -223,9 +270,28 @@ std::vector<GeometryRow> geometry_rows(const CompareResult& r) {
   return rows;
 }
 
+// The table's line under an external method: its attribution and its boundary grasps.
+std::string external_lines(const MethodResult& m) {
+  if (!external(m)) return "";
+  char b[400];
+  std::snprintf(b, sizeof b, "  %s (external, %s): attribution FP input %llu, rest %llu; FN input %llu, rest %llu\n",
+                m.method->name().c_str(), m.method->info.source.c_str(), (unsigned long long)m.fp_attr.input,
+                (unsigned long long)(m.fp_attr.rounding + m.fp_attr.algorithmic), (unsigned long long)m.fn_attr.input,
+                (unsigned long long)(m.fn_attr.rounding + m.fn_attr.algorithmic));
+  std::string s = b;
+  if (m.boundary_declared) {
+    std::snprintf(b, sizeof b, "  %s: boundary convention %s; %llu boundary grasps, FC on %llu, boundary faults %llu\n",
+                  m.method->name().c_str(), boundary_name(m.method->info.boundary),
+                  (unsigned long long)m.boundary_grasps, (unsigned long long)m.boundary_fc,
+                  (unsigned long long)m.boundary_faults);
+    s += b;
+  }
+  return s;
+}
+
 std::string planar_row(const CompareResult& r, const MethodResult& m) {
   std::string attr = "-";
-  if (m.attributed) {
+  if (m.attributed && !external(m)) {
     char a[160];
     std::snprintf(a, sizeof a, "FP %llu/%llu/%llu  FN %llu/%llu/%llu", (unsigned long long)m.fp_attr.input,
                   (unsigned long long)m.fp_attr.rounding, (unsigned long long)m.fp_attr.algorithmic,
@@ -239,7 +305,7 @@ std::string planar_row(const CompareResult& r, const MethodResult& m) {
                 tier_name(m.method->info.tier), contract_name(m.method->info.contract), (unsigned long long)m.fc,
                 (unsigned long long)m.false_positive, (unsigned long long)m.false_negative,
                 pct(ratio(m.faults(), r.queries)).c_str(), m.seconds, failed.c_str(), attr.c_str());
-  return b;
+  return b + external_lines(m);
 }
 
 std::string stages_text(const CompareResult& r) {
@@ -277,7 +343,7 @@ std::string planar_table(const CompareResult& r) {
 std::string spatial_row(const CompareResult& r, const MethodResult& m) {
   const Method& me = *m.method;
   std::string attr = "-";
-  if (m.attributed) {
+  if (m.attributed && !external(m)) {
     char a[200];
     std::snprintf(a, sizeof a, "FP %llu/%llu  FN %llu/%llu (%s)", (unsigned long long)m.fp_attr.rounding,
                   (unsigned long long)m.fp_attr.algorithmic, (unsigned long long)m.fn_attr.rounding,
@@ -297,7 +363,7 @@ std::string spatial_row(const CompareResult& r, const MethodResult& m) {
                 (unsigned long long)m.failed, (unsigned long long)m.false_positive,
                 (unsigned long long)m.false_negative, 100.0 * ratio(m.faults(), r.queries), m.seconds, sv.c_str(),
                 attr.c_str());
-  return b;
+  return b + external_lines(m);
 }
 
 std::string filter_text(const CompareResult& r, const MethodResult& m) {

@@ -47,7 +47,19 @@ void Queries::slice(std::uint64_t i0, std::uint64_t i1, std::vector<Quad>& out) 
     out.assign(list->begin() + static_cast<std::ptrdiff_t>(i0), list->begin() + static_cast<std::ptrdiff_t>(i1));
     return;
   }
-  for (std::uint64_t i = i0; i < i1; ++i) out.push_back(quad_unrank(i));
+  if (i0 >= i1) return;
+  out.reserve(i1 - i0);
+  Quad q = quad_unrank(i0);  // then the colex successor: the lowest entry that can grow grows, those below reset
+  out.push_back(q);
+  for (std::uint64_t i = i0 + 1; i < i1; ++i) {
+    for (std::size_t t = 0; t < 4; ++t)
+      if (t == 3 || q[t] + 1 < q[t + 1]) {
+        ++q[t];
+        for (std::size_t u = 0; u < t; ++u) q[u] = static_cast<std::uint32_t>(u);
+        break;
+      }
+    out.push_back(q);
+  }
 }
 
 }  // namespace fcv

@@ -41,6 +41,16 @@ const char* contract_name(Contract c) {
   return "?";
 }
 
+const char* boundary_name(Boundary b) {
+  switch (b) {
+    case Boundary::Undeclared: return "undeclared";
+    case Boundary::NotFC: return "not-fc";
+    case Boundary::FC: return "fc";
+    case Boundary::Either: return "either";
+  }
+  return "?";
+}
+
 const char* failure_name(Failure f) { return f == Failure::HullFailed ? "hull_failed" : "solver_failed"; }
 
 bool MethodInfo::has_tag(const std::string& t) const { return std::find(tags.begin(), tags.end(), t) != tags.end(); }

@@ -31,6 +31,11 @@ enum class Tier { Float, Exact, Oracle };
 enum class Contract { DecidesFC, Necessary, Sufficient };
 const char* tier_name(Tier t);
 const char* contract_name(Contract c);
+// What a method answers on boundary grasps (equilibrium without force closure, docs/external-methods.md §Boundary
+// grasps). Undeclared (every built-in method): judged like any grasp. Declared (external methods): boundary grasps
+// are judged against the convention and their faults counted apart.
+enum class Boundary { Undeclared, NotFC, FC, Either };
+const char* boundary_name(Boundary b);  // "undeclared", "not-fc", "fc", "either"
 
 // What a Failed verdict is called in tables and JSON.
 enum class Failure { HullFailed, SolverFailed };
@@ -47,6 +52,7 @@ struct MethodInfo {
   // method families), "thesis" (the paper's own method, not a variant), "corrected" (fcv's correction of one),
   // "fma", "wrench-reference", "peer", "hull-peer", "linearized", "filter", "table1", "python", ...
   std::vector<std::string> tags;
+  Boundary boundary = Boundary::Undeclared;  // external methods declare one
   bool has_tag(const std::string& t) const;
 };
 
@@ -74,6 +80,7 @@ struct Method {
   BatchDecide decide;       // required
   WholeSetRun decide_all;   // optional: the fast whole-set run (planar methods that never fail)
   std::size_t batch = 4096; // quadruples per decide() call (a Python peer starts one process per call)
+  bool concurrent = false;  // decide() may run on several batches at once (the harness then runs them so)
   // Optional: the same algorithm evaluated exactly (attribution: a fault that persists there is algorithmic). One
   // quadruple, or a whole-set run (enumerators: the same exact decisions on every quadruple at once).
   OneQuad exactly;

@@ -37,6 +37,10 @@ bool python_can_import(const char* modules) {
 }
 
 int run_peer_script(const char* script, std::initializer_list<std::string> args) {
+  return run_peer_script(script, std::vector<std::string>(args));
+}
+
+int run_peer_script(const char* script, const std::vector<std::string>& args) {
   std::string cmd = shell_quote(peer_python());
   cmd += ' ';
   cmd += shell_quote(peer_script(script));

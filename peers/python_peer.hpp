@@ -19,6 +19,7 @@ bool python_can_import(const char* modules);
 // Runs `peer_python() peer_script(script) ARGS...` through the shell (the script's stdout and stderr pass through).
 // Returns the script's exit status, or -1 when it did not exit normally.
 int run_peer_script(const char* script, std::initializer_list<std::string> args);
+int run_peer_script(const char* script, const std::vector<std::string>& args);
 
 // A fresh directory /tmp/fcv-TAG-XXXXXX; file(name) names a file in it, and the destructor removes every file so
 // named and then the directory. Throws std::runtime_error when the directory cannot be made.

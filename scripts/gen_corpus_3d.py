@@ -13,6 +13,8 @@ is sampled in its parameter space; mu = tan(10 degrees). fcv fixes the details t
   (from the counter-clockwise vertex order), e2 = n x e1, so (e1, e2) sees the face counter-clockwise. Points are
   drawn uniformly from the face's axis-aligned bounding rectangle in (e1, e2) until one is inside the polygon
   (even-odd crossing rule, right for the non-convex L faces), then mapped back: p = v0 + a e1 + b e2. Normal -n.
+  This sampler (and SplitMix64) lives in scripts/surface_sampler.py, shared with `fcv import` of meshes
+  (scripts/import_contacts.py), which therefore samples an OFF or OBJ mesh exactly as the corpus samples its polyhedra.
 - sphere: p = c + r (cos u sin v, sin u sin v, cos v), u uniform in [0, 2pi), v uniform in [0, pi): uniform in the
   parameters, as the paper did, so NOT uniform in area (the poles are denser). Normal (c - p) / r.
 - cylinder: the side (area 2 pi r h) or a cap (pi r^2 each) chosen by area; the side sampled in its parameters
@@ -36,35 +38,15 @@ from fractions import Fraction
 import mpmath
 from mpmath import mp, mpf
 
-from corpus_common import cross, dbl, dot, hexa, pick, sub, vector_area
+from corpus_common import cross, dbl, dot, hexa, sub, vector_area
+from surface_sampler import MASK64, SplitMix64, inside, polyhedron_sampler, to_mpf  # noqa: F401 (re-exported)
+from surface_sampler import is_simple as _is_simple
 
-mp.prec = 256
+mp.prec = 256  # surface_sampler.PREC
 N = 100
 SEED = 20261213
 HERE = os.path.dirname(os.path.abspath(__file__))
 MESHES = os.path.join(HERE, '..', 'corpus', '3d', 'meshes')
-MASK64 = (1 << 64) - 1
-
-
-class SplitMix64:
-    """SplitMix64 exactly as model/sample.hpp has it; unit() is an mpf, exact."""
-
-    def __init__(self, seed):
-        self.state = seed & MASK64
-
-    def next(self):
-        self.state = (self.state + 0x9E3779B97F4A7C15) & MASK64
-        z = self.state
-        z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & MASK64
-        z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & MASK64
-        return z ^ (z >> 31)
-
-    def unit(self):
-        return mpmath.ldexp(mpf(self.next() >> 11), -53)  # in [0, 1), a multiple of 2^-53
-
-
-def to_mpf(q):
-    return mpf(q.numerator) / q.denominator
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -76,42 +58,6 @@ class OffError(ValueError):
 
 DECIMAL = re.compile(r'[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?\Z')
 INTEGER = re.compile(r'\d+\Z')
-
-
-def _orient2(a, b, c):
-    d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-    return (d > 0) - (d < 0)
-
-
-def _on_segment(a, b, c):  # c collinear with a-b: is it within the segment's box?
-    return min(a[0], b[0]) <= c[0] <= max(a[0], b[0]) and min(a[1], b[1]) <= c[1] <= max(a[1], b[1])
-
-
-def _segments_meet(a, b, c, d):
-    o1, o2, o3, o4 = _orient2(a, b, c), _orient2(a, b, d), _orient2(c, d, a), _orient2(c, d, b)
-    if o1 != o2 and o3 != o4 and 0 not in (o1, o2, o3, o4):
-        return True
-    return ((o1 == 0 and _on_segment(a, b, c)) or (o2 == 0 and _on_segment(a, b, d)) or
-            (o3 == 0 and _on_segment(c, d, a)) or (o4 == 0 and _on_segment(c, d, b)))
-
-
-def _is_simple(poly, normal):
-    """poly planar with vector area `normal` != 0: no two edges meet except neighbours at their shared vertex."""
-    drop = max(range(3), key=lambda i: abs(normal[i]))  # project on the other two axes: exact, keeps simplicity
-    q = [tuple(v[i] for i in range(3) if i != drop) for v in poly]
-    k = len(q)
-    for i in range(k):
-        a, b = q[i], q[(i + 1) % k]
-        for j in range(i + 1, k):
-            c, d = q[j], q[(j + 1) % k]
-            if j == i + 1 or (i == 0 and j == k - 1):  # neighbours: they share one vertex; no folding back
-                shared, p, r = (b, a, d) if j == i + 1 else (a, b, c)
-                if _orient2(p, shared, r) == 0 and (
-                        (p[0] - shared[0]) * (r[0] - shared[0]) + (p[1] - shared[1]) * (r[1] - shared[1]) > 0):
-                    return False
-            elif _segments_meet(a, b, c, d):
-                return False
-    return True
 
 
 def parse_off(text, name='<off>'):
@@ -205,46 +151,6 @@ def read_off(path):
 
 # ---------------------------------------------------------------------------------------------------------------
 # Samplers: sample(rng) -> (p, n) with mpf triples, n the inward unit normal
-
-def inside(q, a, b):
-    """Even-odd crossing test of (a, b) against the polygon q (list of 2D points); non-convex polygons are fine."""
-    odd = False
-    k = len(q)
-    for i in range(k):
-        (x0, y0), (x1, y1) = q[i], q[(i + 1) % k]
-        if (y0 > b) != (y1 > b) and a < x0 + (b - y0) * (x1 - x0) / (y1 - y0):
-            odd = not odd
-    return odd
-
-
-def polyhedron_sampler(verts, faces):
-    prepared = []
-    for f in faces:
-        poly = [verts[i] for i in f]
-        vec = vector_area(poly)  # exact
-        length = mpmath.sqrt(to_mpf(dot(vec, vec)))
-        n = tuple(to_mpf(c) / length for c in vec)  # outward unit normal
-        v = [tuple(to_mpf(c) for c in p) for p in poly]
-        d = sub(v[1], v[0])
-        e1 = tuple(c / mpmath.sqrt(dot(d, d)) for c in d)
-        e2 = cross(n, e1)
-        q = [(dot(sub(p, v[0]), e1), dot(sub(p, v[0]), e2)) for p in v]
-        box = (min(x for x, _ in q), max(x for x, _ in q), min(y for _, y in q), max(y for _, y in q))
-        prepared.append((length / 2, v[0], e1, e2, n, q, box))
-    total = sum(face[0] for face in prepared)
-
-    def sample(rng):
-        face = prepared[pick(rng.unit() * total, [f[0] for f in prepared])]
-        _, v0, e1, e2, n, q, (amin, amax, bmin, bmax) = face
-        while True:
-            a = amin + rng.unit() * (amax - amin)
-            b = bmin + rng.unit() * (bmax - bmin)
-            if inside(q, a, b):
-                break
-        p = tuple(v0[i] + a * e1[i] + b * e2[i] for i in range(3))
-        return p, tuple(-c for c in n)
-    return sample
-
 
 def sphere_sampler(c, r):
     def sample(rng):

@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
 # Idempotent: installs every dependency of fcv from Debian packages and PyPI.
-#   C++: CGAL, GMP (+gmpxx), MPFR, Eigen, GoogleTest, Boost, qhull (libqhull_r), CLI11, oneTBB, CMake, Ninja;
+#   C++: CGAL, GMP (+gmpxx), MPFR, Eigen, GoogleTest, Boost, qhull (libqhull_r), CLI11, oneTBB, toml++ and
+#        nlohmann/json (the gate's config), CMake, Ninja;
 #        clang with libFuzzer and the sanitizers (fuzz/build.sh)
-#   Python: a virtual environment in .venv with sympy, mpmath, numpy, scipy, matplotlib, pytest, cvxpy, clarabel
+#   Python: a virtual environment in .venv with sympy, mpmath, numpy, scipy, matplotlib, pytest, cvxpy, clarabel,
+#        PyYAML (the CI examples' tests)
+#   headless Chromium (the test that opens report.html)
 # Safe to run again: apt-get and pip skip what is already there.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 
 debs=(build-essential cmake ninja-build pkg-config
       libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libgtest-dev libboost-dev libqhull-dev
-      libcli11-dev libtbb-dev
+      libcli11-dev libtbb-dev libtomlplusplus-dev nlohmann-json3-dev
+      chromium-headless-shell
       clang libclang-rt-14-dev
       python3-venv)
 
@@ -30,7 +34,7 @@ if [ ! -x "$venv/bin/python" ]; then
   echo "install-deps: creating Python virtual environment $venv" >&2
   python3 -m venv "$venv"
 fi
-if ! "$venv/bin/python" -c "import sympy, mpmath, numpy, matplotlib, pytest, scipy, cvxpy, clarabel" 2>/dev/null; then
+if ! "$venv/bin/python" -c "import sympy, mpmath, numpy, matplotlib, pytest, scipy, cvxpy, clarabel, yaml" 2>/dev/null; then
   echo "install-deps: installing Python packages into $venv" >&2
   "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$here/scripts/requirements.txt"
 fi

@@ -2,13 +2,15 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 set(FCV_TESTS test_contacts_io test_degenerate test_agreement test_lp test_naive test_harness test_findints test_peers test_regressions
     test_complete test_fuzz_spatial test_nsc_filter test_angle test_findints_paths test_exact_tier test_exact_geometry
-    test_toy_method)
+    test_toy_method test_external_plugin)
 foreach(t ${FCV_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE fcv_harness GTest::gtest_main)
   target_compile_definitions(${t} PRIVATE FCV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
+target_compile_definitions(test_external_plugin PRIVATE FCV_NAIVE_PLUGIN="$<TARGET_FILE:fcv_naive_plugin>")
+add_dependencies(test_external_plugin fcv_naive_plugin)
 add_test(NAME pytest COMMAND ${FCV_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/python
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(pytest PROPERTIES ENVIRONMENT "FCV_BIN=$<TARGET_FILE:fcv>" TIMEOUT 1200)

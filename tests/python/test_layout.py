@@ -20,7 +20,8 @@ ALLOWED = {
     'harness': {'peers', 'float', 'exact', 'oracle', 'algo', 'model', 'support'},
     'fuzz': {'harness', 'peers', 'float', 'exact', 'oracle', 'algo', 'model', 'support'},
     'report': {'fuzz', 'harness', 'peers', 'float', 'exact', 'oracle', 'algo', 'model', 'support'},
-    'cli': {'report', 'fuzz', 'harness', 'peers', 'float', 'exact', 'oracle', 'algo', 'model', 'support'},
+    'gate': {'report', 'fuzz', 'harness', 'peers', 'float', 'exact', 'oracle', 'algo', 'model', 'support'},
+    'cli': {'gate', 'report', 'fuzz', 'harness', 'peers', 'float', 'exact', 'oracle', 'algo', 'model', 'support'},
 }
 
 
@@ -110,7 +111,7 @@ def function_lengths(path):
 
 def test_no_long_functions_above_the_methods():
     long = []
-    for folder in ('harness', 'report', 'cli', 'fuzz'):
+    for folder in ('harness', 'report', 'cli', 'fuzz', 'gate'):
         for p in sorted((ROOT / folder).glob('*.cpp')):
             long += [(p.name, n, k) for n, k in function_lengths(p) if k > 80]
     assert not long, long
