@@ -17,8 +17,10 @@ struct ReportArgs {
   std::string corpus, out = ".", exact_corpus;
   unsigned sample = 20000, peer_sample = 20000, fuzz_count = 256, fuzz_count_3d = 16, table1_n = 30,
            spatial_sample = 1000;
-  bool full = false;
+  unsigned sweep_sample = 2000;
+  bool full = false, no_pictures = false;
   CLI::Option* table1_opt = nullptr;
+  ExternalArgs external;
 };
 
 // The exact-geometry variants with their unit-normal twins: from DIR, or embedded (none with --corpus alone).
@@ -79,6 +81,9 @@ int run_report(const ReportArgs& a, const Common& common) {
   ro.fuzz_count_3d = a.fuzz_count_3d;
   ro.table1_n = a.full && !a.table1_opt->count() ? 100 : a.table1_n;
   ro.spatial_sample = a.spatial_sample;
+  ro.sweep_sample = a.sweep_sample;
+  ro.pictures = !a.no_pictures;
+  ro.external = register_external_args(a.external);
   if (ro.table1_n < 4) throw UsageError("--table1-n needs at least 4 contacts");
   std::vector<ContactSet> objects, objects3d;
   std::vector<ExactVariant> exact2d, exact3d;
@@ -87,7 +92,8 @@ int run_report(const ReportArgs& a, const Common& common) {
   if (!a.corpus.empty()) ro.corpus_label = a.corpus;
   std::filesystem::create_directories(ro.out_dir);
   run_report(objects, objects3d, ro, exact2d, exact3d);
-  std::fprintf(stderr, "fcv: wrote %s/report.md and %s/report.json\n", ro.out_dir.c_str(), ro.out_dir.c_str());
+  std::fprintf(stderr, "fcv: wrote %s/report.md and %s/report.json%s\n", ro.out_dir.c_str(), ro.out_dir.c_str(),
+               ro.pictures ? " (pictures and report.html beside them)" : "");
   return 0;
 }
 
@@ -111,6 +117,10 @@ void add_report(CLI::App& app, Commands& c) {
                       ->capture_default_str();
   s->add_option("--spatial-sample", a->spatial_sample, "3D grasps per object for the linearized table (0: none)")
       ->capture_default_str();
+  s->add_option("--sweep-sample", a->sweep_sample, "the precision sweep: quadruples per planar object (0: none)")
+      ->capture_default_str();
+  s->add_flag("--no-pictures", a->no_pictures, "no plots.json, pictures or report.html");
+  add_external(s, a->external);
   Common& common = c.common_for("report");
   add_common(s, common, true);
   c.runners["report"] = [a, &common] { return run_report(*a, common); };

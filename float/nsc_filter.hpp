@@ -37,7 +37,7 @@ class NscFilterDouble {
   std::array<double, 7> friction_;                 // μ, μ², cos θ, sin θ, cos 2θ, sin 2θ, cos 4θ
   std::vector<std::array<double, 9>> contacts_;  // p, n as given, n / ‖n‖
 };
-NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, int bits /* 113 or 256 */);
+NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, int bits /* 64, 113, 128, 192 or 256 */);
 NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, int bits, int* ties);
 
 // The descriptors (their exact evaluation, exact/nsc_filter_exact.hpp, is joined in harness/registry.cpp).

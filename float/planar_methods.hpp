@@ -13,6 +13,7 @@ Method make_naive_ld();         // float/naive_ld.cpp: long double
 Method make_findints();         // float/findints.cpp: Algorithm 1 + FINDINTS as the chapter reads, double
 Method make_findints_corrected();  // float/findints_corrected.cpp: zero dual points along −(v_x, v_y)
 Method make_qd();               // float/qd.cpp: Q-distance test, double
+Method make_naive_mpfr(unsigned bits);  // float/naive_mpfr.cpp: MPFR at 64, 96, 128, 192 or 256 bits (the sweep)
 
 
 }  // namespace fcv::flt

@@ -69,6 +69,15 @@ std::deque<Method> build() {
       nsc(flt::make_nsc_filter(NscVariant::Corrected), NscVariant::Corrected),
       flt::make_nsc_filter_exact(NscVariant::Corrected),
       make_socp_float(),
+      // the precision sweep (tag "sweep": not in the default campaigns)
+      exactly(flt::make_naive_mpfr(64), ex::naive_exactly),
+      exactly(flt::make_naive_mpfr(96), ex::naive_exactly),
+      exactly(flt::make_naive_mpfr(128), ex::naive_exactly),
+      exactly(flt::make_naive_mpfr(192), ex::naive_exactly),
+      exactly(flt::make_naive_mpfr(256), ex::naive_exactly),
+      nsc(flt::make_nsc_filter_mpfr(64), NscVariant::Faithful),
+      nsc(flt::make_nsc_filter_mpfr(128), NscVariant::Faithful),
+      nsc(flt::make_nsc_filter_mpfr(192), NscVariant::Faithful),
   };
 }
 

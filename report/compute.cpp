@@ -71,6 +71,7 @@ CompareOptions checked_options(const ReportOptions& opt) {
   co.check_oracles = opt.oracle_sample > 0;
   co.check.reference_budget = opt.oracle_sample;
   co.check.per_quad_budget = opt.oracle_sample;
+  co.per_contact = opt.pictures;  // the failure maps
   return co;
 }
 
@@ -210,6 +211,8 @@ ReportResult compute_report(const std::vector<ContactSet>& objects, const std::v
   exact_geometry_runs(exact2d, r);
   fuzz_runs(objects3d, r);
   if (!objects3d.empty()) compute_spatial(objects3d, exact3d, r);
+  external_runs(objects, objects3d, r);
+  sweep_runs(objects, objects3d, r);
   return r;
 }
 

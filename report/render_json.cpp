@@ -147,6 +147,7 @@ std::string render_json(const ReportResult& r) {
     j.key("spatial");
     render_json_3d(r, j);
   }
+  extras_json(j, r);
   j.end_object();
   return j.str() + "\n";
 }

@@ -1,9 +1,11 @@
 // report/report.cpp — see report.hpp: compute (report/compute.cpp), render (report/render_*.cpp), write.
 #include "report/report.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
+#include "peers/python_peer.hpp"
 #include "report/report_result.hpp"
 
 namespace fcv {
@@ -12,7 +14,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
                        const ReportOptions& opt, const std::vector<ExactVariant>& exact2d,
                        const std::vector<ExactVariant>& exact3d) {
   const report::ReportResult r = report::compute_report(objects, objects3d, opt, exact2d, exact3d);
-  const std::string md = report::render_markdown(r), json = report::render_json(r);
+  const std::string md = report::render_markdown(r) + report::extras_markdown(r), json = report::render_json(r);
   auto write = [&](const std::string& name, const std::string& text) {
     const std::string path = opt.out_dir + "/" + name;
     std::ofstream f(path, std::ios::binary);
@@ -21,6 +23,12 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
   };
   write("report.md", md);
   write("report.json", json);
+  if (opt.pictures) {  // the pictures beside report.md (docs/cli.md §Pictures)
+    write("plots.json", report::plots_json(r, objects, objects3d));
+    std::fflush(stdout);
+    if (run_peer_script("fcv_plots.py", {opt.out_dir + "/plots.json", "--out", opt.out_dir}) != 0)
+      throw std::runtime_error("scripts/fcv_plots.py failed on " + opt.out_dir + "/plots.json");
+  }
   return md;
 }
 

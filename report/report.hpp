@@ -22,6 +22,9 @@ struct ReportOptions {
   unsigned fuzz_count_3d = 16;     // the same for the spatial classes (with 3D objects; 0: none)
   unsigned table1_n = 30;          // 3D: contacts per object for seed 000's Table 1 (--full: 100, the paper's)
   unsigned spatial_sample = 1000;  // 3D: grasps per object for the complete-vs-linearized table (0: none)
+  std::vector<std::string> external;  // external methods (registered by the caller) run on every corpus object
+  unsigned sweep_sample = 2000;    // the precision sweep: quadruples per planar object (a tenth per solid; 0: none)
+  bool pictures = true;            // OUT/plots.json and the pictures of scripts/fcv_plots.py beside report.md
 };
 
 // Writes OUT/report.md and OUT/report.json; returns the report.md text. objects: planar frictionless sets (the

@@ -66,6 +66,16 @@ struct ReportMethods {
   const Method* table1_filter = nullptr;         // 3D: the paper's filter (tag "table1")
 };
 
+// The precision sweep: one method family at growing mantissas, faults summed over the objects.
+struct SweepPoint {
+  std::string precision;
+  std::uint64_t bits = 0, queries = 0, faults = 0, rounding = 0, algorithmic = 0;
+};
+struct SweepLine {
+  std::string method, what;
+  std::vector<SweepPoint> points;
+};
+
 struct ReportResult {
   ReportOptions opt;
   ReportMethods methods;
@@ -78,11 +88,22 @@ struct ReportResult {
   std::vector<CompareResult> linearized;  // 3D: complete against the peers, per object
   std::vector<ExactRun3D> xruns3d;
   std::vector<Table1Row> table1;
+  std::vector<CompareResult> external;  // the user's external methods, per object (report/extras.cpp)
+  std::vector<SweepLine> sweep;         // the precision sweep (report/extras.cpp)
 };
 
 // The class-by-method fault table of a fuzz campaign (both dims; report/render_markdown.cpp).
 std::string fuzz_class_table(const fuzz::FuzzResult& fz, bool spatial);
 std::string exact_geometry_section(const ReportResult& r);
+
+// report/extras.cpp
+void external_runs(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d, ReportResult& r);
+void sweep_runs(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d, ReportResult& r);
+std::string extras_markdown(const ReportResult& r);
+void extras_json(Json& j, const ReportResult& r);
+// report/plots.cpp: the plots JSON of scripts/fcv_plots.py
+std::string plots_json(const ReportResult& r, const std::vector<ContactSet>& objects,
+                       const std::vector<ContactSet>& objects3d);
 
 // report/compute.cpp
 ReportResult compute_report(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d,

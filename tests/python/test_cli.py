@@ -142,9 +142,19 @@ def test_report_is_deterministic_without_timing(fcv, tmp_path):
                 '--fuzz-count', '16')
         assert r.returncode == 0, r.stderr
         outs.append(o)
-    for name in ('report.md', 'report.json'):
-        assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes()
+    for name in ('report.md', 'report.json', 'plots.json', 'report.html', 'precision-sweep.png', 'fuzz-classes.png'):
+        assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes(), name
+    # the pictures beside report.md: a failure map per object and method with faults, the sweep, the fuzz classes
+    maps = sorted(p.name for p in outs[0].glob('failure-map-*.png'))
+    assert 'failure-map-circle-sub-naive.png' in maps, maps
     md = (outs[0] / 'report.md').read_text()
+    assert '## Precision sweep' in md
+    sweep = json.loads((outs[0] / 'report.json').read_text())['sweep'][0]
+    assert sweep['method'] == 'naive' and [p['bits'] for p in sweep['points']] == [53, 64, 64, 96, 128, 192, 256]
+    # rounding faults vanish at 256 bits on these inputs (wrench products of doubles need fewer bits); what stays is
+    # the algorithm's (flat cones)
+    assert sweep['points'][-1]['rounding'] == 0
+    assert sweep['points'][-1]['faults'] == sweep['points'][-1]['algorithmic'] <= sweep['points'][0]['faults']
     for heading in ('Table 4.1', 'Table 4.2', 'Table 4.3', 'Faults in detail', 'Oracle cross-check',
                     "The field's own float tests", 'Fuzzing: fault ratio per degeneracy class', 'Shrunk reproducers'):
         assert heading in md
