@@ -1,22 +1,21 @@
-// float/naive_mpfr.cpp — methods `naive-mpfr64` … `naive-mpfr256`: thesis ch. IV §4.4.1 direct test (see
-// algo/naive_algorithm.hpp) in boost::multiprecision MPFR at 64, 96, 128, 192 and 256 bits of mantissa, the same
-// template code as `naive` (every double input converts exactly; each operation rounds to nearest at that
+// float/naive_mpfr.cpp — methods `naive-p64` … `naive-p256`: thesis ch. IV §4.4.1 direct test (see
+// algo/naive_algorithm.hpp) in MPFR at exactly 64, 96, 128, 192 and 256 bits of mantissa (algo/mpfr_bits.hpp), the
+// same template code as `naive` (every double input converts exactly; each operation rounds to nearest at that
 // precision). Contract: decides FC, planar frictionless, four contacts. They are the report's precision sweep
 // (docs/cli.md §Pictures): the faults that vanish as the mantissa grows were rounding, those that stay are the
 // algorithm's (their exact evaluation, exact/naive_exactly.cpp, is joined in the registry).
-#include <boost/multiprecision/mpfr.hpp>
 #include <stdexcept>
 #include <string>
 
+#include "algo/mpfr_bits.hpp"
 #include "float/planar_methods.hpp"
 #include "support/parallel.hpp"
 
 namespace {
 #include "algo/naive_algorithm.hpp"
 
-namespace bmp = boost::multiprecision;
 template <unsigned Bits>
-using Mp = bmp::number<bmp::mpfr_float_backend<Bits>, bmp::et_off>;
+using Mp = fcv::MpfrBits<Bits>;
 
 template <unsigned Bits>
 bool decide(const fcv::ContactSet& cs, const fcv::Quad& q) {
@@ -29,7 +28,7 @@ bool decide(const fcv::ContactSet& cs, const fcv::Quad& q) {
 template <unsigned Bits>
 fcv::Method make() {
   fcv::Method m;
-  m.info = {"naive-mpfr" + std::to_string(Bits), fcv::Tier::Float, fcv::Contract::DecidesFC,
+  m.info = {"naive-p" + std::to_string(Bits), fcv::Tier::Float, fcv::Contract::DecidesFC,
             fcv::Domain::PlanarFrictionless,
             "thesis ch. IV §4.4.1 (direct test, Prop. 2.9), MPFR " + std::to_string(Bits) + " bits",
             {"planar-float", "mpfr", "sweep"}};

@@ -6,7 +6,7 @@
 //
 // Three evaluations of the same template code, each in its own translation unit:
 //   nsc_filter_double  IEEE double, -ffp-contract=off                                    (float/nsc_filter.cpp)
-//   nsc_filter_mpfr    boost::multiprecision MPFR at 113 or 256 bits                      (float/nsc_filter_mpfr.cpp)
+//   nsc_filter_mpfr    MPFR: boost's at 113 or 256 decimal digits, or exactly 64…256 bits  (float/nsc_filter_mpfr.cpp)
 //   nsc_filter_exact   exact: an interval-arithmetic run (CGAL::Interval_nt) whose every sign must be certain, and
 //                      when one is not, CORE::Expr (+, −, ×, ÷ and square roots exact, every comparison exact); the
 //                      answer is the exact evaluation's either way (exact/nsc_filter_exact.cpp)
@@ -37,11 +37,11 @@ class NscFilterDouble {
   std::array<double, 7> friction_;                 // μ, μ², cos θ, sin θ, cos 2θ, sin 2θ, cos 4θ
   std::vector<std::array<double, 9>> contacts_;  // p, n as given, n / ‖n‖
 };
-NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, int bits /* 64, 113, 128, 192 or 256 */);
+NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, int bits /* 113, 256 (decimal digits); -64 … -256 (bits) */);
 NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, int bits, int* ties);
 
 // The descriptors (their exact evaluation, exact/nsc_filter_exact.hpp, is joined in harness/registry.cpp).
 Method make_nsc_filter(NscVariant v);     // nsc-filter, nsc-filter-corrected (float/nsc_filter.cpp)
-Method make_nsc_filter_mpfr(int bits);    // nsc-filter-mpfr (113), nsc-filter-mpfr256 (float/nsc_filter_mpfr.cpp)
+Method make_nsc_filter_mpfr(int bits);    // nsc-filter-mpfr (113), nsc-filter-mpfr256, nsc-filter-p64 … (-64 …)
 
 }  // namespace fcv::flt

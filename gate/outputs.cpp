@@ -8,6 +8,7 @@
 
 #include "gate/gate.hpp"
 #include "model/contacts_io.hpp"
+#include "report/plots.hpp"
 
 namespace fcv::gate {
 
@@ -255,131 +256,34 @@ void apply_baseline(const std::string& path, GateResult& r) {
   }
 }
 
-namespace {
-
-void plot_object_json(Json& j, const GateResult& r, const PictureObject& ob) {
-  j.begin_object();
-  j.field("object", ob.object);
-  j.field("file", ob.file);
-  j.field("dim", static_cast<std::uint64_t>(ob.dim));
-  j.field("mu", ob.mu);
-  for (int part = 0; part < 2; ++part) {
-    j.key(part == 0 ? "points" : "normals");
-    j.begin_array();
-    for (const auto& c : ob.contacts) {
-      j.begin_array();
-      for (int d = 0; d < ob.dim; ++d) j.value(part == 0 ? c.p[d] : c.n[d]);
-      j.end_array();
-    }
-    j.end_array();
-  }
-  std::uint64_t queries = 0;
-  j.key("methods");
-  j.begin_array();
-  for (const auto& k : r.cases) {
-    if (k.suite != "corpus" || k.object != ob.object) continue;
-    queries = k.queries;
-    j.begin_object();
-    j.field("name", k.method);
-    j.field("false_positive", k.false_positive);
-    j.field("false_negative", k.false_negative);
-    j.field("boundary_faults", k.boundary_faults);
-    for (int part = 0; part < 2; ++part) {
-      j.key(part == 0 ? "fp_per_contact" : "fn_per_contact");
-      j.begin_array();
-      for (auto v : part == 0 ? k.fp_per_contact : k.fn_per_contact) j.value(v);
-      j.end_array();
-    }
-    j.key("examples");
-    j.begin_array();
-    for (const auto& rep : k.reproducers) {
-      j.begin_object();
-      j.key("quad");
-      j.begin_array();
-      for (auto c : rep.quad) j.value(static_cast<std::uint64_t>(c));
-      j.end_array();
-      const bool fn = rep.kind == "false negative";
-      j.field("oracle", fn ? "fc" : "not-fc");
-      j.field("said", fn ? "not-fc" : "fc");
-      j.field("reproducer", rep.file);
-      j.end_object();
-    }
-    j.end_array();
-    j.end_object();
-  }
-  j.end_array();
-  j.field("queries", queries);
-  j.end_object();
-}
-
-void plot_fuzz_json(Json& j, const GateResult& r) {
-  j.key("fuzz");
-  j.begin_array();
-  std::vector<std::string> classes;
-  for (const auto& k : r.cases)
-    if (k.suite == "fuzz" && std::find(classes.begin(), classes.end(), k.object) == classes.end()) classes.push_back(k.object);
-  for (const auto& cl : classes) {
-    j.begin_object();
-    j.field("class", cl);
-    std::uint64_t q = 0;
-    j.key("methods");
-    j.begin_array();
-    for (const auto& k : r.cases) {
-      if (k.suite != "fuzz" || k.object != cl) continue;
-      q = k.queries;
-      j.begin_object();
-      j.field("name", k.method);
-      j.field("false_positive", k.false_positive);
-      j.field("false_negative", k.false_negative);
-      j.field("failed", k.failures);
-      j.end_object();
-    }
-    j.end_array();
-    j.field("queries", q);
-    j.end_object();
-  }
-  j.end_array();
-}
-
-void plot_table_json(Json& j, const GateResult& r) {
-  j.key("tables");
-  j.begin_array();
-  j.begin_object();
-  j.field("title", "Test cases");
-  j.key("header");
-  j.begin_array();
-  for (const char* h : {"suite", "object", "method", "status", "faults", "grasps", "ratio", "boundary faults", "failures"})
-    j.value(h);
-  j.end_array();
-  j.key("rows");
-  j.begin_array();
-  for (const auto& k : r.cases) {
-    j.begin_array();
-    for (const std::string& v : {k.suite, k.object, k.method, std::string(k.failed() ? "FAIL" : "ok"),
-                                 std::to_string(k.faults), std::to_string(k.queries), num(k.fault_ratio),
-                                 std::to_string(k.boundary_faults), std::to_string(k.failures)})
-      j.value(v);
-    j.end_array();
-  }
-  j.end_array();
-  j.end_object();
-  j.end_array();
-}
-
-}  // namespace
-
 std::string gate_plots_json(const GateResult& r) {
-  Json j;
-  j.begin_object();
-  j.field("title", "fcv gate: " + r.name);
-  j.key("objects");
-  j.begin_array();
-  for (const auto& ob : r.objects) plot_object_json(j, r, ob);
-  j.end_array();
-  plot_fuzz_json(j, r);
-  plot_table_json(j, r);
-  j.end_object();
-  return j.str() + "\n";
+  report::Plots p;
+  p.title = "fcv gate: " + r.name;
+  for (const auto& ob : r.objects) {
+    report::PlotObject o{ob.object, ob.file, ob.dim, ob.mu, ob.contacts, 0, {}};
+    for (const auto& k : r.cases) {
+      if (k.suite != "corpus" || k.object != ob.object) continue;
+      o.queries = k.queries;
+      report::PlotMethod m{k.method, k.false_positive, k.false_negative, k.boundary_faults, k.fp_per_contact,
+                           k.fn_per_contact, {}};
+      for (const auto& rep : k.reproducers) m.examples.push_back({rep.quad, rep.kind == "false negative", rep.file});
+      o.methods.push_back(std::move(m));
+    }
+    p.objects.push_back(std::move(o));
+  }
+  for (const auto& k : r.cases) {
+    if (k.suite != "fuzz") continue;
+    if (p.fuzz.empty() || p.fuzz.back().name != k.object) p.fuzz.push_back({k.object, k.queries, {}});
+    p.fuzz.back().methods.push_back({k.method, k.false_positive, k.false_negative, k.failures});
+  }
+  report::PlotTable t{"Test cases", {"suite", "object", "method", "status", "faults", "grasps", "ratio",
+                                     "boundary faults", "failures"}, {}};
+  for (const auto& k : r.cases)
+    t.rows.push_back({k.suite, k.object, k.method, k.failed() ? "FAIL" : "ok", std::to_string(k.faults),
+                      std::to_string(k.queries), num(k.fault_ratio), std::to_string(k.boundary_faults),
+                      std::to_string(k.failures)});
+  p.tables.push_back(std::move(t));
+  return report::plots_json(p);
 }
 
 }  // namespace fcv::gate

@@ -105,28 +105,21 @@ void boundary_json(Json& j, const MethodResult& m) {
 void planar_attribution_json(Json& j, const CompareResult& r, const MethodResult& m) {
   if (external(m)) {
     external_attribution_json(j, m);
-    if (!m.float_wrench) return;
-    j.key("float_wrench_reference");
+    if (!m.float_wrench) return;  // it reports no wrenches
+  } else {
+    j.key("attribution");
     j.begin_object();
-    j.field("fc", m.fw_fc);
-    j.field("false_positive", m.fw_false_positive);
-    j.field("false_negative", m.fw_false_negative);
-    j.field("fault_ratio", ratio(m.fw_false_positive + m.fw_false_negative, r.queries));
-    j.end_object();
-    return;
-  }
-  j.key("attribution");
-  j.begin_object();
-  for (int s = 0; s < 2; ++s) {
-    const Attribution& a = s == 0 ? m.fp_attr : m.fn_attr;
-    j.key(s == 0 ? "false_positive" : "false_negative");
-    j.begin_object();
-    j.field("input", a.input);
-    j.field("rounding", a.rounding);
-    j.field("algorithmic", a.algorithmic);
+    for (int s = 0; s < 2; ++s) {
+      const Attribution& a = s == 0 ? m.fp_attr : m.fn_attr;
+      j.key(s == 0 ? "false_positive" : "false_negative");
+      j.begin_object();
+      j.field("input", a.input);
+      j.field("rounding", a.rounding);
+      j.field("algorithmic", a.algorithmic);
+      j.end_object();
+    }
     j.end_object();
   }
-  j.end_object();
   j.key("float_wrench_reference");
   j.begin_object();
   j.field("fc", m.fw_fc);

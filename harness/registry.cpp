@@ -75,9 +75,11 @@ std::deque<Method> build() {
       exactly(flt::make_naive_mpfr(128), ex::naive_exactly),
       exactly(flt::make_naive_mpfr(192), ex::naive_exactly),
       exactly(flt::make_naive_mpfr(256), ex::naive_exactly),
-      nsc(flt::make_nsc_filter_mpfr(64), NscVariant::Faithful),
-      nsc(flt::make_nsc_filter_mpfr(128), NscVariant::Faithful),
-      nsc(flt::make_nsc_filter_mpfr(192), NscVariant::Faithful),
+      nsc(flt::make_nsc_filter_mpfr(-64), NscVariant::Faithful),
+      nsc(flt::make_nsc_filter_mpfr(-113), NscVariant::Faithful),
+      nsc(flt::make_nsc_filter_mpfr(-128), NscVariant::Faithful),
+      nsc(flt::make_nsc_filter_mpfr(-192), NscVariant::Faithful),
+      nsc(flt::make_nsc_filter_mpfr(-256), NscVariant::Faithful),
   };
 }
 

@@ -18,13 +18,12 @@ struct Rung {
   const char* label;
   std::uint64_t bits;
 };
-const Rung kNaive[] = {{"naive", "double", 53},          {"naive-ld", "long double", 64},
-                       {"naive-mpfr64", "mpfr-64", 64},   {"naive-mpfr96", "mpfr-96", 96},
-                       {"naive-mpfr128", "mpfr-128", 128}, {"naive-mpfr192", "mpfr-192", 192},
-                       {"naive-mpfr256", "mpfr-256", 256}};
-const Rung kFilter[] = {{"nsc-filter", "double", 53},          {"nsc-filter-mpfr64", "mpfr-64", 64},
-                        {"nsc-filter-mpfr", "mpfr-113", 113},   {"nsc-filter-mpfr128", "mpfr-128", 128},
-                        {"nsc-filter-mpfr192", "mpfr-192", 192}, {"nsc-filter-mpfr256", "mpfr-256", 256}};
+const Rung kNaive[] = {{"naive", "double", 53},        {"naive-ld", "long double", 64}, {"naive-p64", "mpfr-64", 64},
+                       {"naive-p96", "mpfr-96", 96},     {"naive-p128", "mpfr-128", 128},
+                       {"naive-p192", "mpfr-192", 192},  {"naive-p256", "mpfr-256", 256}};
+const Rung kFilter[] = {{"nsc-filter", "double", 53},       {"nsc-filter-p64", "mpfr-64", 64},
+                        {"nsc-filter-p113", "mpfr-113", 113}, {"nsc-filter-p128", "mpfr-128", 128},
+                        {"nsc-filter-p192", "mpfr-192", 192}, {"nsc-filter-p256", "mpfr-256", 256}};
 
 template <std::size_t N>
 SweepLine sweep(const char* name, const char* what, const Rung (&rungs)[N], const std::vector<ContactSet>& objects,
@@ -137,27 +136,7 @@ void extras_json(Json& j, const ReportResult& r) {
   }
   if (r.sweep.empty()) return;
   j.key("sweep");
-  j.begin_array();
-  for (const auto& l : r.sweep) {
-    j.begin_object();
-    j.field("method", l.method);
-    j.field("what", l.what);
-    j.key("points");
-    j.begin_array();
-    for (const auto& p : l.points) {
-      j.begin_object();
-      j.field("precision", p.precision);
-      j.field("bits", p.bits);
-      j.field("queries", p.queries);
-      j.field("faults", p.faults);
-      j.field("rounding", p.rounding);
-      j.field("algorithmic", p.algorithmic);
-      j.end_object();
-    }
-    j.end_array();
-    j.end_object();
-  }
-  j.end_array();
+  sweep_json(j, r.sweep);
 }
 
 }  // namespace fcv::report

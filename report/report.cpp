@@ -24,7 +24,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
   write("report.md", md);
   write("report.json", json);
   if (opt.pictures) {  // the pictures beside report.md (docs/cli.md §Pictures)
-    write("plots.json", report::plots_json(r, objects, objects3d));
+    write("plots.json", report::plots_json(report::report_plots(r, objects, objects3d)));
     std::fflush(stdout);
     if (run_peer_script("fcv_plots.py", {opt.out_dir + "/plots.json", "--out", opt.out_dir}) != 0)
       throw std::runtime_error("scripts/fcv_plots.py failed on " + opt.out_dir + "/plots.json");

@@ -8,6 +8,7 @@
 
 #include "fuzz/campaign.hpp"
 #include "harness/compare.hpp"
+#include "report/plots.hpp"
 #include "report/report.hpp"
 
 namespace fcv::report {
@@ -66,16 +67,6 @@ struct ReportMethods {
   const Method* table1_filter = nullptr;         // 3D: the paper's filter (tag "table1")
 };
 
-// The precision sweep: one method family at growing mantissas, faults summed over the objects.
-struct SweepPoint {
-  std::string precision;
-  std::uint64_t bits = 0, queries = 0, faults = 0, rounding = 0, algorithmic = 0;
-};
-struct SweepLine {
-  std::string method, what;
-  std::vector<SweepPoint> points;
-};
-
 struct ReportResult {
   ReportOptions opt;
   ReportMethods methods;
@@ -101,9 +92,8 @@ void external_runs(const std::vector<ContactSet>& objects, const std::vector<Con
 void sweep_runs(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d, ReportResult& r);
 std::string extras_markdown(const ReportResult& r);
 void extras_json(Json& j, const ReportResult& r);
-// report/plots.cpp: the plots JSON of scripts/fcv_plots.py
-std::string plots_json(const ReportResult& r, const std::vector<ContactSet>& objects,
-                       const std::vector<ContactSet>& objects3d);
+// report/plots.cpp: the report's pictures' data (written by plots_json, report/plots.hpp)
+Plots report_plots(const ReportResult& r, const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d);
 
 // report/compute.cpp
 ReportResult compute_report(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d,

@@ -155,6 +155,10 @@ def test_report_is_deterministic_without_timing(fcv, tmp_path):
     # the algorithm's (flat cones)
     assert sweep['points'][-1]['rounding'] == 0
     assert sweep['points'][-1]['faults'] == sweep['points'][-1]['algorithmic'] <= sweep['points'][0]['faults']
+    # MPFR at exactly 64 bits (algo/mpfr_bits.hpp) rounds as x87 long double does: the same counts
+    ld, p64 = sweep['points'][1], sweep['points'][2]
+    assert (ld['precision'], p64['precision']) == ('long double', 'mpfr-64')
+    assert [ld[k] for k in ('faults', 'rounding', 'algorithmic')] == [p64[k] for k in ('faults', 'rounding', 'algorithmic')]
     for heading in ('Table 4.1', 'Table 4.2', 'Table 4.3', 'Faults in detail', 'Oracle cross-check',
                     "The field's own float tests", 'Fuzzing: fault ratio per degeneracy class', 'Shrunk reproducers'):
         assert heading in md
@@ -292,7 +296,8 @@ def test_shrink_writes_a_minimal_regression(fcv, tmp_path):
     assert ok.returncode == 2 and 'agrees with exact' in ok.stderr
 
 
-@pytest.mark.parametrize('cmd', ['compare', 'enumerate', 'classify', 'report', 'fuzz', 'shrink', 'methods'])
+@pytest.mark.parametrize('cmd', ['compare', 'enumerate', 'classify', 'report', 'fuzz', 'shrink', 'gate', 'import',
+                                 'methods'])
 def test_every_command_has_help(fcv, cmd):
     out = run(fcv, cmd, '--help')
     assert out.returncode == 0, out.stderr
