@@ -69,7 +69,7 @@ void add_gate(CLI::App& app, Commands& c) {
   CLI::App* s = app.add_subcommand("gate", "the CI gate: methods × corpus and fuzz classes against thresholds or a baseline");
   s->add_option("CONFIG", a->config, "the gate's config, gate.toml or gate.json (docs/gate.md)")->required();
   s->add_option("--junit", a->junit, "write JUnit XML here (one test case per object × method and class × method)");
-  s->add_option("--json", a->json, "write the gate JSON (docs/gate.md §JSON) here");
+  s->add_option("--json", a->json, "write the gate JSON (docs/gate.md §Outputs) here");
   s->add_option("--plots", a->plots, "write pictures and report.html into this directory (matplotlib)");
   s->add_option("--baseline", a->baseline, "fail only on regressions against this baseline file");
   s->add_flag("--update-baseline", a->update_baseline, "write the baseline file (--baseline) from this run");
