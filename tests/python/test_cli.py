@@ -302,7 +302,7 @@ def test_every_command_has_help(fcv, cmd):
     out = run(fcv, cmd, '--help')
     assert out.returncode == 0, out.stderr
     assert 'Usage: fcv %s' % cmd in out.stdout, out.stdout
-    if cmd != 'methods':
+    if cmd not in ('methods', 'import'):  # import computes nothing in parallel
         assert '--threads' in out.stdout, out.stdout
 
 
