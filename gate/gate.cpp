@@ -111,7 +111,7 @@ void corpus_cases(const GateConfig& c, const GateOptions& o, const std::vector<c
   CompareOptions co;
   co.sample = cs.dim == 3 ? c.sample_3d : c.sample;
   co.seed = c.seed;
-  co.progress = o.progress;
+  co.progress = false;  // the gate's own line per object is its progress (harness lines would bury it)
   co.check_oracles = c.check_oracles && cs.dim == 2;
   co.check_budget = 2000;
   co.max_examples = o.max_reproducers;
@@ -172,12 +172,13 @@ void fuzz_cases(const GateConfig& c, const GateOptions& o, const std::vector<con
   for (const Method* m : ms)
     if (m->info.tier == Tier::Float) names.push_back(m->name());
   if (names.empty()) return;
+  if (o.progress) std::fprintf(stderr, "fcv gate: fuzz classes of dim %d\n", dim);
   fuzz::FuzzOptions fo;
   fo.dim = dim;
   fo.count = c.fuzz_count;
   fo.seed = c.fuzz_seed;
   fo.methods = names;
-  fo.progress = o.progress;
+  fo.progress = false;
   fo.reproducers = o.max_reproducers;
   fo.classes = classes_for(c, dim);
   if (!c.classes.empty() && fo.classes.empty()) return;  // none of the named classes is of this dimension
