@@ -43,6 +43,7 @@ void add_fuzz(CLI::App& app, Commands& c);       // cli/cmd_fuzz.cpp
 void add_shrink(CLI::App& app, Commands& c);     // cli/cmd_fuzz.cpp
 void add_gate(CLI::App& app, Commands& c);       // cli/cmd_gate.cpp
 void add_import(CLI::App& app, Commands& c);     // cli/cmd_import.cpp
+void add_regions(CLI::App& app, Commands& c);    // cli/cmd_regions.cpp
 
 // External methods (docs/external-methods.md): --method SPEC (repeated), --declare NAME:KEY=VALUE,…, --timeout.
 struct ExternalArgs {

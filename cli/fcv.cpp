@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "harness/regions.hpp"
 #include "harness/external.hpp"
 #include "model/contacts_io.hpp"
 #include "support/parallel.hpp"
@@ -77,10 +78,18 @@ void add_common(CLI::App* c, Common& o, bool timing) {
 
 int Commands::run(const std::string& cmd) const {
   if (cmd == "methods") {
-    for (const auto& m : registry())
-      std::printf("%-16s %-6s %-10s %-22s %s%s\n", m.name().c_str(), tier_name(m.info.tier),
-                  contract_name(m.info.contract), domain_name(m.info.domain), m.info.source.c_str(),
+    for (const auto& m : registry()) {
+      // a method of another property than force closure shows that property as its contract (docs/ponce.md)
+      const std::string contract = m.info.property == "force-closure" ? contract_name(m.info.contract)
+                                                                       : "decides-" + m.info.property;
+      std::printf("%-16s %-6s %-10s %-22s %s%s\n", m.name().c_str(), tier_name(m.info.tier), contract.c_str(),
+                  domain_name(m.info.domain), m.info.source.c_str(),
                   m.is_available() ? "" : "  [unavailable on this machine]");
+    }
+    // seed 004's projections and regions run on faces of a mesh (fcv regions), not on quadruples
+    for (const auto& a : region_algorithms())
+      std::printf("%-16s %-6s %-10s %-22s %s\n", a.name.c_str(), a.tier.c_str(), "region", "faces-of-a-mesh-4",
+                  a.source.c_str());
     return 0;
   }
   return runners.at(cmd)();
@@ -104,6 +113,7 @@ int run(int argc, char** argv) {
   add_shrink(app, cmds);
   add_gate(app, cmds);
   add_import(app, cmds);
+  add_regions(app, cmds);
   app.add_subcommand("methods", "list every method: name, tier, contract, input domain, source");
   const auto known = app.get_subcommands([&](const CLI::App* s) { return argc >= 2 && s->get_name() == argv[1]; });
   if (argc >= 2 && argv[1][0] != '-' && known.empty()) {

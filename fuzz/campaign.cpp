@@ -61,7 +61,8 @@ void certificate_check(const std::string& certs, const std::string& contacts, st
 std::vector<std::string> default_fuzz_methods(int dim) {
   std::vector<std::string> out;
   for (const Method* m : methods_with(dim == 3 ? Domain::SpatialFrictional : Domain::PlanarFrictionless, "", Tier::Float))
-    if (!m->info.has_tag("sweep") && !m->info.has_tag("external")) out.push_back(m->name());
+    if (!m->info.has_tag("sweep") && !m->info.has_tag("external") && m->info.property == "force-closure")
+      out.push_back(m->name());
   return out;
 }
 

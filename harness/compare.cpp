@@ -236,6 +236,13 @@ BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* 
 
 namespace {
 
+// "(use --oracle X)": the oracle of a property, for the message of a method judged by another property's oracle.
+std::string property_hint(const std::string& property) {
+  for (const auto& m : registry())
+    if (m.info.tier == Tier::Oracle && m.info.property == property) return " (use --oracle " + m.name() + ")";
+  return "";
+}
+
 // The oracle and the methods, looked up and checked against the input (the messages the CLI prints).
 std::vector<const Method*> resolve(const ContactSet& cs, const std::vector<std::string>& names,
                                    const CompareOptions& opt, CompareResult& r) {
@@ -253,6 +260,10 @@ std::vector<const Method*> resolve(const ContactSet& cs, const std::vector<std::
     const Method* m = find_method(n);
     if (!m) throw std::invalid_argument("unknown method '" + n + "' (fcv methods lists them)");
     if (!m->is_available()) throw std::invalid_argument("method '" + n + "' is not available: " + m->why_unavailable);
+    if (m->info.property != r.oracle->info.property)
+      throw std::invalid_argument("method '" + n + "' decides " + m->info.property + ", the oracle '" +
+                                  r.oracle->name() + "' " + r.oracle->info.property +
+                                  property_hint(m->info.property));
     if (spatial) {
       run_method_check(*m, cs, false);
       if (!m->spatial()) throw std::invalid_argument("method '" + n + "' takes planar contacts");

@@ -169,6 +169,16 @@ void planar_json(Json& j, const CompareResult& r, bool with_timing) {
   j.end_object();
 }
 
+// A sufficient condition's accepted FC grasps (its claims the oracle confirms), the counterpart of a filter's
+// rejected not-FC grasps: coverage = accepted FC / FC (docs/faults.md §Contracts).
+std::uint64_t accepted_fc(const MethodResult& m) { return m.fc - m.false_positive - m.fc_on_undecided; }
+void sufficient_json(Json& j, const CompareResult& r, const MethodResult& m) {
+  j.field("soundness_violations", m.false_positive);
+  j.key("coverage");
+  if (r.oracle_fc) j.value(ratio(accepted_fc(m), r.oracle_fc));
+  else j.null();
+}
+
 // spatial: a filter's soundness, specificity and exact evaluation
 void filter_json(Json& j, const CompareResult& r, const MethodResult& m, bool with_timing) {
   j.field("soundness_violations", m.false_negative);
@@ -207,6 +217,7 @@ void spatial_method_json(Json& j, const CompareResult& r, const MethodResult& m,
   faults_per_fc_json(j, m.faults(), r.oracle_fc);
   j.field("fc_where_oracle_undecided", m.fc_on_undecided);
   if (me.filter()) filter_json(j, r, m, with_timing);
+  if (me.info.contract == Contract::Sufficient) sufficient_json(j, r, m);
   if (m.attributed && external(m)) external_attribution_json(j, m);
   else if (m.attributed) {
     j.key("attribution");
@@ -348,6 +359,10 @@ std::string spatial_row(const CompareResult& r, const MethodResult& m) {
     char a[64];
     std::snprintf(a, sizeof a, "%llu spec %.4f", (unsigned long long)m.false_negative,
                   ratio(m.rejected_not_fc, r.oracle_not_fc));
+    sv = a;
+  } else if (me.info.contract == Contract::Sufficient) {
+    char a[64];
+    std::snprintf(a, sizeof a, "%llu cov %.4f", (unsigned long long)m.false_positive, ratio(accepted_fc(m), r.oracle_fc));
     sv = a;
   }
   char b[512];

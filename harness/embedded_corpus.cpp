@@ -14,7 +14,8 @@ namespace {
 std::vector<ContactSet> objects_under(std::string_view dir) {
   std::vector<ContactSet> v;
   for (const auto& f : embedded_corpus())
-    if (std::string_view(f.name).rfind(dir, 0) == 0) v.push_back(parse_contacts(std::string_view(f.data, f.size), f.name));
+    if (std::string_view(f.name).rfind(dir, 0) == 0 && std::string_view(f.name).ends_with(".contacts"))
+      v.push_back(parse_contacts(std::string_view(f.data, f.size), f.name));
   return v;
 }
 }  // namespace

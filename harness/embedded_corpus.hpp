@@ -13,7 +13,8 @@ struct EmbeddedFile {
   const char* data;
   std::size_t size;
 };
-const std::vector<EmbeddedFile>& embedded_corpus();  // corpus/2d/*, 2d-exact/*, 2d-exact/unit/*, regressions/*, 3d/*
+// corpus/2d/*, 2d-exact/*, 2d-exact/unit/*, regressions/*, 3d/*, and the meshes corpus/3d/meshes/*.off
+const std::vector<EmbeddedFile>& embedded_corpus();
 // The ten corpus/2d objects, parsed.
 std::vector<ContactSet> embedded_objects();
 // The six corpus/3d objects, parsed.

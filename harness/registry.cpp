@@ -9,12 +9,16 @@
 #include "exact/planar_exactly.hpp"
 #include "exact/planar_fc_gmp.hpp"
 #include "exact/planar_fc_memo.hpp"
+#include "exact/ponce.hpp"
 #include "float/nsc_filter.hpp"
 #include "float/planar_methods.hpp"
+#include "float/ponce.hpp"
 #include "oracle/complete.hpp"
 #include "oracle/positive_span_lp.hpp"
 #include "oracle/quickhull.hpp"
+#include "oracle/theta_span_oracle.hpp"
 #include "peers/linearized.hpp"
+#include "peers/ponce.hpp"
 #include "peers/qhull_peer.hpp"
 #include "peers/scipy_hull.hpp"
 
@@ -36,6 +40,39 @@ Method nsc(Method m, flt::NscVariant v) {
     return flt::nsc_outcome_text(flt::nsc_filter_exact(cs, q, v));
   };
   return m;
+}
+
+// seed 004's methods (docs/ponce.md): each float reading joined to its exact evaluation.
+void add_ponce(std::deque<Method>& r) {
+  using ponce::PyramidSpec;
+  for (const char* rd : {"cofactors", "combination", "trihedron"}) {
+    const std::string reading = rd;
+    r.push_back(exactly(flt::make_ponce_lemma1(reading),
+                        [reading](const ContactSet& cs, const Quad& q) { return ex::ponce_lemma1_exactly(reading, cs, q); }));
+  }
+  for (const char* rd : {"cofactors", "combination", "trihedron"}) r.push_back(ex::make_ponce_lemma1_exact(rd));
+  const PyramidSpec ins{4, false, false}, circ{4, true, false};
+  for (const PyramidSpec& s : {ins, circ}) {
+    r.push_back(exactly(flt::make_ponce_theta_span_pyramid(s), [s](const ContactSet& cs, const Quad& q) {
+      return ex::ponce_theta_span_pyramid_exactly(s, cs, q) == Verdict::FC;
+    }));
+    r.push_back(ex::make_ponce_theta_span_pyramid_exact(s));
+    r.push_back(orc::make_theta_span_pyramid_oracle(s));
+  }
+  r.push_back(exactly(flt::make_ponce_theta_span_round(), [](const ContactSet& cs, const Quad& q) {
+    return ex::ponce_theta_span_round_exactly(cs, q) == Verdict::FC;
+  }));
+  r.push_back(ex::make_ponce_theta_span_round_exact());
+  r.push_back(orc::make_theta_span_round_oracle());
+  for (const bool open : {false, true}) {
+    auto same = [ins, open](const ContactSet& cs, const Quad& q) { return ex::ponce_concurrent_exactly(ins, open, cs, q).fc; };
+    r.push_back(exactly(flt::make_ponce_concurrent(ins, open), same));
+    r.push_back(exactly(make_ponce_concurrent_glpk(open), same));
+    r.push_back(ex::make_ponce_concurrent_exact(ins, open));
+  }
+  r.push_back(exactly(flt::make_ponce_prop1(ins),
+                      [ins](const ContactSet& cs, const Quad& q) { return ex::ponce_prop1_exactly(ins, cs, q); }));
+  r.push_back(ex::make_ponce_prop1_exact(ins));
 }
 
 std::deque<Method> build() {
@@ -84,7 +121,11 @@ std::deque<Method> build() {
 }
 
 std::deque<Method>& mutable_registry() {
-  static std::deque<Method> r = build();
+  static std::deque<Method> r = [] {
+    std::deque<Method> b = build();
+    add_ponce(b);
+    return b;
+  }();
   return r;
 }
 

@@ -53,6 +53,9 @@ struct MethodInfo {
   // "fma", "wrench-reference", "peer", "hull-peer", "linearized", "filter", "table1", "python", ...
   std::vector<std::string> tags;
   Boundary boundary = Boundary::Undeclared;  // external methods declare one
+  // What a verdict is about: "force-closure" (every method judged by the FC oracles), or a property of its own that
+  // only an oracle of the same property judges ("theta-span:round", …: seed 004's Def. 6, docs/ponce.md).
+  std::string property = "force-closure";
   bool has_tag(const std::string& t) const;
 };
 
@@ -91,6 +94,9 @@ struct Method {
   Explain explain;          // optional: which test and branch decided a grasp
   Explain explain_exactly;  // optional: the same for the exact evaluation
   Certify certify;          // optional: a certifying oracle (verdicts with certificates)
+  // Optional (sufficient exact methods): their verdicts with a certificate for every claim of FC, in the format of
+  // docs/formats.md §Certificates (fc entries only; `fcv certify` writes them, scripts/check_certificates.py checks).
+  Certify certify_claims;
   Failure failure = Failure::SolverFailed;  // what its Failed verdicts are called
   bool can_fail = false;                    // it answers Failed on some inputs (hull or solver errors)
   // What a fault that persists in the exact evaluation is called: "algorithmic", or "linearization" for the

@@ -1,0 +1,53 @@
+// exact/ponce.hpp — seed 004's methods evaluated exactly (docs/ponce.md): the same algorithm texts (algo/ponce_*.hpp)
+// on exact numbers — GMP rationals, CGAL's exact LP solver over Q, intervals then CORE::Expr for the square roots of
+// the round cones. Inputs are the doubles of the contacts file and the pyramid's double edges, taken as exact
+// rationals. Never float/ code (docs/architecture.md).
+#pragma once
+#include <string>
+
+#include "model/friction_pyramid.hpp"
+#include "model/method.hpp"
+
+namespace fcv::ex {
+
+// §2.5 Lemma 1 on the planar wrenches, one reading, exactly (exact/ponce_lemma1_exactly.cpp).
+bool ponce_lemma1_exactly(const std::string& reading, const ContactSet& cs, const Quad& q);
+Method make_ponce_lemma1_exact(const std::string& reading);
+
+// §2.6 Def. 6 (exact/ponce_theta_span_exactly.cpp): pyramids (GMP-exact dyadic determinants), round cones
+// (interval filter, then CORE::Expr in an isolated child; Failed when CORE ends its process).
+Verdict ponce_theta_span_pyramid_exactly(const ponce::PyramidSpec& spec, const ContactSet& cs, const Quad& q);
+Verdict ponce_theta_span_round_exactly(const ContactSet& cs, const Quad& q);
+Method make_ponce_theta_span_pyramid_exact(const ponce::PyramidSpec& spec);
+Method make_ponce_theta_span_round_exact();
+
+// Prop. 3 with constraints (2) (exact/ponce_concurrent_exactly.cpp), CGAL's solver over Q; a claim of FC comes with
+// its certificate (docs/formats.md §Certificates: forces along the lines to the focus point, scaled by the cofactors).
+struct ConcurrentExact {
+  bool fc = false;
+  bool theta_span = false;
+  int pattern = -1;
+  std::string certificate;  // JSON object of an fc claim ("" otherwise)
+};
+ConcurrentExact ponce_concurrent_exactly(const ponce::PyramidSpec& spec, bool open, const ContactSet& cs,
+                                         const Quad& q);
+Method make_ponce_concurrent_exact(const ponce::PyramidSpec& spec, bool open);
+
+// Prop. 1 on the pyramids (exact/ponce_prop1_exactly.cpp), CGAL's solver over Q.
+bool ponce_prop1_exactly(const ponce::PyramidSpec& spec, const ContactSet& cs, const Quad& q);
+Method make_ponce_prop1_exact(const ponce::PyramidSpec& spec);
+
+}  // namespace fcv::ex
+
+#include <gmpxx.h>
+
+#include "algo/ponce_projection.hpp"
+
+namespace fcv::ex {
+// exact/ponce_projection_exactly.cpp: §3.2's projections over Q (CGAL's exact LP for every linear program).
+ponce::ProjectionResult<mpq_class> ponce_projection_exactly(const ponce::GraspPolytope<mpq_class>& P,
+                                                            ponce::ProjectionAlgorithm a);
+// max c·x over A x + b ≤ 0 (x free), exactly, for the regions' LP (§3.3).
+ponce::LpAnswer<mpq_class> ponce_lp_exact(const std::vector<ponce::Halfspace<mpq_class>>& rows,
+                                          const std::vector<mpq_class>& c);
+}  // namespace fcv::ex

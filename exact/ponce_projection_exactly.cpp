@@ -1,0 +1,66 @@
+// exact/ponce_projection_exactly.cpp — `ponce-projection-gauss-exact`, `-gauss-corrected-exact` and
+// `-contour-exact`: seed 004 §3.2's two projection algorithms (algo/ponce_projection.hpp) evaluated over GMP
+// rationals on the exact polytope (model/grasp_polytope.hpp from the mesh's doubles and the double pyramid), every
+// zero test exact and every linear program solved by CGAL's exact solver over Q.
+#include "exact/ponce.hpp"
+#include "exact/ponce_lp_exact.hpp"
+
+namespace fcv::ex {
+
+namespace {
+CGAL::Gmpz gz(const mpz_class& z) { return CGAL::Gmpz(z.get_mpz_t()); }
+mpz_class zg(const CGAL::Gmpz& g) { return mpz_class(g.mpz()); }
+template <class Quot>
+mpq_class qz(const Quot& v) {
+  return mpq_class(zg(v.numerator()), zg(v.denominator()));
+}
+}  // namespace
+
+ponce::LpAnswer<mpq_class> ponce_lp_exact(const std::vector<ponce::Halfspace<mpq_class>>& rows,
+                                          const std::vector<mpq_class>& c) {
+  const int n = static_cast<int>(c.size());
+  // integer data (CGAL's solver is fastest with CGAL::Gmpz): the objective scaled to a primitive integer vector too
+  CGAL::Quadratic_program<CGAL::Gmpz> lp(CGAL::SMALLER, false, CGAL::Gmpz(0), false, CGAL::Gmpz(0));
+  mpz_class Lc = 1;
+  for (const auto& x : c) mpz_lcm(Lc.get_mpz_t(), Lc.get_mpz_t(), x.get_den_mpz_t());
+  std::vector<mpz_class> cz;
+  for (const auto& x : c) cz.push_back(mpz_class(x.get_num() * (Lc / x.get_den())));
+  for (int j = 0; j < n; ++j) lp.set_l(j, false), lp.set_c(j, gz(mpz_class(-cz[static_cast<std::size_t>(j)])));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    // each row scaled by a positive rational to a primitive integer vector (the same half-space, far smaller
+    // numbers for the solver)
+    mpz_class L = 1, G = 0;
+    for (const auto& x : rows[r].a) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+    mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), rows[r].b.get_den_mpz_t());
+    std::vector<mpz_class> z;
+    for (const auto& x : rows[r].a) z.push_back(mpz_class(x.get_num() * (L / x.get_den())));
+    z.push_back(mpz_class(rows[r].b.get_num() * (L / rows[r].b.get_den())));
+    for (const auto& x : z) mpz_gcd(G.get_mpz_t(), G.get_mpz_t(), x.get_mpz_t());
+    if (G == 0) G = 1;
+    for (auto& x : z) x /= G;
+    for (int j = 0; j < n; ++j)
+      if (sgn(z[static_cast<std::size_t>(j)]) != 0) lp.set_a(j, static_cast<int>(r), gz(z[static_cast<std::size_t>(j)]));
+    lp.set_b(static_cast<int>(r), gz(mpz_class(-z.back())));
+  }
+  const auto sol = CGAL::solve_linear_program(lp, CGAL::Gmpz());
+  ponce::LpAnswer<mpq_class> a;
+  if (sol.is_infeasible()) return a;
+  if (sol.is_unbounded()) {
+    a.status = ponce::LpAnswer<mpq_class>::Unbounded;
+    return a;
+  }
+  a.status = ponce::LpAnswer<mpq_class>::Optimal;
+  a.value = mpq_class(-qz(sol.objective_value()) / Lc);
+  for (auto it = sol.variable_values_begin(); it != sol.variable_values_end(); ++it) a.x.push_back(qz(*it));
+  a.x.resize(static_cast<std::size_t>(n));
+  return a;
+}
+
+ponce::ProjectionResult<mpq_class> ponce_projection_exactly(const ponce::GraspPolytope<mpq_class>& P,
+                                                            ponce::ProjectionAlgorithm a) {
+  const ponce::LpSolve<mpq_class> lp = ponce_lp_exact;
+  if (a == ponce::ProjectionAlgorithm::Contour) return ponce::project_contour<mpq_class>(P, lp);
+  return ponce::project_gaussian<mpq_class>(P, a == ponce::ProjectionAlgorithm::GaussCorrected, lp, lp);
+}
+
+}  // namespace fcv::ex

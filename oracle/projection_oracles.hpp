@@ -1,0 +1,37 @@
+// oracle/projection_oracles.hpp — the exact projection oracles of seed 004 §3.2 (docs/ponce.md §Projection): the
+// concurrent-grasp polytope (model/grasp_polytope.hpp, over Q) projected onto the eight face parameters by two
+// libraries that share no code with fcv's algorithms nor with each other:
+//   `cdd-block-elimination` — cddlib's dd_BlockElimination over GMP rationals (libcddgmp), then
+//     dd_MatrixCanonicalize (redundant rows removed, implicit equalities found);
+//   `ppl-projection` — the Parma Polyhedra Library: an NNC-free C_Polyhedron from the rows, remove_space_dimensions
+//     of x₀, y₀, z₀ (PPL's projection), minimized_constraints() and minimized_generators() (the vertices, for the
+//     region samples).
+// Each gives the canonical facet set: every inequality a·y + b ≤ 0 divided by its largest |a_j|, sorted.
+#pragma once
+#include <gmpxx.h>
+
+#include <string>
+#include <vector>
+
+#include "model/grasp_polytope.hpp"
+
+namespace fcv::orc {
+
+using Canonical = std::vector<std::vector<mpq_class>>;  // sorted; each (a_1..a_8, b) with max |a_j| = 1
+
+struct ProjectionOracle {
+  bool ok = false;
+  std::string error;                           // why not ok
+  Canonical facets;                            // inequalities of the projection
+  std::size_t equalities = 0;                  // implicit equalities (the projection is not full-dimensional)
+  std::vector<std::vector<mpq_class>> points;  // PPL: the projection's vertices
+  double seconds = 0;
+};
+
+ProjectionOracle project_cdd(const ponce::GraspPolytope<mpq_class>& P);
+ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>& P);
+
+// The canonical form used by both (and by the comparison of fcv's own projections).
+std::vector<mpq_class> canonical_row(const std::vector<mpq_class>& a, const mpq_class& b);
+
+}  // namespace fcv::orc

@@ -1,0 +1,66 @@
+// oracle/projection_ppl.cpp — `ppl-projection` (see projection_oracles.hpp): the Parma Polyhedra Library.
+#include <ppl.hh>
+
+#include <algorithm>
+#include <chrono>
+
+#include "oracle/projection_oracles.hpp"
+
+namespace fcv::orc {
+
+namespace PPL = Parma_Polyhedra_Library;
+
+ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>& P) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ProjectionOracle out;
+  const int d = P.d;
+  PPL::C_Polyhedron ph(static_cast<PPL::dimension_type>(d), PPL::UNIVERSE);
+  for (const auto& h : P.rows) {  // −(A x + b)·L ≥ 0, L the lcm of the denominators
+    mpz_class L = 1;
+    for (const auto& x : h.a) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+    mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), h.b.get_den_mpz_t());
+    PPL::Linear_Expression e;
+    for (int j = 0; j < d; ++j) {
+      const mpq_class c = -h.a[static_cast<std::size_t>(j)] * L;
+      if (sgn(c) != 0) e += PPL::Coefficient(c.get_num()) * PPL::Variable(static_cast<PPL::dimension_type>(j));
+    }
+    const mpq_class c0 = -h.b * L;
+    e += PPL::Coefficient(c0.get_num());
+    ph.add_constraint(e >= 0);
+  }
+  PPL::Variables_Set vs;
+  for (int j = 0; j < P.k; ++j) vs.insert(PPL::Variable(static_cast<PPL::dimension_type>(j)));
+  ph.remove_space_dimensions(vs);
+  const PPL::dimension_type n = ph.space_dimension();
+  if (ph.is_empty()) {
+    out.error = "the projection is empty";
+    return out;
+  }
+  for (const auto& c : ph.minimized_constraints()) {
+    std::vector<mpq_class> a;
+    for (PPL::dimension_type j = 0; j < n; ++j) a.push_back(-mpq_class(mpz_class(c.coefficient(PPL::Variable(j)))));
+    const mpq_class b = -mpq_class(mpz_class(c.inhomogeneous_term()));
+    if (c.is_equality()) {
+      ++out.equalities;
+      continue;
+    }
+    bool zero = true;
+    for (const auto& x : a) zero = zero && sgn(x) == 0;
+    if (zero) continue;  // the positivity constraint 1 ≥ 0
+    out.facets.push_back(canonical_row(a, b));
+  }
+  std::sort(out.facets.begin(), out.facets.end());
+  for (const auto& g : ph.minimized_generators()) {
+    if (!g.is_point()) continue;
+    const mpz_class div(g.divisor());
+    std::vector<mpq_class> p;
+    for (PPL::dimension_type j = 0; j < n; ++j) p.push_back(mpq_class(mpz_class(g.coefficient(PPL::Variable(j))), div));
+    for (auto& x : p) x.canonicalize();
+    out.points.push_back(p);
+  }
+  out.ok = true;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace fcv::orc

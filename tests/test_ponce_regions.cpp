@@ -1,0 +1,128 @@
+// tests/test_ponce_regions.cpp — seed 004 §3.2–§3.3 (docs/ponce.md §Projection, §Independent contact regions) on the
+// tetrahedron with 3-sided pyramids: the PPL projection checked both ways by exact LPs of fcv's own (every vertex of
+// the polytope projects inside it; every vertex of it lifts to a feasible x₀), the faithful Gaussian elimination's
+// missing facets exactly (algorithmic) and in double, and the regions' boxes against
+// the unprojected constraints (2).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "exact/ponce.hpp"
+#include "float/ponce.hpp"
+#include "harness/regions.hpp"
+#include "model/contacts_io.hpp"
+#include "model/off_mesh.hpp"
+#include "model/sample.hpp"
+#include "oracle/projection_oracles.hpp"
+
+namespace fcv {
+namespace {
+
+using Q = mpq_class;
+
+OffMesh tetrahedron() { return read_off_file(std::string(FCV_SOURCE_DIR) + "/corpus/3d/meshes/tetrahedron.off"); }
+
+std::array<ponce::FaceVertices, 4> faces(const OffMesh& m) {
+  std::array<ponce::FaceVertices, 4> f;
+  for (int i = 0; i < 4; ++i)
+    for (int v : m.faces[static_cast<std::size_t>(i)]) f[static_cast<std::size_t>(i)].push_back(m.vertices[static_cast<std::size_t>(v)]);
+  return f;
+}
+
+TEST(PonceProjection, PplProjectionIsTheProjectionByExactLps) {
+  const ponce::PyramidSpec spec{3, false, false};
+  const auto P = ponce::grasp_polytope<Q>(faces(tetrahedron()), 0.17632698070846498, spec, 0);
+  const orc::ProjectionOracle ppl = orc::project_ppl(P);
+  ASSERT_TRUE(ppl.ok) << ppl.error;
+  ASSERT_GT(ppl.facets.size(), 8u);
+  ASSERT_EQ(ppl.equalities, 0u);
+  // every vertex of P (an exact LP with a pseudo-random objective) projects into PPL's region
+  SplitMix64 g(4);
+  for (int t = 0; t < 40; ++t) {
+    std::vector<Q> c;
+    for (int j = 0; j < 11; ++j) c.push_back(Q(static_cast<long>(g.below(2001)) - 1000));
+    const auto a = ex::ponce_lp_exact(P.rows, c);
+    ASSERT_EQ(a.status, ponce::LpAnswer<Q>::Optimal);
+    for (const auto& f : ppl.facets) {
+      Q s = f.back();
+      for (int j = 0; j < 8; ++j) s += f[static_cast<std::size_t>(j)] * a.x[static_cast<std::size_t>(3 + j)];
+      EXPECT_LE(sgn(s), 0) << "vertex " << t;
+    }
+  }
+  // every vertex of PPL's region lifts: some x₀ satisfies (2) with the face parameters fixed
+  ASSERT_GT(ppl.points.size(), 8u);
+  for (const auto& y : ppl.points) {
+    std::vector<ponce::Halfspace<Q>> rows;
+    for (const auto& h : P.rows) {
+      ponce::Halfspace<Q> r{{h.a[0], h.a[1], h.a[2]}, h.b};
+      for (int j = 0; j < 8; ++j) r.b += h.a[static_cast<std::size_t>(3 + j)] * y[static_cast<std::size_t>(j)];
+      rows.push_back(r);
+    }
+    EXPECT_EQ(ex::ponce_lp_exact(rows, {Q(0), Q(0), Q(0)}).status, ponce::LpAnswer<Q>::Optimal);
+  }
+}
+
+TEST(PonceProjection, FaithfulGaussianEliminationMissesFacetsInDoubleAndExactly) {
+  RegionsOptions o;
+  o.spec = {3, false, false};
+  o.methods = {"ponce-projection-gauss", "ponce-projection-gauss-exact", "ponce-projection-gauss-corrected",
+               "ppl-projection"};
+  o.sample = 400;
+  const RegionsResult r = run_regions(tetrahedron(), o);
+  ASSERT_EQ(r.patterns.size(), 1u);
+  const auto& p = r.patterns[0];
+  EXPECT_TRUE(p.theta_span);
+  const ProjectionRow *fl = nullptr, *ex = nullptr, *co = nullptr, *ppl = nullptr;
+  for (const auto& x : p.projections) {
+    if (x.name == "ponce-projection-gauss") fl = &x;
+    if (x.name == "ponce-projection-gauss-exact") ex = &x;
+    if (x.name == "ponce-projection-gauss-corrected") co = &x;
+    if (x.name == "ppl-projection") ppl = &x;
+  }
+  ASSERT_TRUE(fl && ex && co && ppl);
+  EXPECT_TRUE(ppl->equals_reference);
+  // the sign rule of step 1 drops candidates (two rows of each sign): facets missing in the exact evaluation too
+  // (algorithmic); double loses a few more in the final LPs (rounding)
+  EXPECT_GT(ex->missing, 0u);
+  EXPECT_GE(fl->missing, ex->missing);
+  EXPECT_EQ(fl->output, ex->output);
+  // the cofactor combination finds more of them
+  EXPECT_LT(co->missing, fl->missing);
+  EXPECT_GT(p.sample_inside, 0u);
+}
+
+TEST(PonceRegions, ExactBoxIsInsideTheUnprojectedPolytope) {
+  RegionsOptions o;
+  o.spec = {3, false, false};
+  o.methods = {"ponce-regions-exact", "ponce-regions"};
+  o.sample = 10;
+  const RegionsResult r = run_regions(tetrahedron(), o);
+  const auto& regs = r.patterns.at(0).regions;
+  ASSERT_EQ(regs.size(), 2u);
+  for (const auto& g : regs) {
+    EXPECT_EQ(g.status, "optimal") << g.name;
+    EXPECT_EQ(g.vertices_checked, 256u) << g.name;
+    EXPECT_GT(g.value, 0.0) << g.name;
+  }
+  const RegionRow& fl = regs[0].name == "ponce-regions" ? regs[0] : regs[1];
+  const RegionRow& exr = regs[0].name == "ponce-regions" ? regs[1] : regs[0];
+  EXPECT_EQ(exr.vertices_infeasible, 0u);
+  // the float LP runs on the faithful projection, which misses facets: its box leaves the polytope
+  EXPECT_GT(fl.vertices_infeasible, 0u);
+}
+
+TEST(OffMesh, BadInputIsOneLineWithItsLine) {
+  EXPECT_THROW(parse_off("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n", "m.off"), InputError);
+  try {
+    parse_off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "m.off");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 6);
+    EXPECT_NE(e.message().find("out of range"), std::string::npos);
+  }
+  const OffMesh m = parse_off("OFF\n# c\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "m.off");
+  EXPECT_EQ(m.faces.size(), 1u);
+}
+
+}  // namespace
+}  // namespace fcv
