@@ -18,6 +18,7 @@ struct ReportArgs {
   unsigned sample = 20000, peer_sample = 20000, fuzz_count = 256, fuzz_count_3d = 16, table1_n = 30,
            spatial_sample = 1000;
   unsigned sweep_sample = 2000;
+  unsigned ponce_sample = 2000, ponce_m_max = 8;
   bool full = false, no_pictures = false;
   CLI::Option* table1_opt = nullptr;
   ExternalArgs external;
@@ -82,6 +83,8 @@ int run_report(const ReportArgs& a, const Common& common) {
   ro.table1_n = a.full && !a.table1_opt->count() ? 100 : a.table1_n;
   ro.spatial_sample = a.spatial_sample;
   ro.sweep_sample = a.sweep_sample;
+  ro.ponce_sample = a.ponce_sample;
+  ro.ponce_m_max = a.ponce_m_max;
   ro.pictures = !a.no_pictures;
   ro.external = register_external_args(a.external);
   if (ro.table1_n < 4) throw UsageError("--table1-n needs at least 4 contacts");
@@ -119,6 +122,10 @@ void add_report(CLI::App& app, Commands& c) {
       ->capture_default_str();
   s->add_option("--sweep-sample", a->sweep_sample, "the precision sweep: quadruples per planar object (0: none)")
       ->capture_default_str();
+  s->add_option("--ponce-sample", a->ponce_sample, "seed 004: grasps per object for Lemma 1, the concurrent tests "
+                "and Def. 6 (0: none)")->capture_default_str();
+  s->add_option("--ponce-m-max", a->ponce_m_max, "seed 004: Fig. 10 / Table 1 on the tetrahedron for m = 3 … this "
+                "(0: none)")->capture_default_str();
   s->add_flag("--no-pictures", a->no_pictures, "no plots.json, pictures or report.html");
   add_external(s, a->external);
   Common& common = c.common_for("report");

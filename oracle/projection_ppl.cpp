@@ -1,8 +1,16 @@
 // oracle/projection_ppl.cpp — `ppl-projection` (see projection_oracles.hpp): the Parma Polyhedra Library.
+// PPL's automatic initialisation (a static object in every translation unit that includes ppl.hh) sets the FPU
+// rounding mode for the whole process at start-up, which would silently take every float method of fcv off
+// round-to-nearest. So it is initialised here, on first use, and the rounding mode restored at once; this file
+// uses only PPL's exact integer polyhedra, which do not depend on the rounding mode (tests/test_ponce_regions.cpp
+// checks the rounding mode before and after).
+#define PPL_NO_AUTOMATIC_INITIALIZATION
 #include <ppl.hh>
 
 #include <algorithm>
+#include <cfenv>
 #include <chrono>
+#include <mutex>
 
 #include "oracle/projection_oracles.hpp"
 
@@ -10,7 +18,20 @@ namespace fcv::orc {
 
 namespace PPL = Parma_Polyhedra_Library;
 
+namespace {
+void ensure_ppl() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    const int mode = std::fegetround();
+    PPL::initialize();
+    PPL::restore_pre_PPL_rounding();
+    std::fesetround(mode);
+  });
+}
+}  // namespace
+
 ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>& P) {
+  ensure_ppl();
   const auto t0 = std::chrono::steady_clock::now();
   ProjectionOracle out;
   const int d = P.d;

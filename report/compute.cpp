@@ -213,6 +213,7 @@ ReportResult compute_report(const std::vector<ContactSet>& objects, const std::v
   if (!objects3d.empty()) compute_spatial(objects3d, exact3d, r);
   external_runs(objects, objects3d, r);
   sweep_runs(objects, objects3d, r);
+  ponce_runs(objects, objects3d, r);
   return r;
 }
 

@@ -148,6 +148,7 @@ std::string render_json(const ReportResult& r) {
     render_json_3d(r, j);
   }
   extras_json(j, r);
+  ponce_json(j, r);
   j.end_object();
   return j.str() + "\n";
 }

@@ -14,7 +14,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
                        const ReportOptions& opt, const std::vector<ExactVariant>& exact2d,
                        const std::vector<ExactVariant>& exact3d) {
   const report::ReportResult r = report::compute_report(objects, objects3d, opt, exact2d, exact3d);
-  const std::string md = report::render_markdown(r) + report::extras_markdown(r), json = report::render_json(r);
+  const std::string md = report::render_markdown(r) + report::extras_markdown(r) + report::ponce_markdown(r), json = report::render_json(r);
   auto write = [&](const std::string& name, const std::string& text) {
     const std::string path = opt.out_dir + "/" + name;
     std::ofstream f(path, std::ios::binary);

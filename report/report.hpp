@@ -25,6 +25,8 @@ struct ReportOptions {
   std::vector<std::string> external;  // external methods (registered by the caller) run on every corpus object
   unsigned sweep_sample = 2000;    // the precision sweep: quadruples per planar object (a tenth per solid; 0: none)
   bool pictures = true;            // OUT/plots.json and the pictures of scripts/fcv_plots.py beside report.md
+  unsigned ponce_sample = 2000;    // seed 004: grasps per object for Lemma 1, the concurrent tests, Def. 6 (0: none)
+  unsigned ponce_m_max = 8;        // seed 004: fcv regions on the tetrahedron for m = 3 … this (0 or < 3: none)
 };
 
 // Writes OUT/report.md and OUT/report.json; returns the report.md text. objects: planar frictionless sets (the

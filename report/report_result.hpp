@@ -8,6 +8,7 @@
 
 #include "fuzz/campaign.hpp"
 #include "harness/compare.hpp"
+#include "harness/regions.hpp"
 #include "report/plots.hpp"
 #include "report/report.hpp"
 
@@ -67,6 +68,14 @@ struct ReportMethods {
   const Method* table1_filter = nullptr;         // 3D: the paper's filter (tag "table1")
 };
 
+// The seed-004 section (report/ponce.cpp).
+struct PonceRuns {
+  std::vector<CompareResult> lemma1;      // planar objects: Lemma 1's readings vs exact
+  std::vector<CompareResult> concurrent;  // solids: concurrent tests and Prop. 1 vs complete
+  std::vector<CompareResult> theta;       // solids × readings: Def. 6 vs its oracle
+  std::vector<RegionsResult> regions;     // the tetrahedron, m = 3 … ponce_m_max
+};
+
 struct ReportResult {
   ReportOptions opt;
   ReportMethods methods;
@@ -81,6 +90,7 @@ struct ReportResult {
   std::vector<Table1Row> table1;
   std::vector<CompareResult> external;  // the user's external methods, per object (report/extras.cpp)
   std::vector<SweepLine> sweep;         // the precision sweep (report/extras.cpp)
+  PonceRuns ponce;                      // seed 004 (report/ponce.cpp)
 };
 
 // The class-by-method fault table of a fuzz campaign (both dims; report/render_markdown.cpp).
@@ -91,6 +101,10 @@ std::string exact_geometry_section(const ReportResult& r);
 void external_runs(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d, ReportResult& r);
 void sweep_runs(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d, ReportResult& r);
 std::string extras_markdown(const ReportResult& r);
+// report/ponce.cpp
+void ponce_runs(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d, ReportResult& r);
+std::string ponce_markdown(const ReportResult& r);
+void ponce_json(Json& j, const ReportResult& r);
 void extras_json(Json& j, const ReportResult& r);
 // report/plots.cpp: the report's pictures' data (written by plots_json, report/plots.hpp)
 Plots report_plots(const ReportResult& r, const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d);

@@ -5,6 +5,7 @@
 // the unprojected constraints (2).
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <string>
 
 #include "exact/ponce.hpp"
@@ -27,6 +28,16 @@ std::array<ponce::FaceVertices, 4> faces(const OffMesh& m) {
   for (int i = 0; i < 4; ++i)
     for (int v : m.faces[static_cast<std::size_t>(i)]) f[static_cast<std::size_t>(i)].push_back(m.vertices[static_cast<std::size_t>(v)]);
   return f;
+}
+
+TEST(PonceProjection, LinkingPplLeavesTheRoundingModeToNearest) {
+  // PPL's automatic initialisation would set the process's rounding mode at start-up (oracle/projection_ppl.cpp)
+  EXPECT_EQ(std::fegetround(), FE_TONEAREST);
+  const auto P = ponce::grasp_polytope<Q>(faces(tetrahedron()), 0.2, ponce::PyramidSpec{3, false, false}, 0);
+  EXPECT_TRUE(orc::project_ppl(P).ok);
+  EXPECT_EQ(std::fegetround(), FE_TONEAREST);
+  volatile double third = 1.0 / 3.0;  // round-to-nearest: 0x1.5555555555555p-2
+  EXPECT_EQ(third, 0x1.5555555555555p-2);
 }
 
 TEST(PonceProjection, PplProjectionIsTheProjectionByExactLps) {
@@ -82,10 +93,10 @@ TEST(PonceProjection, FaithfulGaussianEliminationMissesFacetsInDoubleAndExactly)
   ASSERT_TRUE(fl && ex && co && ppl);
   EXPECT_TRUE(ppl->equals_reference);
   // the sign rule of step 1 drops candidates (two rows of each sign): facets missing in the exact evaluation too
-  // (algorithmic); double loses a few more in the final LPs (rounding)
+  // (algorithmic); double loses more: step 2's maxima of touching candidates come out slightly negative (rounding)
   EXPECT_GT(ex->missing, 0u);
   EXPECT_GE(fl->missing, ex->missing);
-  EXPECT_EQ(fl->output, ex->output);
+  EXPECT_LE(fl->output, ex->output);
   // the cofactor combination finds more of them
   EXPECT_LT(co->missing, fl->missing);
   EXPECT_GT(p.sample_inside, 0u);
