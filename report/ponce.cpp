@@ -1,7 +1,7 @@
 // report/ponce.cpp — the seed-004 section of `fcv report` (docs/ponce.md): Lemma 1's readings on a fixed-seed
 // sample of every planar object; the concurrent-grasp tests and Proposition 1 against `complete` on every solid by
 // their contract (soundness violations, coverage, attribution); Definition 6's tiers against their oracles; and
-// `fcv regions` on the tetrahedron for m = 3 … --ponce-m-max: Fig. 10(b)/(c) (combinations, output and final sizes,
+// `fcv regions` on the tetrahedron for m = 3 … --ponce-m-max (default 4): Fig. 10(b)/(c) (combinations, output and final sizes,
 // vertices and edges, times) and Table 1 (m ≤ 6: planes, silhouette size, final convex size, time) with the paper's
 // numbers beside ours, and the region faults.
 #include <algorithm>
