@@ -18,7 +18,7 @@ struct ReportArgs {
   unsigned sample = 20000, peer_sample = 20000, fuzz_count = 256, fuzz_count_3d = 16, table1_n = 30,
            spatial_sample = 1000;
   unsigned sweep_sample = 2000;
-  unsigned ponce_sample = 2000, ponce_m_max = 4;
+  unsigned ponce_sample = 200, ponce_m_max = 0;
   bool full = false, no_pictures = false;
   CLI::Option* table1_opt = nullptr;
   ExternalArgs external;
