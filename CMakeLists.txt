@@ -72,7 +72,12 @@ find_library(CDDGMP_LIB cddgmp REQUIRED)
 find_library(PPL_LIB ppl REQUIRED)
 target_link_libraries(fcv_oracle PUBLIC fcv_model CGAL::CGAL Eigen3::Eigen ${MPFR_LIB} ${CDDGMP_LIB} ${PPL_LIB})
 # PPL 1.2's headers predate C++20 (std::iterator, ...): its one translation unit is compiled as C++17, warnings off.
-set_source_files_properties(oracle/projection_ppl.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17;-w")
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # PPL's headers need GCC (missing `typename`s); the clang build (fuzz/build.sh) has the PPL oracle unavailable.
+  set_source_files_properties(oracle/projection_ppl.cpp PROPERTIES COMPILE_DEFINITIONS FCV_NO_PPL)
+else()
+  set_source_files_properties(oracle/projection_ppl.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17;-w")
+endif()
 
 # peers/: what other libraries do (qhull as GraspIt!/OpenRAVE/Simox call it, scipy and cvxpy through Python, the
 # linearized friction cones).

@@ -4,8 +4,12 @@
 // round-to-nearest. So it is initialised here, on first use, and the rounding mode restored at once; this file
 // uses only PPL's exact integer polyhedra, which do not depend on the rounding mode (tests/test_ponce_regions.cpp
 // checks the rounding mode before and after).
+// FCV_NO_PPL: PPL 1.2's headers do not compile with clang (missing `typename`s), so the clang builds (fuzz/build.sh:
+// the libFuzzer targets, which never project) compile this oracle as unavailable.
+#ifndef FCV_NO_PPL
 #define PPL_NO_AUTOMATIC_INITIALIZATION
 #include <ppl.hh>
+#endif
 
 #include <algorithm>
 #include <cfenv>
@@ -16,6 +20,13 @@
 
 namespace fcv::orc {
 
+#ifdef FCV_NO_PPL
+ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>&) {
+  ProjectionOracle out;
+  out.error = "PPL is not built in (a clang build: PPL's headers need GCC)";
+  return out;
+}
+#else
 namespace PPL = Parma_Polyhedra_Library;
 
 namespace {
@@ -83,5 +94,7 @@ ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>& P) {
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
+
+#endif
 
 }  // namespace fcv::orc
