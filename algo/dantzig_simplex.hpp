@@ -28,6 +28,18 @@ struct LpResult {
 constexpr double kSimplexEps = 1e-6;
 
 namespace detail {
+// One pivot of tableau t on (row, col): the row divided by the pivot, the column cleared from every other row.
+inline void pivot(std::vector<std::vector<double>>& t, std::size_t row, std::size_t col) {
+  const double p = t[row][col];
+  for (auto& v : t[row]) v = v / p;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    if (r == row) continue;
+    const double f = t[r][col];
+    if (f == 0.0) continue;
+    for (std::size_t j = 0; j < t[r].size(); ++j) t[r][j] = t[r][j] - f * t[row][j];
+  }
+}
+
 // One simplex run on tableau t (rows 0..m−1 constraints, row m the objective as reduced costs: maximise), over
 // columns 0..ncols−1 allowed to enter; basis[r] is the basic column of row r. Returns false when unbounded.
 inline bool simplex_run(std::vector<std::vector<double>>& t, std::vector<int>& basis, std::size_t ncols,
@@ -48,14 +60,7 @@ inline bool simplex_run(std::vector<std::vector<double>>& t, std::vector<int>& b
         if (leave == m || q < ratio) ratio = q, leave = r;
       }
     if (leave == m) return false;  // unbounded
-    const double p = t[leave][enter];
-    for (auto& v : t[leave]) v = v / p;
-    for (std::size_t r = 0; r < t.size(); ++r) {
-      if (r == leave) continue;
-      const double f = t[r][enter];
-      if (f == 0.0) continue;
-      for (std::size_t j = 0; j <= rhs; ++j) t[r][j] = t[r][j] - f * t[leave][j];
-    }
+    pivot(t, leave, enter);
     basis[leave] = static_cast<int>(enter);
   }
   return true;  // iteration cap: take the tableau as it stands
@@ -105,14 +110,7 @@ inline LpResult dantzig_simplex(const std::vector<double>& c, std::vector<LpRow>
       if (basis[r] < static_cast<int>(n + slacks)) continue;
       for (std::size_t j = 0; j < n + slacks; ++j)
         if (std::fabs(t[r][j]) > kSimplexEps) {
-          const double p = t[r][j];
-          for (auto& v : t[r]) v = v / p;
-          for (std::size_t q = 0; q < t.size(); ++q) {
-            if (q == r) continue;
-            const double f = t[q][j];
-            if (f == 0.0) continue;
-            for (std::size_t k = 0; k <= rhs; ++k) t[q][k] = t[q][k] - f * t[r][k];
-          }
+          detail::pivot(t, r, j);
           basis[r] = static_cast<int>(j);
           break;
         }
