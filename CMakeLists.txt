@@ -62,8 +62,10 @@ add_library(fcv_exact STATIC exact/planar_fc_gmp.cpp exact/planar_fc_memo.cpp ex
             exact/planar_boundary.cpp exact/naive_exactly.cpp exact/qd_exactly.cpp exact/facet_rule_exactly.cpp
             exact/nsc_filter_exact.cpp exact/isolated_worker.cpp
             exact/ponce_lemma1_exactly.cpp exact/ponce_theta_span_exactly.cpp exact/ponce_concurrent_exactly.cpp
-            exact/ponce_prop1_exactly.cpp exact/ponce_projection_exactly.cpp)
-target_link_libraries(fcv_exact PUBLIC fcv_algo CGAL::CGAL ${MPFR_LIB})
+            exact/ponce_prop1_exactly.cpp exact/ponce_projection_exactly.cpp
+            exact/ponce_lp_filtered.cpp exact/ponce_irredundant.cpp)
+find_library(GLPK_LIB glpk REQUIRED)
+target_link_libraries(fcv_exact PUBLIC fcv_algo CGAL::CGAL ${MPFR_LIB} ${GLPK_LIB})
 
 # oracle/: independent ground truth (model/, support/ and CGAL only).
 add_library(fcv_oracle STATIC oracle/quickhull.cpp oracle/positive_span_lp.cpp oracle/complete.cpp
@@ -85,7 +87,6 @@ add_library(fcv_peers STATIC peers/qhull_peer.cpp peers/qhull_graspit.cpp peers/
             peers/qhull_simox.cpp peers/qhull6_8.cpp peers/linearized.cpp peers/scipy_hull.cpp peers/socp.cpp
             peers/python_peer.cpp peers/external_method.cpp peers/plugin.cpp peers/subprocess.cpp
             peers/ponce_concurrent_glpk.cpp)
-find_library(GLPK_LIB glpk REQUIRED)
 target_link_libraries(fcv_peers PUBLIC fcv_float fcv_exact fcv_oracle ${QHULL_R_LIB} ${GLPK_LIB} ${CMAKE_DL_LIBS})
 # include/: the installed headers of external methods (fcv/predicate.h, fcv/client.hpp)
 target_include_directories(fcv_peers PUBLIC ${CMAKE_SOURCE_DIR}/include)
@@ -197,6 +198,8 @@ target_link_libraries(fcv_bench_findints PRIVATE fcv_harness)
 add_executable(fcv_bench_complete bench/bench_complete.cpp)
 target_link_libraries(fcv_bench_complete PRIVATE fcv_harness)
 add_executable(fcv_bench_nsc bench/bench_nsc.cpp)
+add_executable(fcv_bench_ponce bench/bench_ponce.cpp)
+target_link_libraries(fcv_bench_ponce PRIVATE fcv_harness)
 # fcv's naive behind the plugin ABI (tests/python/test_external.py, bench/bench_external.sh), and a C++ subprocess
 # client (the reference client include/fcv/client.hpp with the textbook test) for the protocol's throughput.
 add_library(fcv_naive_plugin MODULE bench/naive_plugin.cpp)

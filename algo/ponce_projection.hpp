@@ -237,10 +237,14 @@ double seconds_since(const Clock& t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Gaussian elimination (both steps and the final one). lp11: LPs over P (11 variables); lp8: over 8 variables.
+template <class T>
+using FinalStep = std::function<std::vector<Halfspace<T>>(const std::vector<Halfspace<T>>& candidates)>;
+
+// Gaussian elimination (both steps and the final one). lp11: LPs over P (11 variables); lp8: over 8 variables;
+// final_step, when given, replaces `irredundant(·, lp8)` by a procedure that decides the same predicate.
 template <class T>
 ProjectionResult<T> project_gaussian(const GraspPolytope<T>& P, bool corrected, const LpSolve<T>& lp11,
-                                     const LpSolve<T>& lp8) {
+                                     const LpSolve<T>& lp8, const FinalStep<T>& final_step = {}) {
   const auto t0 = std::chrono::steady_clock::now();
   ProjectionResult<T> res;
   std::vector<Halfspace<T>> cand;
@@ -267,7 +271,7 @@ ProjectionResult<T> project_gaussian(const GraspPolytope<T>& P, bool corrected, 
   std::vector<Halfspace<T>> all = res.output;
   for (std::size_t r = 0; r < P.rows.size(); ++r)
     if (P.vertical[r]) all.push_back(drop_first(P.rows[r], P.k));
-  res.facets = irredundant(all, lp8);
+  res.facets = final_step ? final_step(all) : irredundant(all, lp8);
   res.total_seconds = seconds_since(t0);
   return res;
 }

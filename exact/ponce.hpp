@@ -41,6 +41,8 @@ Method make_ponce_prop1_exact(const ponce::PyramidSpec& spec);
 
 #include <gmpxx.h>
 
+#include <cstdint>
+
 #include "algo/ponce_projection.hpp"
 
 namespace fcv::ex {
@@ -50,4 +52,19 @@ ponce::ProjectionResult<mpq_class> ponce_projection_exactly(const ponce::GraspPo
 // max c·x over A x + b ≤ 0 (x free), exactly, for the regions' LP (§3.3).
 ponce::LpAnswer<mpq_class> ponce_lp_exact(const std::vector<ponce::Halfspace<mpq_class>>& rows,
                                           const std::vector<mpq_class>& c);
+// exact/ponce_lp_filtered.cpp: the same answer, GLPK's double simplex proposing a basis that is certified over Q
+// (primal and dual feasibility), CGAL's solver when the certificate fails.
+struct LpFilterStats {
+  std::uint64_t certified = 0, fallbacks = 0;
+};
+ponce::LpAnswer<mpq_class> ponce_lp_filtered(const std::vector<ponce::Halfspace<mpq_class>>& rows,
+                                             const std::vector<mpq_class>& c, LpFilterStats* stats = nullptr);
+// exact/ponce_irredundant.cpp: §4.1.1's final step over Q (the candidates violated somewhere in the region of the
+// others, first of each duplicate, in input order), by Clarkson's method with exact certificates.
+struct IrredundantStats {
+  std::uint64_t candidates = 0, facets = 0, rounds = 0, rays = 0, float_rays = 0, float_certificates = 0;
+  std::uint64_t exact_lps = 0, full_lps = 0, vertex_tests = 0, vertex_redundant = 0, vertex_facets = 0;
+};
+std::vector<ponce::Halfspace<mpq_class>> irredundant_exactly(const std::vector<ponce::Halfspace<mpq_class>>& cand,
+                                                             IrredundantStats* stats = nullptr);
 }  // namespace fcv::ex

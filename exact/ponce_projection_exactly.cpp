@@ -1,8 +1,12 @@
 // exact/ponce_projection_exactly.cpp — `ponce-projection-gauss-exact`, `-gauss-corrected-exact` and
 // `-contour-exact`: seed 004 §3.2's two projection algorithms (algo/ponce_projection.hpp) evaluated over GMP
 // rationals on the exact polytope (model/grasp_polytope.hpp from the mesh's doubles and the double pyramid), every
-// zero test exact and every linear program solved by CGAL's exact solver over Q.
+// zero test exact. Every linear program is decided over Q: GLPK in double proposes a basis that is certified exactly,
+// CGAL's exact solver otherwise (exact/ponce_lp_filtered.cpp); the final step of the elimination is the same
+// predicate decided by Clarkson's method (exact/ponce_irredundant.cpp).
 #include "exact/ponce.hpp"
+#include <chrono>
+#include <cstdio>
 #include "exact/ponce_lp_exact.hpp"
 
 namespace fcv::ex {
@@ -12,7 +16,9 @@ CGAL::Gmpz gz(const mpz_class& z) { return CGAL::Gmpz(z.get_mpz_t()); }
 mpz_class zg(const CGAL::Gmpz& g) { return mpz_class(g.mpz()); }
 template <class Quot>
 mpq_class qz(const Quot& v) {
-  return mpq_class(zg(v.numerator()), zg(v.denominator()));
+  mpq_class q(zg(v.numerator()), zg(v.denominator()));
+  q.canonicalize();  // GMP's operations need canonical operands (CGAL's quotients are not reduced)
+  return q;
 }
 }  // namespace
 
@@ -42,7 +48,9 @@ ponce::LpAnswer<mpq_class> ponce_lp_exact(const std::vector<ponce::Halfspace<mpq
       if (sgn(z[static_cast<std::size_t>(j)]) != 0) lp.set_a(j, static_cast<int>(r), gz(z[static_cast<std::size_t>(j)]));
     lp.set_b(static_cast<int>(r), gz(mpz_class(-z.back())));
   }
-  const auto sol = CGAL::solve_linear_program(lp, CGAL::Gmpz());
+  CGAL::Quadratic_program_options qopt;
+  qopt.set_pricing_strategy(CGAL::QP_BLAND);  // Bland's rule: the default pricing stalls for minutes on the projections' degenerate programs
+  const auto sol = CGAL::solve_linear_program(lp, CGAL::Gmpz(), qopt);
   ponce::LpAnswer<mpq_class> a;
   if (sol.is_infeasible()) return a;
   if (sol.is_unbounded()) {
@@ -58,9 +66,13 @@ ponce::LpAnswer<mpq_class> ponce_lp_exact(const std::vector<ponce::Halfspace<mpq
 
 ponce::ProjectionResult<mpq_class> ponce_projection_exactly(const ponce::GraspPolytope<mpq_class>& P,
                                                             ponce::ProjectionAlgorithm a) {
-  const ponce::LpSolve<mpq_class> lp = ponce_lp_exact;
+  const ponce::LpSolve<mpq_class> lp = [](const std::vector<ponce::Halfspace<mpq_class>>& rows,
+                                          const std::vector<mpq_class>& c) { return ponce_lp_filtered(rows, c); };
   if (a == ponce::ProjectionAlgorithm::Contour) return ponce::project_contour<mpq_class>(P, lp);
-  return ponce::project_gaussian<mpq_class>(P, a == ponce::ProjectionAlgorithm::GaussCorrected, lp, lp);
+  const ponce::FinalStep<mpq_class> final_step = [](const std::vector<ponce::Halfspace<mpq_class>>& cand) {
+    return irredundant_exactly(cand);
+  };
+  return ponce::project_gaussian<mpq_class>(P, a == ponce::ProjectionAlgorithm::GaussCorrected, lp, lp, final_step);
 }
 
 }  // namespace fcv::ex

@@ -30,6 +30,7 @@ const std::vector<RegionAlgorithm>& region_algorithms() {
       {"ponce-projection-gauss-corrected-exact", "exact", "the corrected Gaussian elimination over Q"},
       {"ponce-projection-contour-exact", "exact", "contour tracking over Q"},
       {"cdd-block-elimination", "oracle", "cddlib dd_BlockElimination + dd_MatrixCanonicalize over GMP rationals"},
+      {"cdd-vertex-projection", "oracle", "cddlib double description over GMP rationals: P's vertices, projected, their hull"},
       {"ppl-projection", "oracle", "PPL C_Polyhedron, remove_space_dimensions, minimized constraints"},
       {"ponce-regions", "float", "seed 004 §3.3 LP (18 variables, (2') at the 256 box vertices, (5), (6)) on ponce-projection-gauss, Dantzig simplex"},
       {"ponce-regions-exact", "exact", "the same LP over Q on the oracles' exact projection, CGAL's exact LP"},
@@ -300,26 +301,40 @@ struct PatternInputs {
   std::array<Q, 3> gp;
 };
 
-// The reference is PPL's projection (seconds; it also gives the vertices of the sample), or cddlib's when PPL fails;
-// cddlib runs when asked for (its redundancy removal takes minutes: exact LPs over GMP).
+// The reference is PPL's projection (it also gives the vertices of the sample), or cddlib's double description when
+// PPL fails. cddlib's double description always runs beside it (seconds); its block elimination runs when asked for
+// (its redundancy removal takes minutes: exact LPs over GMP).
 void run_oracles(const ponce::GraspPolytope<Q>& Pq, const RegionsOptions& opt, PatternResult& pr,
                  orc::Canonical& reference, std::vector<std::vector<Q>>& points) {
-  const orc::ProjectionOracle ppl = orc::project_ppl(Pq);
-  const bool want_cdd = wanted(opt, "cdd-block-elimination") || !ppl.ok;
-  orc::ProjectionOracle cdd;
-  if (want_cdd) {
+  // PPL is left out only when --methods names other algorithms and not it (it can take minutes on decimal data)
+  const bool want_ppl = wanted(opt, "ppl-projection");
+  orc::ProjectionOracle ppl;
+  if (want_ppl) ppl = orc::project_ppl(Pq);
+  if (opt.progress) std::fprintf(stderr, "fcv regions: pattern %s: cdd-vertex-projection\n", pr.pattern_text.c_str());
+  const orc::ProjectionOracle cddv = orc::project_cdd_vertices(Pq);
+  const bool want_block = wanted(opt, "cdd-block-elimination");
+  orc::ProjectionOracle block;
+  if (want_block) {
     if (opt.progress) std::fprintf(stderr, "fcv regions: pattern %s: cdd-block-elimination\n", pr.pattern_text.c_str());
-    cdd = orc::project_cdd(Pq);
+    block = orc::project_cdd(Pq);
   }
-  reference = ppl.ok ? ppl.facets : cdd.facets;
+  const orc::ProjectionOracle& ref = ppl.ok ? ppl : cddv;
+  reference = ref.facets;
   pr.reference_facets = reference.size();
-  pr.reference_equalities = ppl.ok ? ppl.equalities : cdd.equalities;
-  pr.oracles_agree = want_cdd && cdd.ok && ppl.ok && cdd.facets == ppl.facets && cdd.equalities == ppl.equalities;
-  pr.oracles_compared = want_cdd;
-  pr.reference_error = ppl.ok ? (want_cdd && !cdd.ok ? "cdd: " + cdd.error : "") : "ppl: " + ppl.error;
-  points = ppl.points;
-  for (const orc::ProjectionOracle* o : {static_cast<const orc::ProjectionOracle*>(&cdd), &ppl}) {
-    const char* name = o == &cdd ? "cdd-block-elimination" : "ppl-projection";
+  pr.reference_equalities = ref.equalities;
+  auto same = [](const orc::ProjectionOracle& a, const orc::ProjectionOracle& b) {
+    return a.ok && b.ok && a.facets == b.facets && a.equalities == b.equalities;
+  };
+  pr.oracles_agree = want_ppl && same(ppl, cddv) && (!want_block || same(ppl, block));
+  pr.oracles_compared = want_ppl;
+  pr.block_compared = want_block;
+  pr.reference_error = want_ppl && !ppl.ok ? "ppl: " + ppl.error
+                       : !cddv.ok ? "cdd: " + cddv.error
+                       : want_block && !block.ok ? "cdd block elimination: " + block.error
+                                                 : "";
+  points = ppl.ok ? ppl.points : cddv.points;
+  for (const orc::ProjectionOracle* o : std::initializer_list<const orc::ProjectionOracle*>{&block, &cddv, &ppl}) {
+    const char* name = o == &block ? "cdd-block-elimination" : o == &cddv ? "cdd-vertex-projection" : "ppl-projection";
     if (!wanted(opt, name)) continue;
     ProjectionRow row;
     row.name = name;
@@ -471,8 +486,13 @@ void regions_json(Json& j, const RegionsResult& r, bool with_timing) {
     j.begin_object();
     j.field("facets", p.reference_facets);
     j.field("equalities", p.reference_equalities);
-    j.field("oracle", "ppl-projection");
-    if (p.oracles_compared) j.field("oracles_agree", p.oracles_agree);
+    j.field("oracle", p.oracles_compared ? "ppl-projection" : "cdd-vertex-projection");
+    j.key("compared");
+    j.begin_array();
+    j.value("cdd-vertex-projection");
+    if (p.block_compared) j.value("cdd-block-elimination");
+    j.end_array();
+    j.field("oracles_agree", p.oracles_agree);
     if (!p.reference_error.empty()) j.field("error", p.reference_error);
     j.end_object();
     j.field("sample_inside", p.sample_inside);
@@ -498,12 +518,12 @@ std::string regions_text(const RegionsResult& r) {
   s += b;
   for (const auto& p : r.patterns) {
     std::snprintf(b, sizeof b,
-                  "pattern %s: %s, %llu rows (%llu cone rows); exact projection %llu facets%s, oracles %s; sample %zu "
-                  "points, %llu inside\n",
+                  "pattern %s: %s, %llu rows (%llu cone rows); exact projection %llu facets%s, oracles (PPL, cdd%s) %s; "
+                  "sample %zu points, %llu inside\n",
                   p.pattern_text.c_str(), p.theta_span ? "normals theta-span" : "normals do NOT theta-span",
                   (unsigned long long)p.rows, (unsigned long long)p.cone_rows, (unsigned long long)p.reference_facets,
-                  p.reference_equalities ? " (not full-dimensional)" : "",
-                  !p.oracles_compared ? "not compared (cdd not run)" : p.oracles_agree ? "agree" : "DISAGREE",
+                  p.reference_equalities ? " (not full-dimensional)" : "", p.block_compared ? " twice" : "",
+                  !p.oracles_compared ? "not compared (PPL not run)" : p.oracles_agree ? "agree" : "DISAGREE",
                   r.sample, (unsigned long long)p.sample_inside);
     s += b;
     std::snprintf(b, sizeof b, "  %-38s %-6s %8s %8s %8s %7s %6s %7s %8s %7s %7s %9s\n", "projection", "tier", "combos",

@@ -23,22 +23,22 @@ std::vector<mpq_class> canonical_row(const std::vector<mpq_class>& a, const mpq_
 
 namespace {
 std::mutex cdd_mutex;  // cddlib keeps global constants and is not documented as thread-safe
-}
 
-ProjectionOracle project_cdd(const ponce::GraspPolytope<mpq_class>& P) {
-  std::lock_guard<std::mutex> lock(cdd_mutex);
+void init_cdd() {
   static bool init = [] {
     dd_set_global_constants();
     return true;
   }();
   (void)init;
-  const auto t0 = std::chrono::steady_clock::now();
-  ProjectionOracle out;
+}
+
+// P's rows as a cdd H-matrix: cdd row (c, g) is c + g·x ≥ 0; ours A x + b ≤ 0 → (−b, −A).
+dd_MatrixPtr h_matrix(const ponce::GraspPolytope<mpq_class>& P) {
   const int m = static_cast<int>(P.rows.size()), d = P.d;
   dd_MatrixPtr M = dd_CreateMatrix(m, d + 1);
   M->representation = dd_Inequality;
   M->numbtype = dd_Rational;
-  for (int i = 0; i < m; ++i) {  // cdd row (c, g): c + g·x ≥ 0; ours A x + b ≤ 0 → (−b, −A)
+  for (int i = 0; i < m; ++i) {
     const auto& h = P.rows[static_cast<std::size_t>(i)];
     mpq_class v = -h.b;
     mpq_set(M->matrix[i][0], v.get_mpq_t());
@@ -47,6 +47,93 @@ ProjectionOracle project_cdd(const ponce::GraspPolytope<mpq_class>& P) {
       mpq_set(M->matrix[i][j + 1], w.get_mpq_t());
     }
   }
+  return M;
+}
+
+// The rows of an H-matrix over the face parameters (columns first.. of R) as canonical facets and equalities.
+void collect(const dd_MatrixPtr R, int first, ProjectionOracle& out) {
+  const int cols = static_cast<int>(R->colsize);
+  for (int i = 0; i < static_cast<int>(R->rowsize); ++i) {
+    std::vector<mpq_class> a;
+    for (int j = first; j < cols; ++j) a.push_back(-mpq_class(R->matrix[i][j]));
+    const mpq_class b = -mpq_class(R->matrix[i][0]);
+    if (set_member(i + 1, R->linset)) {
+      ++out.equalities;
+      continue;
+    }
+    bool zero = true;
+    for (const auto& x : a) zero = zero && sgn(x) == 0;
+    if (zero) continue;  // 0 ≤ c: no constraint
+    out.facets.push_back(canonical_row(a, b));
+  }
+  std::sort(out.facets.begin(), out.facets.end());
+  out.facets.erase(std::unique(out.facets.begin(), out.facets.end()), out.facets.end());
+  out.ok = true;
+}
+
+}  // namespace
+
+ProjectionOracle project_cdd_vertices(const ponce::GraspPolytope<mpq_class>& P) {
+  std::lock_guard<std::mutex> lock(cdd_mutex);
+  init_cdd();
+  const auto t0 = std::chrono::steady_clock::now();
+  ProjectionOracle out;
+  const int d = P.d;
+  dd_MatrixPtr M = h_matrix(P);
+  dd_ErrorType err = dd_NoError;
+  dd_PolyhedraPtr poly = dd_DDMatrix2Poly(M, &err);
+  dd_FreeMatrix(M);
+  if (err != dd_NoError || !poly) {
+    out.error = "dd_DDMatrix2Poly (H to V) failed";
+    if (poly) dd_FreePolyhedra(poly);
+    return out;
+  }
+  dd_MatrixPtr G = dd_CopyGenerators(poly);
+  dd_FreePolyhedra(poly);
+  if (G->rowsize == 0) {
+    out.error = "the projection is empty";  // as PPL says it
+    dd_FreeMatrix(G);
+    return out;
+  }
+  // the generators (vertices: first column 1; rays and lines: 0) with x₀, y₀, z₀ dropped
+  dd_MatrixPtr V = dd_CreateMatrix(G->rowsize, d + 1 - P.k);
+  V->representation = dd_Generator;
+  V->numbtype = dd_Rational;
+  for (int i = 0; i < static_cast<int>(G->rowsize); ++i) {
+    mpq_set(V->matrix[i][0], G->matrix[i][0]);
+    for (int j = 1 + P.k; j <= d; ++j) mpq_set(V->matrix[i][j - P.k], G->matrix[i][j]);
+    if (set_member(i + 1, G->linset)) set_addelem(V->linset, i + 1);
+    if (sgn(mpq_class(G->matrix[i][0])) != 0 && !set_member(i + 1, G->linset)) {  // a vertex: for the region samples
+      std::vector<mpq_class> pt;
+      for (int j = 1 + P.k; j <= d; ++j) pt.push_back(mpq_class(G->matrix[i][j]) / mpq_class(G->matrix[i][0]));
+      out.points.push_back(pt);
+    }
+  }
+  std::sort(out.points.begin(), out.points.end());
+  out.points.erase(std::unique(out.points.begin(), out.points.end()), out.points.end());
+  dd_FreeMatrix(G);
+  dd_PolyhedraPtr q = dd_DDMatrix2Poly(V, &err);
+  dd_FreeMatrix(V);
+  if (err != dd_NoError || !q) {
+    out.error = "dd_DDMatrix2Poly (V to H) failed";
+    if (q) dd_FreePolyhedra(q);
+    return out;
+  }
+  dd_MatrixPtr R = dd_CopyInequalities(q);  // the double description's output: one row per facet
+  dd_FreePolyhedra(q);
+  collect(R, 1, out);
+  dd_FreeMatrix(R);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+ProjectionOracle project_cdd(const ponce::GraspPolytope<mpq_class>& P) {
+  std::lock_guard<std::mutex> lock(cdd_mutex);
+  init_cdd();
+  const auto t0 = std::chrono::steady_clock::now();
+  ProjectionOracle out;
+  const int d = P.d;
+  dd_MatrixPtr M = h_matrix(P);
   dd_colset del;
   set_initialize(&del, d + 1);
   for (int j = 0; j < P.k; ++j) set_addelem(del, j + 2);  // 1-based columns; column 1 is the constant
@@ -64,24 +151,7 @@ ProjectionOracle project_cdd(const ponce::GraspPolytope<mpq_class>& P) {
   if (!dd_MatrixCanonicalize(&R, &impl, &red, &newpos, &err) || err != dd_NoError) {
     out.error = "dd_MatrixCanonicalize failed";
   } else {
-    const int cols = static_cast<int>(R->colsize);
-    const int first = cols == d + 1 ? 1 + P.k : 1;  // the eliminated columns, kept as zeros or dropped
-    for (int i = 0; i < static_cast<int>(R->rowsize); ++i) {
-      std::vector<mpq_class> a;
-      for (int j = first; j < cols; ++j) a.push_back(-mpq_class(R->matrix[i][j]));
-      const mpq_class b = -mpq_class(R->matrix[i][0]);
-      if (set_member(i + 1, R->linset)) {
-        ++out.equalities;
-        continue;
-      }
-      bool zero = true;
-      for (const auto& x : a) zero = zero && sgn(x) == 0;
-      if (zero) continue;  // 0 ≤ c: no constraint
-      out.facets.push_back(canonical_row(a, b));
-    }
-    std::sort(out.facets.begin(), out.facets.end());
-    out.facets.erase(std::unique(out.facets.begin(), out.facets.end()), out.facets.end());
-    out.ok = true;
+    collect(R, static_cast<int>(R->colsize) == d + 1 ? 1 + P.k : 1, out);  // the eliminated columns kept as zeros, or dropped
   }
   if (impl) set_free(impl);
   if (red) set_free(red);

@@ -3,6 +3,9 @@
 // libraries that share no code with fcv's algorithms nor with each other:
 //   `cdd-block-elimination` — cddlib's dd_BlockElimination over GMP rationals (libcddgmp), then
 //     dd_MatrixCanonicalize (redundant rows removed, implicit equalities found);
+//   `cdd-vertex-projection` — cddlib's double description over GMP rationals: the vertices and rays of P
+//     (dd_DDMatrix2Poly), x₀, y₀, z₀ dropped, then the facets of their hull (dd_DDMatrix2Poly again, whose output
+//     has one row per facet); seconds where the block elimination's redundancy removal takes minutes;
 //   `ppl-projection` — the Parma Polyhedra Library: an NNC-free C_Polyhedron from the rows, remove_space_dimensions
 //     of x₀, y₀, z₀ (PPL's projection), minimized_constraints() and minimized_generators() (the vertices, for the
 //     region samples).
@@ -24,11 +27,12 @@ struct ProjectionOracle {
   std::string error;                           // why not ok
   Canonical facets;                            // inequalities of the projection
   std::size_t equalities = 0;                  // implicit equalities (the projection is not full-dimensional)
-  std::vector<std::vector<mpq_class>> points;  // PPL: the projection's vertices
+  std::vector<std::vector<mpq_class>> points;  // PPL, cdd-vertex-projection: the projection's vertices
   double seconds = 0;
 };
 
 ProjectionOracle project_cdd(const ponce::GraspPolytope<mpq_class>& P);
+ProjectionOracle project_cdd_vertices(const ponce::GraspPolytope<mpq_class>& P);
 ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>& P);
 
 // The canonical form used by both (and by the comparison of fcv's own projections).

@@ -76,7 +76,9 @@ void ponce_runs(const std::vector<ContactSet>& objects, const std::vector<Contac
     o.spec = {static_cast<int>(m), false, false};
     o.sample = 1000;
     o.seed = 2026;
-    o.methods = {"ppl-projection", "ponce-projection-gauss", "ponce-projection-gauss-corrected"};
+    o.methods = {"ppl-projection", "cdd-vertex-projection", "ponce-projection-gauss", "ponce-projection-gauss-exact",
+                 "ponce-projection-gauss-corrected-exact"};
+    if (m <= 5) o.methods.push_back("ponce-projection-gauss-corrected");  // 842 s at m = 6 (the dense simplex)
     if (m <= 4) o.methods.push_back("ponce-projection-contour");
     if (m <= 6) o.methods.push_back("ponce-regions");
     if (m <= 3) o.methods.push_back("ponce-regions-exact");
@@ -85,6 +87,12 @@ void ponce_runs(const std::vector<ContactSet>& objects, const std::vector<Contac
 }
 
 namespace {
+
+const PaperRow* paper_row(int m) {
+  for (const auto& x : kPaper)
+    if (x.m == m) return &x;
+  return nullptr;
+}
 
 const ProjectionRow* row_of(const PatternResult& p, const std::string& name) {
   for (const auto& x : p.projections)
@@ -160,25 +168,36 @@ std::string fig10(const ReportResult& r) {
        "(`fcv regions tetrahedron --faces 0,1,2,3 --m M`). Sizes count facets of the projection, vertical face rows "
        "included; \"exact\" is PPL's canonical facet set. Paper's numbers in brackets (its μ is not given). "
        "Missing / spurious facets against the exact set; unsafe / conservative points of a 1000-point sample near the "
-       "exact region.\n\n| m | planes | exact | Gauss: combos | output | final | missing / spurious | unsafe / cons. | "
-       "Gauss-corrected: final | missing / spurious | unsafe / cons. | contour: combos | vertices | edges | output | "
-       "final | missing / spurious |\n|---:|---:|---:|---|---|---|---|---|---:|---|---|---|---|---|---|---|---|\n";
+       "exact region. \"fcv exact\" is `ponce-projection-gauss-corrected-exact` (= when its facet set equals both "
+       "oracles'); \"Gauss exact: missing\" is the faithful elimination evaluated over Q (algorithmic).\n\n"
+       "| m | planes | exact (PPL, cdd) | fcv exact | Gauss: combos | output | final | missing / spurious | unsafe / "
+       "cons. | Gauss exact: missing | Gauss-corrected: final | missing / spurious | unsafe / cons. | contour: combos | "
+       "vertices | edges | output | final | missing / spurious |\n"
+       "|---:|---:|---:|---|---|---|---|---|---|---:|---:|---|---|---|---|---|---|---|---|\n";
   for (const auto& rr : r.ponce.regions) {
     const PatternResult& p = rr.patterns.at(0);
     const int m = rr.spec.m;
-    const PaperRow* pr = nullptr;
-    for (const auto& x : kPaper)
-      if (x.m == m) pr = &x;
+    const PaperRow* pr = paper_row(m);
     const ProjectionRow* g = row_of(p, "ponce-projection-gauss");
     const ProjectionRow* gc = row_of(p, "ponce-projection-gauss-corrected");
     const ProjectionRow* ct = row_of(p, "ponce-projection-contour");
-    std::snprintf(b, sizeof b, "| %d | %llu [%d] | %llu | %llu [%d] | %llu [%d] | %llu [%d] | %llu / %llu | %llu / %llu | %llu | %llu / %llu | %llu / %llu |",
+    const ProjectionRow* ge = row_of(p, "ponce-projection-gauss-exact");
+    const ProjectionRow* fx = row_of(p, "ponce-projection-gauss-corrected-exact");
+    std::snprintf(b, sizeof b, "| %d | %llu [%d] | %llu%s | %llu %s | %llu [%d] | %llu [%d] | %llu [%d] | %llu / %llu | %llu / %llu | %llu |",
                   m, (unsigned long long)p.rows, pr ? pr->planes : 0, (unsigned long long)p.reference_facets,
-                  (unsigned long long)g->combinations, pr ? pr->combos_ge : 0, (unsigned long long)g->output, pr ? pr->output_ge : 0,
+                  p.oracles_agree ? "" : " (oracles DISAGREE)", (unsigned long long)fx->final_size,
+                  fx->equals_reference && p.oracles_agree ? "=" : "DIFFERS", (unsigned long long)g->combinations,
+                  pr ? pr->combos_ge : 0, (unsigned long long)g->output, pr ? pr->output_ge : 0,
                   (unsigned long long)g->final_size, pr ? pr->final_ge : 0, (unsigned long long)g->missing,
                   (unsigned long long)g->spurious, (unsigned long long)g->unsafe, (unsigned long long)g->conservative,
-                  (unsigned long long)gc->final_size, (unsigned long long)gc->missing, (unsigned long long)gc->spurious,
-                  (unsigned long long)gc->unsafe, (unsigned long long)gc->conservative);
+                  (unsigned long long)ge->missing);
+    s += b;
+    if (gc)
+      std::snprintf(b, sizeof b, " %llu | %llu / %llu | %llu / %llu |", (unsigned long long)gc->final_size,
+                    (unsigned long long)gc->missing, (unsigned long long)gc->spurious, (unsigned long long)gc->unsafe,
+                    (unsigned long long)gc->conservative);
+    else
+      std::snprintf(b, sizeof b, " not run (m > 5: 842 s at m = 6) | | |");
     s += b;
     if (ct)
       std::snprintf(b, sizeof b, " %llu [%d] | %llu [%d] | %llu [%d] | %llu [%d] | %llu [%d] | %llu / %llu |\n",
@@ -192,17 +211,18 @@ std::string fig10(const ReportResult& r) {
   }
   if (r.opt.timing) {
     s += "\nTimes (seconds, this machine; the paper's SPARCstation 10 in brackets): contour / Gauss is the ratio the "
-         "paper reports as 2× to 34×.\n\n| m | Gauss total | Gauss-corrected total | contour total | PPL |\n|---:|---|---:|---|---:|\n";
+         "paper reports as 2× to 34×.\n\n| m | Gauss total | Gauss-corrected total | contour total | fcv exact | PPL | cdd (double description) |\n|---:|---|---:|---|---:|---:|---:|\n";
     for (const auto& rr : r.ponce.regions) {
       const PatternResult& p = rr.patterns.at(0);
-      const PaperRow* pr = nullptr;
-      for (const auto& x : kPaper)
-        if (x.m == rr.spec.m) pr = &x;
+      const PaperRow* pr = paper_row(rr.spec.m);
       const ProjectionRow* ct = row_of(p, "ponce-projection-contour");
-      std::snprintf(b, sizeof b, "| %d | %.3f [%g] | %.3f | %s | %.3f |\n", rr.spec.m, row_of(p, "ponce-projection-gauss")->total_seconds,
-                    pr ? pr->total_ge : 0.0, row_of(p, "ponce-projection-gauss-corrected")->total_seconds,
+      const ProjectionRow* gc = row_of(p, "ponce-projection-gauss-corrected");
+      std::snprintf(b, sizeof b, "| %d | %.3f [%g] | %s | %s | %.3f | %.3f | %.3f |\n", rr.spec.m,
+                    row_of(p, "ponce-projection-gauss")->total_seconds, pr ? pr->total_ge : 0.0,
+                    gc ? std::to_string(gc->total_seconds).c_str() : "-",
                     ct ? (std::to_string(ct->total_seconds) + " [" + std::to_string(int(pr ? pr->total_ct : 0)) + "]").c_str() : "-",
-                    row_of(p, "ppl-projection")->total_seconds);
+                    row_of(p, "ponce-projection-gauss-corrected-exact")->total_seconds,
+                    row_of(p, "ppl-projection")->total_seconds, row_of(p, "cdd-vertex-projection")->total_seconds);
       s += b;
     }
   }

@@ -9,3 +9,4 @@ bash scripts/build.sh >/dev/null
 ./build/fcv_bench_findints --dir400 build/bench-corpus-400 "$@"
 ./build/fcv_bench_complete
 ./build/fcv_bench_nsc
+./build/fcv_bench_ponce

@@ -3,4 +3,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-./build/fcv report --out out --ponce-m-max 4 --ponce-sample 2000 "$@"
+./build/fcv report --out out --ponce-m-max 8 --ponce-sample 2000 "$@"

@@ -5,6 +5,7 @@
 // the unprojected constraints (2).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cfenv>
 #include <string>
 
@@ -100,6 +101,110 @@ TEST(PonceProjection, FaithfulGaussianEliminationMissesFacetsInDoubleAndExactly)
   // the cofactor combination finds more of them
   EXPECT_LT(co->missing, fl->missing);
   EXPECT_GT(p.sample_inside, 0u);
+}
+
+std::vector<std::vector<Q>> canonical_of(const std::vector<ponce::Halfspace<Q>>& hs) {
+  std::vector<std::vector<Q>> c;
+  for (const auto& h : hs) c.push_back(orc::canonical_row(h.a, h.b));
+  std::sort(c.begin(), c.end());
+  return c;
+}
+
+// fcv's exact projection (the cofactor elimination over Q, its final step by Clarkson's method) gives the canonical
+// facet sets of both oracles — PPL and cddlib's double description — over pyramid sizes, readings and patterns of
+// the tetrahedron (a symmetric object: its centre lies on planes of symmetry, where rays tie).
+TEST(PonceProjection, ExactProjectionEqualsBothOracles) {
+  struct Case {
+    OffMesh mesh;
+    std::array<int, 4> f;
+    ponce::PyramidSpec spec;
+    int pattern;
+  };
+  const OffMesh tet = tetrahedron();
+  const std::vector<Case> cases = {{tet, {0, 1, 2, 3}, {3, false, false}, 0},  {tet, {0, 1, 2, 3}, {4, false, false}, 0},
+                                   {tet, {0, 1, 2, 3}, {5, false, false}, 0},  {tet, {0, 1, 2, 3}, {4, true, false}, 0},
+                                   {tet, {0, 1, 2, 3}, {4, false, true}, 0},   {tet, {0, 1, 2, 3}, {3, false, false}, 5},
+                                   {tet, {0, 1, 2, 3}, {3, false, false}, 15}, {tet, {0, 1, 2, 3}, {6, false, false}, 0}};
+  int full = 0;
+  for (const auto& c : cases) {
+    std::array<ponce::FaceVertices, 4> fv;
+    for (int i = 0; i < 4; ++i)
+      for (int v : c.mesh.faces[static_cast<std::size_t>(c.f[static_cast<std::size_t>(i)])])
+        fv[static_cast<std::size_t>(i)].push_back(c.mesh.vertices[static_cast<std::size_t>(v)]);
+    const auto P = ponce::grasp_polytope<Q>(fv, 0.17632698070846498, c.spec, c.pattern);
+    const auto ppl = orc::project_ppl(P);
+    const auto dd = orc::project_cdd_vertices(P);
+    if (!ppl.ok) {  // an empty projection (no concurrent grasp with this pattern): both oracles say so
+      EXPECT_EQ(ppl.error, "the projection is empty");
+      EXPECT_EQ(dd.error, ppl.error);
+      continue;
+    }
+    ASSERT_TRUE(dd.ok) << dd.error;
+    EXPECT_EQ(ppl.facets, dd.facets) << "m = " << c.spec.m;
+    EXPECT_EQ(ppl.equalities, dd.equalities);
+    if (ppl.equalities != 0 || ppl.facets.empty()) continue;  // a flat or empty projection: no facet set to match
+    ++full;
+    const auto ours = ex::ponce_projection_exactly(P, ponce::ProjectionAlgorithm::GaussCorrected);
+    EXPECT_EQ(canonical_of(ours.facets), ppl.facets) << "m = " << c.spec.m << " pattern " << c.pattern;
+  }
+  EXPECT_GE(full, 6);
+}
+
+// Clarkson's final step decides the same predicate as §4.1.1's (each candidate against all the others, CGAL's exact
+// LP): the same facets, in the same order, on the faithful elimination's candidates and on the corrected ones.
+TEST(PonceProjection, ClarksonFinalStepEqualsTheOneLpPerCandidateStep) {
+  const auto P = ponce::grasp_polytope<Q>(faces(tetrahedron()), 0.17632698070846498, ponce::PyramidSpec{3, false, false}, 0);
+  for (const bool corrected : {false, true}) {
+    std::vector<ponce::Halfspace<Q>> cand;
+    const ponce::LpSolve<Q> lp = [](const std::vector<ponce::Halfspace<Q>>& r, const std::vector<Q>& c) {
+      return ex::ponce_lp_filtered(r, c);
+    };
+    const ponce::FinalStep<Q> keep = [&](const std::vector<ponce::Halfspace<Q>>& c) {
+      cand = c;
+      return c;
+    };
+    (void)ponce::project_gaussian<Q>(P, corrected, lp, lp, keep);
+    ASSERT_GT(cand.size(), 20u);
+    ex::IrredundantStats st;
+    const auto fast = ex::irredundant_exactly(cand, &st);
+    const auto slow = ponce::irredundant<Q>(cand, ex::ponce_lp_exact);
+    ASSERT_EQ(fast.size(), slow.size()) << corrected;
+    for (std::size_t i = 0; i < fast.size(); ++i) {
+      EXPECT_EQ(fast[i].a, slow[i].a);
+      EXPECT_EQ(fast[i].b, slow[i].b);
+    }
+    EXPECT_EQ(st.facets, fast.size());
+    EXPECT_GT(st.rays, 0u);
+  }
+}
+
+// The filtered LP (GLPK's basis certified over Q) gives CGAL's optimum value on every objective, over P (11
+// variables) and over the projection's facets (8 variables); and the stats show the certificate path was taken.
+TEST(PonceProjection, FilteredLpEqualsTheExactLp) {
+  const auto P = ponce::grasp_polytope<Q>(faces(tetrahedron()), 0.17632698070846498, ponce::PyramidSpec{4, false, false}, 0);
+  const auto ppl = orc::project_ppl(P);
+  ASSERT_TRUE(ppl.ok);
+  std::vector<ponce::Halfspace<Q>> facets;
+  for (const auto& f : ppl.facets) facets.push_back({std::vector<Q>(f.begin(), f.end() - 1), f.back()});
+  ex::LpFilterStats st;
+  std::uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    Q q(static_cast<long>((state >> 33) % 2001) - 1000, 1000);
+    q.canonicalize();
+    return q;
+  };
+  for (int t = 0; t < 60; ++t) {
+    const bool over_p = t % 2 == 0;
+    const auto& rows = over_p ? P.rows : facets;
+    std::vector<Q> c(over_p ? 11 : 8);
+    for (std::size_t j = over_p ? 3 : 0; j < c.size(); ++j) c[j] = next();  // x₀ is unbounded in P's cone
+    const auto a = ex::ponce_lp_filtered(rows, c, &st);
+    const auto b = ex::ponce_lp_exact(rows, c);
+    ASSERT_EQ(a.status, b.status) << t;
+    if (a.status == ponce::LpAnswer<Q>::Optimal) EXPECT_EQ(a.value, b.value) << t;
+  }
+  EXPECT_GT(st.certified, 30u);
 }
 
 TEST(PonceRegions, ExactBoxIsInsideTheUnprojectedPolytope) {
