@@ -49,9 +49,11 @@ namespace fcv::ex {
 // exact/ponce_projection_exactly.cpp: §3.2's projections over Q (CGAL's exact LP for every linear program).
 ponce::ProjectionResult<mpq_class> ponce_projection_exactly(const ponce::GraspPolytope<mpq_class>& P,
                                                             ponce::ProjectionAlgorithm a);
-// max c·x over A x + b ≤ 0 (x free), exactly, for the regions' LP (§3.3).
+// max c·x over A x + b ≤ 0 (x free), exactly, for the regions' LP (§3.3). `bland`: Bland's pricing rule, for the
+// projections' degenerate programs, on which CGAL's default pricing stalls for minutes (it is several times slower on
+// the regions' large LP, so it is not the default).
 ponce::LpAnswer<mpq_class> ponce_lp_exact(const std::vector<ponce::Halfspace<mpq_class>>& rows,
-                                          const std::vector<mpq_class>& c);
+                                          const std::vector<mpq_class>& c, bool bland = false);
 // exact/ponce_lp_filtered.cpp: the same answer, GLPK's double simplex proposing a basis that is certified over Q
 // (primal and dual feasibility), CGAL's solver when the certificate fails.
 struct LpFilterStats {

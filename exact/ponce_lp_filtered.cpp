@@ -74,7 +74,7 @@ ponce::LpAnswer<mpq_class> ponce_lp_filtered(const std::vector<ponce::Halfspace<
   }
   auto fallback = [&] {
     if (stats) ++stats->fallbacks;
-    return ponce_lp_exact(rows, c);
+    return ponce_lp_exact(rows, c, true);
   };
   for (const auto& r : R) {  // a constant row decides feasibility alone
     bool zero = true;

@@ -23,7 +23,7 @@ mpq_class qz(const Quot& v) {
 }  // namespace
 
 ponce::LpAnswer<mpq_class> ponce_lp_exact(const std::vector<ponce::Halfspace<mpq_class>>& rows,
-                                          const std::vector<mpq_class>& c) {
+                                          const std::vector<mpq_class>& c, bool bland) {
   const int n = static_cast<int>(c.size());
   // integer data (CGAL's solver is fastest with CGAL::Gmpz): the objective scaled to a primitive integer vector too
   CGAL::Quadratic_program<CGAL::Gmpz> lp(CGAL::SMALLER, false, CGAL::Gmpz(0), false, CGAL::Gmpz(0));
@@ -49,7 +49,7 @@ ponce::LpAnswer<mpq_class> ponce_lp_exact(const std::vector<ponce::Halfspace<mpq
     lp.set_b(static_cast<int>(r), gz(mpz_class(-z.back())));
   }
   CGAL::Quadratic_program_options qopt;
-  qopt.set_pricing_strategy(CGAL::QP_BLAND);  // Bland's rule: the default pricing stalls for minutes on the projections' degenerate programs
+  if (bland) qopt.set_pricing_strategy(CGAL::QP_BLAND);  // Bland's rule: the default pricing stalls for minutes on the projections' degenerate programs
   const auto sol = CGAL::solve_linear_program(lp, CGAL::Gmpz(), qopt);
   ponce::LpAnswer<mpq_class> a;
   if (sol.is_infeasible()) return a;

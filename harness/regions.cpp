@@ -306,8 +306,7 @@ struct PatternInputs {
 // (its redundancy removal takes minutes: exact LPs over GMP).
 void run_oracles(const ponce::GraspPolytope<Q>& Pq, const RegionsOptions& opt, PatternResult& pr,
                  orc::Canonical& reference, std::vector<std::vector<Q>>& points) {
-  // PPL is left out only when --methods names other algorithms and not it (it can take minutes on decimal data)
-  const bool want_ppl = wanted(opt, "ppl-projection");
+  const bool want_ppl = true;  // always: the reference
   orc::ProjectionOracle ppl;
   if (want_ppl) ppl = orc::project_ppl(Pq);
   if (opt.progress) std::fprintf(stderr, "fcv regions: pattern %s: cdd-vertex-projection\n", pr.pattern_text.c_str());

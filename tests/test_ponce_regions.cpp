@@ -167,7 +167,9 @@ TEST(PonceProjection, ClarksonFinalStepEqualsTheOneLpPerCandidateStep) {
     ASSERT_GT(cand.size(), 20u);
     ex::IrredundantStats st;
     const auto fast = ex::irredundant_exactly(cand, &st);
-    const auto slow = ponce::irredundant<Q>(cand, ex::ponce_lp_exact);
+    const auto slow = ponce::irredundant<Q>(cand, [](const std::vector<ponce::Halfspace<Q>>& r, const std::vector<Q>& c) {
+      return ex::ponce_lp_exact(r, c, true);
+    });
     ASSERT_EQ(fast.size(), slow.size()) << corrected;
     for (std::size_t i = 0; i < fast.size(); ++i) {
       EXPECT_EQ(fast[i].a, slow[i].a);
@@ -202,7 +204,9 @@ TEST(PonceProjection, FilteredLpEqualsTheExactLp) {
     const auto a = ex::ponce_lp_filtered(rows, c, &st);
     const auto b = ex::ponce_lp_exact(rows, c);
     ASSERT_EQ(a.status, b.status) << t;
-    if (a.status == ponce::LpAnswer<Q>::Optimal) EXPECT_EQ(a.value, b.value) << t;
+    if (a.status == ponce::LpAnswer<Q>::Optimal) {
+      EXPECT_EQ(a.value, b.value) << t;
+    }
   }
   EXPECT_GT(st.certified, 30u);
 }
