@@ -202,7 +202,7 @@ TEST(PonceProjection, FilteredLpEqualsTheExactLp) {
     std::vector<Q> c(over_p ? 11 : 8);
     for (std::size_t j = over_p ? 3 : 0; j < c.size(); ++j) c[j] = next();  // x₀ is unbounded in P's cone
     const auto a = ex::ponce_lp_filtered(rows, c, &st);
-    const auto b = ex::ponce_lp_exact(rows, c);
+    const auto b = ex::ponce_lp_exact(rows, c, true);  // Bland: the default pricing stalls on these degenerate programs
     ASSERT_EQ(a.status, b.status) << t;
     if (a.status == ponce::LpAnswer<Q>::Optimal) {
       EXPECT_EQ(a.value, b.value) << t;
