@@ -24,6 +24,7 @@
 #include <random>
 #include <set>
 
+#include "exact/glpk_row.hpp"
 #include "exact/integer_rows.hpp"
 #include "exact/ponce.hpp"
 
@@ -48,17 +49,7 @@ struct FloatLp {
   ~FloatLp() { glp_delete_prob(lp); }
   FloatLp(const FloatLp&) = delete;
   FloatLp& operator=(const FloatLp&) = delete;
-  void set_row(int ri, const std::vector<double>& a, double ub) {
-    int nz = 0;
-    for (int j = 0; j < n; ++j)
-      if (a[static_cast<std::size_t>(j)] != 0) {
-        ++nz;
-        ind[static_cast<std::size_t>(nz)] = j + 1;
-        val[static_cast<std::size_t>(nz)] = a[static_cast<std::size_t>(j)];
-      }
-    glp_set_mat_row(lp, ri, nz, ind.data(), val.data());
-    glp_set_row_bnds(lp, ri, GLP_UP, 0.0, ub);
-  }
+  void set_row(int ri, const std::vector<double>& a, double ub) { set_glpk_row(lp, ri, a, ub); }
   void add_row(const std::vector<double>& a, double ub) { set_row(glp_add_rows(lp, 1), a, ub); }
   bool solve() {
     glp_smcp parm;

@@ -11,6 +11,7 @@
 
 #include <mutex>
 
+#include "exact/glpk_row.hpp"
 #include "exact/integer_rows.hpp"
 #include "exact/ponce.hpp"
 
@@ -51,15 +52,7 @@ ponce::LpAnswer<mpq_class> ponce_lp_filtered(const std::vector<ponce::Halfspace<
         glp_set_row_bnds(lp, ri, GLP_FR, 0.0, 0.0);
         continue;
       }
-      int nz = 0;
-      for (int j = 0; j < n; ++j)
-        if (a[static_cast<std::size_t>(j)] != 0) {
-          ++nz;
-          ind[static_cast<std::size_t>(nz)] = j + 1;
-          val[static_cast<std::size_t>(nz)] = a[static_cast<std::size_t>(j)];
-        }
-      glp_set_mat_row(lp, ri, nz, ind.data(), val.data());
-      glp_set_row_bnds(lp, ri, GLP_UP, 0.0, -b);
+      set_glpk_row(lp, ri, a, -b);
     }
     glp_smcp parm;
     glp_init_smcp(&parm);
