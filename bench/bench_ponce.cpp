@@ -1,13 +1,13 @@
 // bench/bench_ponce.cpp — printed, never asserted. Seed 004's three speed ratios (issue "seed 004 in three tiers";
 // docs/ponce.md §Benchmarks), each against a baseline measured in the same run, one thread:
 //   1. the exact projection (`ponce-projection-gauss-corrected-exact`: fcv's cofactor elimination over Q, the final
-//      step by Clarkson's method) vs cddlib's exact block elimination (dd_BlockElimination + dd_MatrixCanonicalize
-//      over GMP) on the same system — goal ≤ 1×; cddlib's double description beside it;
+//      step by Clarkson's method) vs cddlib's exact block elimination (dd_BlockElimination over GMP, then
+//      dd_RedundantRowsViaShooting, oracle/projection_cdd.cpp) on the same system — goal ≤ 1×; cddlib's double description beside it;
 //   2. the float contour tracking vs the float Gaussian elimination (faithful, double) — the paper reports 2× to 34×;
 //   3. the exact concurrent-grasp test (`ponce-concurrent-open-exact`) per grasp vs `complete` per grasp, on the
 //      same sampled grasps of the 3D corpus.
 //   usage: fcv_bench_ponce [--m-max M] [--block-m-max B] [--grasps K]
-//     (projections for m = 3…M, default 8; the block elimination for m ≤ B, default 3 (about 100 s at m = 3);
+//     (projections for m = 3…M, default 8; the block elimination for m ≤ B, default 3 (about 26 s at m = 3);
 //      K grasps per solid, default 200)
 #include <cstdio>
 #include <cstdlib>

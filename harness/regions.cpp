@@ -306,9 +306,7 @@ struct PatternInputs {
 // (its redundancy removal takes minutes: exact LPs over GMP).
 void run_oracles(const ponce::GraspPolytope<Q>& Pq, const RegionsOptions& opt, PatternResult& pr,
                  orc::Canonical& reference, std::vector<std::vector<Q>>& points) {
-  const bool want_ppl = true;  // always: the reference
-  orc::ProjectionOracle ppl;
-  if (want_ppl) ppl = orc::project_ppl(Pq);
+  const orc::ProjectionOracle ppl = orc::project_ppl(Pq);  // always: the reference
   if (opt.progress) std::fprintf(stderr, "fcv regions: pattern %s: cdd-vertex-projection\n", pr.pattern_text.c_str());
   const orc::ProjectionOracle cddv = orc::project_cdd_vertices(Pq);
   const bool want_block = wanted(opt, "cdd-block-elimination");
@@ -319,16 +317,23 @@ void run_oracles(const ponce::GraspPolytope<Q>& Pq, const RegionsOptions& opt, P
   }
   const orc::ProjectionOracle& ref = ppl.ok ? ppl : cddv;
   reference = ref.facets;
+  pr.reference_oracle = ppl.ok ? "ppl-projection" : "cdd-vertex-projection";
   pr.reference_facets = reference.size();
   pr.reference_equalities = ref.equalities;
-  auto same = [](const orc::ProjectionOracle& a, const orc::ProjectionOracle& b) {
-    return a.ok && b.ok && a.facets == b.facets && a.equalities == b.equalities;
-  };
-  pr.oracles_agree = want_ppl && same(ppl, cddv) && (!want_block || same(ppl, block));
-  pr.oracles_compared = want_ppl;
-  pr.block_compared = want_block;
-  pr.reference_error = want_ppl && !ppl.ok ? "ppl: " + ppl.error
-                       : !cddv.ok ? "cdd: " + cddv.error
+  pr.oracles_agree = ppl.ok;
+  for (const auto& [name, o] : {std::pair<const char*, const orc::ProjectionOracle*>{"cdd-vertex-projection", &cddv},
+                                {"cdd-block-elimination", want_block ? &block : nullptr}}) {
+    if (!o) continue;
+    if (o->not_run) {
+      pr.not_run.push_back(name);
+      continue;
+    }
+    pr.compared.push_back(name);
+    pr.oracles_agree = pr.oracles_agree && o->ok && o->facets == ppl.facets && o->equalities == ppl.equalities;
+  }
+  pr.oracles_agree = pr.oracles_agree && !pr.compared.empty();
+  pr.reference_error = !ppl.ok ? "ppl: " + ppl.error
+                       : !cddv.ok && !cddv.not_run ? "cdd: " + cddv.error
                        : want_block && !block.ok ? "cdd block elimination: " + block.error
                                                  : "";
   points = ppl.ok ? ppl.points : cddv.points;
@@ -340,7 +345,7 @@ void run_oracles(const ponce::GraspPolytope<Q>& Pq, const RegionsOptions& opt, P
     row.tier = "oracle";
     row.error = o->ok ? "" : o->error;
     row.final_size = row.output = o->facets.size();
-    exact_facet_faults(o->facets, reference, row);
+    if (o->ok) exact_facet_faults(o->facets, reference, row);
     row.total_seconds = row.projection_seconds = o->seconds;
     pr.projections.push_back(row);
   }
@@ -485,11 +490,14 @@ void regions_json(Json& j, const RegionsResult& r, bool with_timing) {
     j.begin_object();
     j.field("facets", p.reference_facets);
     j.field("equalities", p.reference_equalities);
-    j.field("oracle", p.oracles_compared ? "ppl-projection" : "cdd-vertex-projection");
+    j.field("oracle", p.reference_oracle);
     j.key("compared");
     j.begin_array();
-    j.value("cdd-vertex-projection");
-    if (p.block_compared) j.value("cdd-block-elimination");
+    for (const auto& c : p.compared) j.value(c);
+    j.end_array();
+    j.key("not_run");
+    j.begin_array();
+    for (const auto& c : p.not_run) j.value(c);
     j.end_array();
     j.field("oracles_agree", p.oracles_agree);
     if (!p.reference_error.empty()) j.field("error", p.reference_error);
@@ -509,6 +517,15 @@ void regions_json(Json& j, const RegionsResult& r, bool with_timing) {
   j.end_object();
 }
 
+// "PPL, cdd-vertex-projection", with the routes that declined: "PPL alone; cdd-vertex-projection not run"
+std::string oracle_list(const PatternResult& p) {
+  std::string s = p.reference_oracle == "ppl-projection" ? "PPL" : p.reference_oracle;
+  for (const auto& c : p.compared) s += ", " + c;
+  if (p.compared.empty()) s += " alone";
+  for (const auto& c : p.not_run) s += "; " + c + " not run";
+  return s;
+}
+
 std::string regions_text(const RegionsResult& r) {
   std::string s;
   char b[512];
@@ -517,12 +534,12 @@ std::string regions_text(const RegionsResult& r) {
   s += b;
   for (const auto& p : r.patterns) {
     std::snprintf(b, sizeof b,
-                  "pattern %s: %s, %llu rows (%llu cone rows); exact projection %llu facets%s, oracles (PPL, cdd%s) %s; "
+                  "pattern %s: %s, %llu rows (%llu cone rows); exact projection %llu facets%s, oracles (%s) %s; "
                   "sample %zu points, %llu inside\n",
                   p.pattern_text.c_str(), p.theta_span ? "normals theta-span" : "normals do NOT theta-span",
                   (unsigned long long)p.rows, (unsigned long long)p.cone_rows, (unsigned long long)p.reference_facets,
-                  p.reference_equalities ? " (not full-dimensional)" : "", p.block_compared ? " twice" : "",
-                  !p.oracles_compared ? "not compared (PPL not run)" : p.oracles_agree ? "agree" : "DISAGREE",
+                  p.reference_equalities ? " (not full-dimensional)" : "", oracle_list(p).c_str(),
+                  p.compared.empty() ? "not compared" : p.oracles_agree ? "agree" : "DISAGREE",
                   r.sample, (unsigned long long)p.sample_inside);
     s += b;
     std::snprintf(b, sizeof b, "  %-38s %-6s %8s %8s %8s %7s %6s %7s %8s %7s %7s %9s\n", "projection", "tier", "combos",

@@ -62,9 +62,10 @@ struct PatternResult {
   bool theta_span = false;   // the faces' pyramids θ-positively span (exact)
   std::uint64_t rows = 0, cone_rows = 0;
   std::uint64_t reference_facets = 0, reference_equalities = 0;
-  bool oracles_compared = false;  // cddlib's double description ran beside PPL
-  bool block_compared = false;    // cddlib's block elimination ran too
-  bool oracles_agree = false;     // PPL = cddlib's double description (= cddlib's block elimination when it ran)
+  std::string reference_oracle;        // ppl-projection, or cdd-vertex-projection when PPL failed
+  std::vector<std::string> compared;   // the cddlib routes that ran beside PPL and were compared with it
+  std::vector<std::string> not_run;    // the cddlib routes that declined this system (their rows say why)
+  bool oracles_agree = false;          // at least one route was compared, and each gave PPL's facet set
   std::string reference_error;
   std::uint64_t sample_inside = 0;  // sample points inside the exact region
   std::vector<ProjectionRow> projections;

@@ -22,6 +22,7 @@ std::vector<mpq_class> canonical_row(const std::vector<mpq_class>& a, const mpq_
 }
 
 namespace {
+constexpr long kVertexRouteMax = 400;  // generators of P up to which their hull is computed
 std::mutex cdd_mutex;  // cddlib keeps global constants and is not documented as thread-safe
 
 void init_cdd() {
@@ -32,7 +33,18 @@ void init_cdd() {
   (void)init;
 }
 
-// P's rows as a cdd H-matrix: cdd row (c, g) is c + g·x ≥ 0; ours A x + b ≤ 0 → (−b, −A).
+// A row scaled to a primitive integer vector (the same half-space): cddlib's GMP arithmetic reduces every product
+// of rationals by gcds, and integer rows make that cheap (the H-to-V step of polyhedron-18 at m = 3: 4 s to 2 s).
+void primitive(std::vector<mpq_class>& r) {
+  mpz_class L = 1, g = 0;
+  for (const auto& x : r) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+  for (auto& x : r) x *= L;
+  for (const auto& x : r) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), x.get_num_mpz_t());
+  if (sgn(g) != 0)
+    for (auto& x : r) x /= g;
+}
+
+// P's rows as a cdd H-matrix: cdd row (c, g) is c + g·x ≥ 0; ours A x + b ≤ 0 → (−b, −A), primitive.
 dd_MatrixPtr h_matrix(const ponce::GraspPolytope<mpq_class>& P) {
   const int m = static_cast<int>(P.rows.size()), d = P.d;
   dd_MatrixPtr M = dd_CreateMatrix(m, d + 1);
@@ -40,14 +52,24 @@ dd_MatrixPtr h_matrix(const ponce::GraspPolytope<mpq_class>& P) {
   M->numbtype = dd_Rational;
   for (int i = 0; i < m; ++i) {
     const auto& h = P.rows[static_cast<std::size_t>(i)];
-    mpq_class v = -h.b;
-    mpq_set(M->matrix[i][0], v.get_mpq_t());
-    for (int j = 0; j < d; ++j) {
-      mpq_class w = -h.a[static_cast<std::size_t>(j)];
-      mpq_set(M->matrix[i][j + 1], w.get_mpq_t());
-    }
+    std::vector<mpq_class> r{-h.b};
+    for (const auto& x : h.a) r.push_back(-x);
+    primitive(r);
+    for (int j = 0; j <= d; ++j) mpq_set(M->matrix[i][j], r[static_cast<std::size_t>(j)].get_mpq_t());
   }
   return M;
+}
+
+// Whether the H-matrix has an interior point: cddlib's interior-finding LP (max t with every row ≥ t) is positive.
+bool full_dimensional(dd_MatrixPtr R, dd_ErrorType& err) {
+  dd_LPPtr lp = dd_Matrix2LP(R, &err);
+  if (err != dd_NoError || !lp) return false;
+  dd_LPPtr lp1 = dd_MakeLPforInteriorFinding(lp);
+  dd_FreeLPData(lp);
+  const bool solved = dd_LPSolve(lp1, dd_DualSimplex, &err);
+  const bool inside = solved && err == dd_NoError && lp1->LPS == dd_Optimal && dd_Positive(lp1->optvalue);
+  dd_FreeLPData(lp1);
+  return inside;
 }
 
 // The rows of an H-matrix over the face parameters (columns first.. of R) as canonical facets and equalities.
@@ -92,6 +114,13 @@ ProjectionOracle project_cdd_vertices(const ponce::GraspPolytope<mpq_class>& P) 
   dd_FreePolyhedra(poly);
   if (G->rowsize == 0) {
     out.error = "the projection is empty";  // as PPL says it
+    dd_FreeMatrix(G);
+    return out;
+  }
+  if (G->rowsize > static_cast<dd_rowrange>(kVertexRouteMax)) {
+    out.not_run = true;
+    out.error = "not run: P has " + std::to_string(G->rowsize) + " generators, and the exact hull of that many points in "
+                "R^8 takes cddlib hours (cdd-block-elimination decides this system)";
     dd_FreeMatrix(G);
     return out;
   }
@@ -146,16 +175,38 @@ ProjectionOracle project_cdd(const ponce::GraspPolytope<mpq_class>& P) {
     if (R) dd_FreeMatrix(R);
     return out;
   }
-  dd_rowset impl = nullptr, red = nullptr;
-  dd_rowindex newpos = nullptr;
-  if (!dd_MatrixCanonicalize(&R, &impl, &red, &newpos, &err) || err != dd_NoError) {
-    out.error = "dd_MatrixCanonicalize failed";
-  } else {
-    collect(R, static_cast<int>(R->colsize) == d + 1 ? 1 + P.k : 1, out);  // the eliminated columns kept as zeros, or dropped
+  for (int i = 0; i < static_cast<int>(R->rowsize); ++i) {  // primitive rows, as for the input
+    std::vector<mpq_class> r;
+    for (int j = 0; j < static_cast<int>(R->colsize); ++j) r.emplace_back(R->matrix[i][j]);
+    primitive(r);
+    for (int j = 0; j < static_cast<int>(R->colsize); ++j) mpq_set(R->matrix[i][j], r[static_cast<std::size_t>(j)].get_mpq_t());
   }
-  if (impl) set_free(impl);
-  if (red) set_free(red);
-  if (newpos) free(newpos);
+  const int first = static_cast<int>(R->colsize) == d + 1 ? 1 + P.k : 1;  // the eliminated columns kept as zeros, or dropped
+  if (full_dimensional(R, err)) {
+    // an interior point: cddlib's redundancy removal by ray shooting (dd_RedundantRowsViaShooting), several times
+    // faster than one LP per row; there are no implicit equalities
+    dd_rowset red = dd_RedundantRowsViaShooting(R, &err);
+    if (err != dd_NoError || !red) {
+      out.error = "dd_RedundantRowsViaShooting failed";
+    } else {
+      dd_MatrixPtr K = dd_MatrixSubmatrix(R, red);
+      collect(K, first, out);
+      dd_FreeMatrix(K);
+    }
+    if (red) set_free(red);
+  } else {
+    err = dd_NoError;
+    dd_rowset impl = nullptr, red = nullptr;
+    dd_rowindex newpos = nullptr;
+    if (!dd_MatrixCanonicalize(&R, &impl, &red, &newpos, &err) || err != dd_NoError) {
+      out.error = "dd_MatrixCanonicalize failed";
+    } else {
+      collect(R, first, out);
+    }
+    if (impl) set_free(impl);
+    if (red) set_free(red);
+    if (newpos) free(newpos);
+  }
   dd_FreeMatrix(R);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -6,9 +6,12 @@
 //   `cdd-vertex-projection` — cddlib's double description over GMP rationals: the vertices and rays of P
 //     (dd_DDMatrix2Poly), x₀, y₀, z₀ dropped, then the facets of their hull (dd_DDMatrix2Poly again, whose output
 //     has one row per facet); seconds where the block elimination's redundancy removal takes minutes;
-//   `ppl-projection` — the Parma Polyhedra Library: an NNC-free C_Polyhedron from the rows, remove_space_dimensions
-//     of x₀, y₀, z₀ (PPL's projection), minimized_constraints() and minimized_generators() (the vertices, for the
-//     region samples).
+//   `ppl-projection` — the Parma Polyhedra Library: the extreme rays of the projection cone {λ ≥ 0 : λᵀA_x₀ = 0}
+//     (minimized_generators of a C_Polyhedron), one inequality λᵀ(A, b) per ray (the projection, by Fourier–Motzkin
+//     through the projection cone), then minimized_constraints() of their C_Polyhedron and its
+//     minimized_generators() (the vertices, for the region samples). PPL's own remove_space_dimensions goes
+//     through the generators of P and back, which takes more than 25 minutes on polyhedron-18 (thousands of
+//     vertices of P); this route takes seconds.
 // Each gives the canonical facet set: every inequality a·y + b ≤ 0 divided by its largest |a_j|, sorted.
 #pragma once
 #include <gmpxx.h>
@@ -25,15 +28,18 @@ using Canonical = std::vector<std::vector<mpq_class>>;  // sorted; each (a_1..a_
 struct ProjectionOracle {
   bool ok = false;
   std::string error;                           // why not ok
+  bool not_run = false;                        // declined the system as too costly (error says why)
   Canonical facets;                            // inequalities of the projection
   std::size_t equalities = 0;                  // implicit equalities (the projection is not full-dimensional)
   std::vector<std::vector<mpq_class>> points;  // PPL, cdd-vertex-projection: the projection's vertices
   double seconds = 0;
+  std::string route;                           // ppl-projection: "vertices" or "projection cone"
 };
 
 ProjectionOracle project_cdd(const ponce::GraspPolytope<mpq_class>& P);
 ProjectionOracle project_cdd_vertices(const ponce::GraspPolytope<mpq_class>& P);
-ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>& P);
+enum class PplRoute { Automatic, Vertices, ProjectionCone };  // Automatic: by P's generators (docs/ponce.md)
+ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>& P, PplRoute route = PplRoute::Automatic);
 
 // The canonical form used by both (and by the comparison of fcv's own projections).
 std::vector<mpq_class> canonical_row(const std::vector<mpq_class>& a, const mpq_class& b);

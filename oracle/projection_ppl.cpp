@@ -21,7 +21,7 @@
 namespace fcv::orc {
 
 #ifdef FCV_NO_PPL
-ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>&) {
+ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>&, PplRoute) {
   ProjectionOracle out;
   out.error = "PPL is not built in (a clang build: PPL's headers need GCC)";
   return out;
@@ -30,6 +30,8 @@ ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>&) {
 namespace PPL = Parma_Polyhedra_Library;
 
 namespace {
+constexpr std::size_t kVertexRouteMax = 400;  // generators of P up to which PPL projects them itself
+
 void ensure_ppl() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -39,30 +41,87 @@ void ensure_ppl() {
     std::fesetround(mode);
   });
 }
+
+// A row a·x + b ≤ 0 as the integer expression −(a·x + b)·L ≥ 0, L the lcm of its denominators.
+std::vector<mpz_class> integer_row(const ponce::Halfspace<mpq_class>& h) {
+  mpz_class L = 1;
+  for (const auto& x : h.a) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
+  mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), h.b.get_den_mpz_t());
+  std::vector<mpz_class> z;
+  for (const auto& x : h.a) z.push_back(mpq_class(-x * L).get_num());
+  z.push_back(mpq_class(-h.b * L).get_num());
+  return z;
+}
+
+
+// Route 1: PPL's own projection, remove_space_dimensions, which goes through the generators of P.
+// Route 2: the extreme rays of the projection cone C = {λ ∈ R^r : λ ≥ 0, Σ λ_i z_ij = 0 for the eliminated columns
+// j < k}, computed by PPL (minimized_generators of a pointed cone). Every ray λ gives the valid inequality
+// Σ λ_i z_i over the kept columns and the constant, and together they are the projection exactly (Fourier–Motzkin
+// through the projection cone; docs/ponce.md §Projection). PPL then minimises their system.
+PPL::C_Polyhedron projection_by_cone(const std::vector<std::vector<mpz_class>>& Z, int d, int k) {
+  const auto r = static_cast<PPL::dimension_type>(Z.size());
+  PPL::C_Polyhedron cone(r, PPL::UNIVERSE);
+  for (PPL::dimension_type i = 0; i < r; ++i) cone.add_constraint(PPL::Variable(i) >= 0);
+  for (int j = 0; j < k; ++j) {
+    PPL::Linear_Expression e;
+    for (PPL::dimension_type i = 0; i < r; ++i)
+      if (sgn(Z[i][static_cast<std::size_t>(j)]) != 0) e += PPL::Coefficient(Z[i][static_cast<std::size_t>(j)].get_mpz_t()) * PPL::Variable(i);
+    cone.add_constraint(e == 0);
+  }
+  const auto n = static_cast<PPL::dimension_type>(d - k);
+  PPL::C_Polyhedron ph(n, PPL::UNIVERSE);
+  for (const auto& g : cone.minimized_generators()) {
+    if (!g.is_ray()) continue;  // the origin, the cone's one point
+    std::vector<mpz_class> c(static_cast<std::size_t>(d + 1 - k), 0);
+    for (PPL::dimension_type i = 0; i < r; ++i) {
+      const mpz_class l(g.coefficient(PPL::Variable(i)));
+      if (sgn(l) == 0) continue;
+      for (int j = k; j <= d; ++j) c[static_cast<std::size_t>(j - k)] += l * Z[i][static_cast<std::size_t>(j)];
+    }
+    PPL::Linear_Expression e;
+    for (PPL::dimension_type j = 0; j < n; ++j)
+      if (sgn(c[j]) != 0) e += PPL::Coefficient(c[j].get_mpz_t()) * PPL::Variable(j);
+    e += PPL::Coefficient(c[n].get_mpz_t());
+    ph.add_constraint(e >= 0);
+  }
+  return ph;
+}
+
 }  // namespace
 
-ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>& P) {
+ProjectionOracle project_ppl(const ponce::GraspPolytope<mpq_class>& P, PplRoute route) {
   ensure_ppl();
   const auto t0 = std::chrono::steady_clock::now();
   ProjectionOracle out;
-  const int d = P.d;
+  const int d = P.d, k = P.k;
+  std::vector<std::vector<mpz_class>> Z;
+  for (const auto& h : P.rows) Z.push_back(integer_row(h));
   PPL::C_Polyhedron ph(static_cast<PPL::dimension_type>(d), PPL::UNIVERSE);
-  for (const auto& h : P.rows) {  // −(A x + b)·L ≥ 0, L the lcm of the denominators
-    mpz_class L = 1;
-    for (const auto& x : h.a) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
-    mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), h.b.get_den_mpz_t());
+  for (const auto& z : Z) {
     PPL::Linear_Expression e;
-    for (int j = 0; j < d; ++j) {
-      const mpq_class c = -h.a[static_cast<std::size_t>(j)] * L;
-      if (sgn(c) != 0) e += PPL::Coefficient(c.get_num()) * PPL::Variable(static_cast<PPL::dimension_type>(j));
-    }
-    const mpq_class c0 = -h.b * L;
-    e += PPL::Coefficient(c0.get_num());
+    for (int j = 0; j < d; ++j)
+      if (sgn(z[static_cast<std::size_t>(j)]) != 0) e += PPL::Coefficient(z[static_cast<std::size_t>(j)].get_mpz_t()) * PPL::Variable(static_cast<PPL::dimension_type>(j));
+    e += PPL::Coefficient(z[static_cast<std::size_t>(d)].get_mpz_t());
     ph.add_constraint(e >= 0);
   }
-  PPL::Variables_Set vs;
-  for (int j = 0; j < P.k; ++j) vs.insert(PPL::Variable(static_cast<PPL::dimension_type>(j)));
-  ph.remove_space_dimensions(vs);
+  // The generators of P decide the route: the hull of few projected vertices is fast (the tetrahedron: 12), the
+  // hull of thousands in R^8 is not (polyhedron-18: 2642 at m = 3, more than 25 minutes), and there the
+  // projection cone takes seconds (its cost grows with the candidates instead: 190 s at m = 6 on the tetrahedron).
+  if (route == PplRoute::Automatic) {
+    std::size_t gens = 0;
+    for (const auto& g : ph.minimized_generators()) gens += g.is_line() ? 0 : 1;
+    route = gens <= kVertexRouteMax ? PplRoute::Vertices : PplRoute::ProjectionCone;
+  }
+  if (route == PplRoute::Vertices) {
+    PPL::Variables_Set vs;
+    for (int j = 0; j < k; ++j) vs.insert(PPL::Variable(static_cast<PPL::dimension_type>(j)));
+    ph.remove_space_dimensions(vs);
+    out.route = "vertices";
+  } else {
+    ph = projection_by_cone(Z, d, k);
+    out.route = "projection cone";
+  }
   const PPL::dimension_type n = ph.space_dimension();
   if (ph.is_empty()) {
     out.error = "the projection is empty";

@@ -1,10 +1,11 @@
 // report/ponce.cpp — the seed-004 section of `fcv report` (docs/ponce.md): Lemma 1's readings on a fixed-seed
 // sample of every planar object; the concurrent-grasp tests and Proposition 1 against `complete` on every solid by
 // their contract (soundness violations, coverage, attribution); Definition 6's tiers against their oracles; and
-// `fcv regions` on the tetrahedron for m = 3 … --ponce-m-max (default 4): Fig. 10(b)/(c) (combinations, output and final sizes,
-// vertices and edges, times) and Table 1 (m ≤ 6: planes, silhouette size, final convex size, time) with the paper's
-// numbers beside ours, and the region faults.
+// `fcv regions` for m = 3 … --ponce-m-max on the tetrahedron (up to 8) and on four faces of polyhedron-18 (up to 5):
+// Fig. 10(b)/(c) (combinations, output and final sizes, vertices and edges, times) and Table 1 (m ≤ 6: planes,
+// silhouette size, final convex size, value), with the paper's numbers beside the tetrahedron's, and the region faults.
 #include <algorithm>
+#include <array>
 #include <cstdio>
 
 #include "harness/compare_render.hpp"
@@ -38,6 +39,19 @@ const std::vector<std::string> kConcurrent = {"ponce-concurrent-closed", "ponce-
                                               "ponce-concurrent-open-glpk", "ponce-concurrent-open-exact",
                                               "ponce-prop1-inscribed-4", "ponce-prop1-inscribed-4-exact"};
 
+// The projection cases of the report: the paper's tetrahedron (Fig. 10, Table 1), and four faces of polyhedron-18
+// (two top and two bottom triangles, opposite in pairs: a grasp of the kind of the paper's Fig. 12). Its polytope
+// has thousands of vertices (2642 at m = 3, against the tetrahedron's 12), so PPL takes the projection-cone route,
+// and that route's cost bounds its m: 5 s at m = 3, 23 s at m = 4, 157 s at m = 5, 946 s at m = 6 (Table 1's range).
+// The exact regions LP (CGAL over the exact projection's box rows) runs on the tetrahedron at m = 3 only: on
+// polyhedron-18 it had not finished after minutes.
+struct RegionCase {
+  const char* mesh;
+  std::array<int, 4> faces;
+  unsigned m_max, block_m_max, corrected_m_max, regions_exact_m_max;
+};
+const RegionCase kRegionCases[] = {{"tetrahedron", {0, 1, 2, 3}, 8, 3, 5, 3}, {"polyhedron-18", {6, 9, 13, 16}, 6, 3, 4, 0}};
+
 CompareOptions sample_options(const ReportResult& r) {
   CompareOptions o;
   o.progress = false;
@@ -66,23 +80,30 @@ void ponce_runs(const std::vector<ContactSet>& objects, const std::vector<Contac
       }
     }
   }
-  OffMesh tet;
-  for (const auto& f : embedded_corpus())
-    if (std::string(f.name) == "corpus/3d/meshes/tetrahedron.off") tet = parse_off(std::string_view(f.data, f.size), f.name);
   // a 3D section: with solids in the report only
-  for (unsigned m = 3; m <= r.opt.ponce_m_max && !tet.faces.empty() && !objects3d.empty(); ++m) {
-    if (r.opt.progress) std::fprintf(stderr, "fcv report: seed 004 regions, tetrahedron, m = %u\n", m);
-    RegionsOptions o;
-    o.spec = {static_cast<int>(m), false, false};
-    o.sample = 1000;
-    o.seed = 2026;
-    o.methods = {"ppl-projection", "cdd-vertex-projection", "ponce-projection-gauss", "ponce-projection-gauss-exact",
-                 "ponce-projection-gauss-corrected-exact"};
-    if (m <= 5) o.methods.push_back("ponce-projection-gauss-corrected");  // 842 s at m = 6 (the dense simplex)
-    if (m <= 4) o.methods.push_back("ponce-projection-contour");
-    if (m <= 6) o.methods.push_back("ponce-regions");
-    if (m <= 3) o.methods.push_back("ponce-regions-exact");
-    r.ponce.regions.push_back(run_regions(tet, o));
+  if (objects3d.empty()) return;
+  for (const RegionCase& c : kRegionCases) {
+    OffMesh mesh;
+    for (const auto& f : embedded_corpus())
+      if (std::string(f.name) == std::string("corpus/3d/meshes/") + c.mesh + ".off") mesh = parse_off(std::string_view(f.data, f.size), f.name);
+    const unsigned m_max = std::min(r.opt.ponce_m_max, c.m_max);
+    for (unsigned m = 3; m <= m_max && !mesh.faces.empty(); ++m) {
+      if (r.opt.progress) std::fprintf(stderr, "fcv report: seed 004 regions, %s, m = %u\n", c.mesh, m);
+      RegionsOptions o;
+      o.faces = c.faces;
+      o.spec = {static_cast<int>(m), false, false};
+      o.sample = 1000;
+      o.seed = 2026;
+      o.progress = false;
+      o.methods = {"ppl-projection", "cdd-vertex-projection", "ponce-projection-gauss", "ponce-projection-gauss-exact",
+                   "ponce-projection-gauss-corrected-exact"};
+      if (m <= c.block_m_max) o.methods.push_back("cdd-block-elimination");
+      if (m <= c.corrected_m_max) o.methods.push_back("ponce-projection-gauss-corrected");
+      if (m <= 4) o.methods.push_back("ponce-projection-contour");
+      if (m <= 6) o.methods.push_back("ponce-regions");
+      if (m <= c.regions_exact_m_max) o.methods.push_back("ponce-regions-exact");
+      r.ponce.regions.push_back(run_regions(mesh, o));
+    }
   }
 }
 
@@ -160,74 +181,106 @@ std::string point_tables(const ReportResult& r) {
   return s;
 }
 
-std::string fig10(const ReportResult& r) {
+// " [v]" when the paper gives the number (the tetrahedron), "" otherwise
+std::string paper(const PaperRow* pr, int PaperRow::*f) {
+  return pr ? " [" + std::to_string(pr->*f) + "]" : "";
+}
+std::string u(std::uint64_t v) { return std::to_string(v); }
+bool is_tetrahedron(const RegionsResult& rr) { return rr.mesh.find("tetrahedron") != std::string::npos; }
+std::string mesh_name(const RegionsResult& rr) { return is_tetrahedron(rr) ? "tetrahedron" : "polyhedron-18"; }
+
+std::string fig10_table(const ReportResult& r, bool tetrahedron) {
   std::string s;
   char b[640];
-  s += "\n### Fig. 10(b)/(c): projecting the tetrahedron's grasp polytope\n\nFaces 0–3 of corpus/3d/meshes/"
-       "tetrahedron.off, μ = tan 10°, inscribed m-sided pyramids aligned with the face axes, pattern ++++ "
-       "(`fcv regions tetrahedron --faces 0,1,2,3 --m M`). Sizes count facets of the projection, vertical face rows "
-       "included; \"exact\" is PPL's canonical facet set. Paper's numbers in brackets (its μ is not given). "
-       "Missing / spurious facets against the exact set; unsafe / conservative points of a 1000-point sample near the "
-       "exact region. \"fcv exact\" is `ponce-projection-gauss-corrected-exact` (= when its facet set equals both "
-       "oracles'); \"Gauss exact: missing\" is the faithful elimination evaluated over Q (algorithmic).\n\n"
-       "| m | planes | exact (PPL, cdd) | fcv exact | Gauss: combos | output | final | missing / spurious | unsafe / "
+  const RegionsResult* first = nullptr;
+  for (const auto& rr : r.ponce.regions)
+    if (is_tetrahedron(rr) == tetrahedron && !first) first = &rr;
+  if (!first) return s;
+  const std::string name = mesh_name(*first);
+  std::string faces;
+  for (int i = 0; i < 4; ++i) faces += (i ? "," : "") + std::to_string(first->faces[static_cast<std::size_t>(i)]);
+  s += "\n### Fig. 10(b)/(c): projecting the " + name + "'s grasp polytope\n\nFaces " + faces + " of corpus/3d/meshes/" +
+       name + ".off, μ = tan 10°, inscribed m-sided pyramids aligned with the face axes, pattern ++++ (`fcv regions " +
+       name + " --faces " + faces + " --m M`). ";
+  s += tetrahedron ? "Paper's numbers in brackets (its μ is not given). "
+                   : "The paper gives no numbers for this object (its Fig. 12 shows grasps of it). ";
+  s += "Sizes count facets of the projection, vertical face rows included; \"exact\" is PPL's canonical facet set, "
+       "and the oracles column says which cddlib routes gave the same set (docs/ponce.md §Projection). Missing / "
+       "spurious facets against the exact set; unsafe / conservative points of a 1000-point sample near the exact "
+       "region. \"fcv exact\" is `ponce-projection-gauss-corrected-exact` (= when its facet set equals PPL's); "
+       "\"Gauss exact: missing\" is the faithful elimination evaluated over Q (algorithmic).\n\n"
+       "| m | planes | exact | oracles | fcv exact | Gauss: combos | output | final | missing / spurious | unsafe / "
        "cons. | Gauss exact: missing | Gauss-corrected: final | missing / spurious | unsafe / cons. | contour: combos | "
        "vertices | edges | output | final | missing / spurious |\n"
-       "|---:|---:|---:|---|---|---|---|---|---|---:|---:|---|---|---|---|---|---|---|---|\n";
+       "|---:|---:|---:|---|---|---|---|---|---|---|---:|---:|---|---|---|---|---|---|---|---|\n";
   for (const auto& rr : r.ponce.regions) {
+    if (is_tetrahedron(rr) != tetrahedron) continue;
     const PatternResult& p = rr.patterns.at(0);
     const int m = rr.spec.m;
-    const PaperRow* pr = paper_row(m);
+    const PaperRow* pr = tetrahedron ? paper_row(m) : nullptr;
     const ProjectionRow* g = row_of(p, "ponce-projection-gauss");
     const ProjectionRow* gc = row_of(p, "ponce-projection-gauss-corrected");
     const ProjectionRow* ct = row_of(p, "ponce-projection-contour");
     const ProjectionRow* ge = row_of(p, "ponce-projection-gauss-exact");
     const ProjectionRow* fx = row_of(p, "ponce-projection-gauss-corrected-exact");
-    std::snprintf(b, sizeof b, "| %d | %llu [%d] | %llu%s | %llu %s | %llu [%d] | %llu [%d] | %llu [%d] | %llu / %llu | %llu / %llu | %llu |",
-                  m, (unsigned long long)p.rows, pr ? pr->planes : 0, (unsigned long long)p.reference_facets,
-                  p.oracles_agree ? "" : " (oracles DISAGREE)", (unsigned long long)fx->final_size,
-                  fx->equals_reference && p.oracles_agree ? "=" : "DIFFERS", (unsigned long long)g->combinations,
-                  pr ? pr->combos_ge : 0, (unsigned long long)g->output, pr ? pr->output_ge : 0,
-                  (unsigned long long)g->final_size, pr ? pr->final_ge : 0, (unsigned long long)g->missing,
-                  (unsigned long long)g->spurious, (unsigned long long)g->unsafe, (unsigned long long)g->conservative,
-                  (unsigned long long)ge->missing);
-    s += b;
+    std::string oracles = "PPL";
+    for (const auto& c : p.compared) oracles += c == "cdd-vertex-projection" ? ", cdd DD" : ", cdd block";
+    if (p.compared.empty()) oracles += " alone";
+    oracles += p.compared.empty() ? "" : p.oracles_agree ? " agree" : " DISAGREE";
+    s += "| " + std::to_string(m) + " | " + u(p.rows) + paper(pr, &PaperRow::planes) + " | " + u(p.reference_facets) +
+         " | " + oracles + " | " + u(fx->final_size) + (fx->equals_reference ? " =" : " DIFFERS") +
+         " | " + u(g->combinations) + paper(pr, &PaperRow::combos_ge) + " | " + u(g->output) +
+         paper(pr, &PaperRow::output_ge) + " | " + u(g->final_size) + paper(pr, &PaperRow::final_ge) + " | " +
+         u(g->missing) + " / " + u(g->spurious) + " | " + u(g->unsafe) + " / " + u(g->conservative) + " | " +
+         u(ge->missing) + " |";
     if (gc)
-      std::snprintf(b, sizeof b, " %llu | %llu / %llu | %llu / %llu |", (unsigned long long)gc->final_size,
-                    (unsigned long long)gc->missing, (unsigned long long)gc->spurious, (unsigned long long)gc->unsafe,
-                    (unsigned long long)gc->conservative);
+      s += " " + u(gc->final_size) + " | " + u(gc->missing) + " / " + u(gc->spurious) + " | " + u(gc->unsafe) + " / " +
+           u(gc->conservative) + " |";
     else
-      std::snprintf(b, sizeof b, " not run (m > 5: 842 s at m = 6) | | |");
-    s += b;
+      s += " not run (the dense simplex over all candidates: 842 s at m = 6 on the tetrahedron) | | |";
     if (ct)
-      std::snprintf(b, sizeof b, " %llu [%d] | %llu [%d] | %llu [%d] | %llu [%d] | %llu [%d] | %llu / %llu |\n",
-                    (unsigned long long)ct->combinations, pr ? pr->combos_ct : 0, (unsigned long long)ct->vertices,
-                    pr ? pr->vertices_ct : 0, (unsigned long long)ct->edges, pr ? pr->edges_ct : 0,
-                    (unsigned long long)ct->output, pr ? pr->output_ct : 0, (unsigned long long)ct->final_size,
-                    pr ? pr->final_ct : 0, (unsigned long long)ct->missing, (unsigned long long)ct->spurious);
+      s += " " + u(ct->combinations) + paper(pr, &PaperRow::combos_ct) + " | " + u(ct->vertices) +
+           paper(pr, &PaperRow::vertices_ct) + " | " + u(ct->edges) + paper(pr, &PaperRow::edges_ct) + " | " +
+           u(ct->output) + paper(pr, &PaperRow::output_ct) + " | " + u(ct->final_size) + paper(pr, &PaperRow::final_ct) +
+           " | " + u(ct->missing) + " / " + u(ct->spurious) + " |\n";
     else
-      std::snprintf(b, sizeof b, " not run (m > 4: C(p, 10) subsets at degenerate vertices) | | | | | |\n");
-    s += b;
+      s += " not run (m > 4: C(p, 10) subsets at degenerate vertices) | | | | | |\n";
   }
   if (r.opt.timing) {
-    s += "\nTimes (seconds, this machine; the paper's SPARCstation 10 in brackets): contour / Gauss is the ratio the "
-         "paper reports as 2× to 34×.\n\n| m | Gauss total | Gauss-corrected total | contour total | fcv exact | PPL | cdd (double description) |\n|---:|---|---:|---|---:|---:|---:|\n";
+    s += "\nTimes (seconds, this machine, one pattern";
+    s += tetrahedron ? "; the paper's SPARCstation 10 in brackets): contour / Gauss is the ratio the paper reports as "
+                       "2× to 34×.\n\n"
+                     : ").\n\n";
+    s += "| m | Gauss total | Gauss-corrected total | contour total | fcv exact | PPL | cdd DD | cdd block |\n"
+         "|---:|---|---:|---|---:|---:|---:|---:|\n";
     for (const auto& rr : r.ponce.regions) {
+      if (is_tetrahedron(rr) != tetrahedron) continue;
       const PatternResult& p = rr.patterns.at(0);
-      const PaperRow* pr = paper_row(rr.spec.m);
+      const PaperRow* pr = tetrahedron ? paper_row(rr.spec.m) : nullptr;
       const ProjectionRow* ct = row_of(p, "ponce-projection-contour");
       const ProjectionRow* gc = row_of(p, "ponce-projection-gauss-corrected");
-      std::snprintf(b, sizeof b, "| %d | %.3f [%g] | %s | %s | %.3f | %.3f | %.3f |\n", rr.spec.m,
-                    row_of(p, "ponce-projection-gauss")->total_seconds, pr ? pr->total_ge : 0.0,
-                    gc ? std::to_string(gc->total_seconds).c_str() : "-",
-                    ct ? (std::to_string(ct->total_seconds) + " [" + std::to_string(int(pr ? pr->total_ct : 0)) + "]").c_str() : "-",
-                    row_of(p, "ponce-projection-gauss-corrected-exact")->total_seconds,
-                    row_of(p, "ppl-projection")->total_seconds, row_of(p, "cdd-vertex-projection")->total_seconds);
-      s += b;
+      const ProjectionRow* dd = row_of(p, "cdd-vertex-projection");
+      const ProjectionRow* bl = row_of(p, "cdd-block-elimination");
+      auto sec = [&](const ProjectionRow* x) {
+        if (!x) return std::string("-");
+        if (!x->error.empty()) return std::string("not run");
+        std::snprintf(b, sizeof b, "%.3f", x->total_seconds);
+        return std::string(b);
+      };
+      std::snprintf(b, sizeof b, "%.3f", row_of(p, "ponce-projection-gauss")->total_seconds);
+      std::string line = "| " + std::to_string(rr.spec.m) + " | " + b;
+      if (pr) line += " [" + std::to_string(static_cast<int>(pr->total_ge)) + "]";
+      line += " | " + sec(gc) + " | " + sec(ct);
+      if (ct && pr) line += " [" + std::to_string(static_cast<int>(pr->total_ct)) + "]";
+      line += " | " + sec(row_of(p, "ponce-projection-gauss-corrected-exact")) + " | " + sec(row_of(p, "ppl-projection")) +
+              " | " + sec(dd) + " | " + sec(bl) + " |\n";
+      s += line;
     }
   }
   return s;
 }
+
+std::string fig10(const ReportResult& r) { return fig10_table(r, true) + fig10_table(r, false); }
 
 std::string table1(const ReportResult& r) {
   std::string s;
@@ -235,10 +288,10 @@ std::string table1(const ReportResult& r) {
   s += "\n### Table 1: the grasp-region polytope\n\nThe 18-variable LP of §3.3 (weights ½, ½): (2') written at the "
        "256 box vertices, one row per choice of ends of the parameters a facet involves. `ponce-regions` runs the "
        "paper's Dantzig simplex on the faithful projection (`ponce-projection-gauss`); `ponce-regions-exact` runs "
-       "CGAL's exact LP on the exact projection (m = 3 only: minutes beyond). Every box vertex is checked exactly "
-       "against the unprojected (2). Paper's numbers in brackets.\n\n| m | planes | silhouette (exact) | float: box "
+       "CGAL's exact LP on the exact projection (the tetrahedron at m = 3 only: minutes beyond). Every box vertex is checked exactly "
+       "against the unprojected (2). Paper's numbers (the tetrahedron's) in brackets.\n\n| object | m | planes | silhouette (exact) | float: box "
        "rows | value | box vertices not grasps | exact: box rows | value | box vertices not grasps |\n"
-       "|---:|---|---:|---|---:|---:|---:|---:|---:|\n";
+       "|---|---:|---|---:|---|---:|---:|---:|---:|---:|\n";
   for (const auto& rr : r.ponce.regions) {
     const PatternResult& p = rr.patterns.at(0);
     const RegionRow* f = region_of(p, "ponce-regions");
@@ -249,12 +302,15 @@ std::string table1(const ReportResult& r) {
       if (x.m == rr.spec.m) t = &x;
     char ev[64] = "-";
     if (e) std::snprintf(ev, sizeof ev, "%.9g", e->value);
-    std::snprintf(b, sizeof b, "| %d | %llu [%d] | %llu [%d] | %llu [%d] | %.9g | %llu / 256 | %s | %s | %s |\n", rr.spec.m,
-                  (unsigned long long)p.rows, t ? t->planes : 0, (unsigned long long)p.reference_facets,
-                  t ? t->silhouette : 0, (unsigned long long)f->box_rows, t ? t->final_convex : 0, f->value,
-                  (unsigned long long)f->vertices_infeasible, e ? std::to_string(e->box_rows).c_str() : "-", ev,
-                  e ? (std::to_string(e->vertices_infeasible) + " / 256").c_str() : "-");
-    s += b;
+    if (!is_tetrahedron(rr)) t = nullptr;  // the paper's Table 1 is the tetrahedron's
+    auto br = [&](int v) { return t ? " [" + std::to_string(v) + "]" : std::string(); };
+    std::snprintf(b, sizeof b, "%.9g", f->value);
+    const std::string line = "| " + mesh_name(rr) + " | " + std::to_string(rr.spec.m) + " | " + u(p.rows) +
+                             br(t ? t->planes : 0) + " | " + u(p.reference_facets) + br(t ? t->silhouette : 0) + " | " +
+                             u(f->box_rows) + br(t ? t->final_convex : 0) + " | " + b + " | " + u(f->vertices_infeasible) +
+                             " / 256 | " + (e ? u(e->box_rows) : "-") + " | " + ev + " | " +
+                             (e ? u(e->vertices_infeasible) + " / 256" : "-") + " |\n";
+    s += line;
   }
   return s;
 }

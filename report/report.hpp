@@ -26,8 +26,8 @@ struct ReportOptions {
   unsigned sweep_sample = 2000;    // the precision sweep: quadruples per planar object (a tenth per solid; 0: none)
   bool pictures = true;            // OUT/plots.json and the pictures of scripts/fcv_plots.py beside report.md
   unsigned ponce_sample = 200;     // seed 004: grasps per object for Lemma 1, the concurrent tests, Def. 6 (0: none)
-  unsigned ponce_m_max = 0;        // seed 004: fcv regions on the tetrahedron for m = 3 … this (0 or < 3: none;
-                                   // m = 5 adds ~2 min, m ≥ 6 more than 200 s per m: PPL, the corrected elimination)
+  unsigned ponce_m_max = 0;        // seed 004: fcv regions on the tetrahedron for m = 3 … this, and on polyhedron-18
+                                   // for m = 3 … min(5, this) (0 or < 3: none; polyhedron-18 at m = 5 takes minutes)
 };
 
 // Writes OUT/report.md and OUT/report.json; returns the report.md text. objects: planar frictionless sets (the

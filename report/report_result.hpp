@@ -73,7 +73,7 @@ struct PonceRuns {
   std::vector<CompareResult> lemma1;      // planar objects: Lemma 1's readings vs exact
   std::vector<CompareResult> concurrent;  // solids: concurrent tests and Prop. 1 vs complete
   std::vector<CompareResult> theta;       // solids × readings: Def. 6 vs its oracle
-  std::vector<RegionsResult> regions;     // the tetrahedron, m = 3 … ponce_m_max
+  std::vector<RegionsResult> regions;     // the tetrahedron, m = 3 … ponce_m_max; polyhedron-18, m = 3 … min(5, it)
 };
 
 struct ReportResult {

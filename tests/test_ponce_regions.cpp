@@ -93,6 +93,10 @@ TEST(PonceProjection, FaithfulGaussianEliminationMissesFacetsInDoubleAndExactly)
   }
   ASSERT_TRUE(fl && ex && co && ppl);
   EXPECT_TRUE(ppl->equals_reference);
+  EXPECT_EQ(p.reference_oracle, "ppl-projection");
+  EXPECT_EQ(p.compared, std::vector<std::string>{"cdd-vertex-projection"});  // the tetrahedron's P: 12 vertices
+  EXPECT_TRUE(p.not_run.empty());
+  EXPECT_TRUE(p.oracles_agree);
   // the sign rule of step 1 drops candidates (two rows of each sign): facets missing in the exact evaluation too
   // (algorithmic); double loses more: step 2's maxima of touching candidates come out slightly negative (rounding)
   EXPECT_GT(ex->missing, 0u);
@@ -148,6 +152,50 @@ TEST(PonceProjection, ExactProjectionEqualsBothOracles) {
     EXPECT_EQ(canonical_of(ours.facets), ppl.facets) << "m = " << c.spec.m << " pattern " << c.pattern;
   }
   EXPECT_GE(full, 6);
+}
+
+// PPL's two routes (its own projection through P's generators; the extreme rays of the projection cone) give the
+// same canonical facet set, and the same empty projection.
+TEST(PonceProjection, PplRoutesGiveTheSameProjection) {
+  int compared = 0;
+  for (const auto& [m, pattern] : std::vector<std::pair<int, int>>{{3, 0}, {4, 0}, {3, 5}, {3, 15}}) {
+    const auto P = ponce::grasp_polytope<Q>(faces(tetrahedron()), 0.17632698070846498, ponce::PyramidSpec{m, false, false}, pattern);
+    const auto v = orc::project_ppl(P, orc::PplRoute::Vertices);
+    const auto c = orc::project_ppl(P, orc::PplRoute::ProjectionCone);
+    EXPECT_EQ(v.route, "vertices");
+    EXPECT_EQ(c.route, "projection cone");
+    EXPECT_EQ(v.ok, c.ok) << "m = " << m << " pattern " << pattern;
+    EXPECT_EQ(v.error, c.error);
+    EXPECT_EQ(v.facets, c.facets) << "m = " << m << " pattern " << pattern;
+    EXPECT_EQ(v.equalities, c.equalities);
+    compared += v.ok && !v.facets.empty() ? 1 : 0;
+  }
+  EXPECT_GE(compared, 2);
+}
+
+// polyhedron-18 (faces 6, 9, 13, 16; its P has thousands of vertices): PPL takes the projection-cone route,
+// cddlib's double description declines, and cddlib's block elimination and fcv's exact projection give PPL's set.
+TEST(PonceProjection, Polyhedron18ExactProjectionEqualsBothOracles) {
+  const OffMesh poly = read_off_file(std::string(FCV_SOURCE_DIR) + "/corpus/3d/meshes/polyhedron-18.off");
+  std::array<ponce::FaceVertices, 4> fv;
+  const std::array<int, 4> f = {6, 9, 13, 16};
+  for (int i = 0; i < 4; ++i)
+    for (int v : poly.faces[static_cast<std::size_t>(f[static_cast<std::size_t>(i)])])
+      fv[static_cast<std::size_t>(i)].push_back(poly.vertices[static_cast<std::size_t>(v)]);
+  const auto P = ponce::grasp_polytope<Q>(fv, 0.17632698070846498, ponce::PyramidSpec{3, false, false}, 0);
+  const auto ppl = orc::project_ppl(P);
+  ASSERT_TRUE(ppl.ok) << ppl.error;
+  EXPECT_EQ(ppl.route, "projection cone");
+  EXPECT_EQ(ppl.equalities, 0u);
+  const auto dd = orc::project_cdd_vertices(P);
+  EXPECT_TRUE(dd.not_run);
+  EXPECT_FALSE(dd.ok);
+  const auto block = orc::project_cdd(P);
+  ASSERT_TRUE(block.ok) << block.error;
+  EXPECT_EQ(block.facets, ppl.facets);
+  const auto ours = ex::ponce_projection_exactly(P, ponce::ProjectionAlgorithm::GaussCorrected);
+  EXPECT_EQ(canonical_of(ours.facets), ppl.facets);
+  EXPECT_FALSE(ppl.facets.empty());
 }
 
 // Clarkson's final step decides the same predicate as §4.1.1's (each candidate against all the others, CGAL's exact
