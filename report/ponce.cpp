@@ -189,9 +189,45 @@ std::string u(std::uint64_t v) { return std::to_string(v); }
 bool is_tetrahedron(const RegionsResult& rr) { return rr.mesh.find("tetrahedron") != std::string::npos; }
 std::string mesh_name(const RegionsResult& rr) { return is_tetrahedron(rr) ? "tetrahedron" : "polyhedron-18"; }
 
+// The times of the Fig. 10 table's cases (left out with --no-timing).
+std::string fig10_times(const ReportResult& r, bool tetrahedron) {
+  std::string s;
+  char b[64];
+  if (!r.opt.timing) return s;
+  s += "\nTimes (seconds, this machine, one pattern";
+  s += tetrahedron ? "; the paper's SPARCstation 10 in brackets): contour / Gauss is the ratio the paper reports as "
+                     "2× to 34×.\n\n"
+                   : ").\n\n";
+  s += "| m | Gauss total | Gauss-corrected total | contour total | fcv exact | PPL | cdd DD | cdd block |\n"
+       "|---:|---|---:|---|---:|---:|---:|---:|\n";
+  for (const auto& rr : r.ponce.regions) {
+    if (is_tetrahedron(rr) != tetrahedron) continue;
+    const PatternResult& p = rr.patterns.at(0);
+    const PaperRow* pr = tetrahedron ? paper_row(rr.spec.m) : nullptr;
+    const ProjectionRow* ct = row_of(p, "ponce-projection-contour");
+    const ProjectionRow* gc = row_of(p, "ponce-projection-gauss-corrected");
+    const ProjectionRow* dd = row_of(p, "cdd-vertex-projection");
+    const ProjectionRow* bl = row_of(p, "cdd-block-elimination");
+    auto sec = [&](const ProjectionRow* x) {
+      if (!x) return std::string("-");
+      if (!x->error.empty()) return std::string("not run");
+      std::snprintf(b, sizeof b, "%.3f", x->total_seconds);
+      return std::string(b);
+    };
+    std::snprintf(b, sizeof b, "%.3f", row_of(p, "ponce-projection-gauss")->total_seconds);
+    std::string line = "| " + std::to_string(rr.spec.m) + " | " + b;
+    if (pr) line += " [" + std::to_string(static_cast<int>(pr->total_ge)) + "]";
+    line += " | " + sec(gc) + " | " + sec(ct);
+    if (ct && pr) line += " [" + std::to_string(static_cast<int>(pr->total_ct)) + "]";
+    line += " | " + sec(row_of(p, "ponce-projection-gauss-corrected-exact")) + " | " + sec(row_of(p, "ppl-projection")) +
+            " | " + sec(dd) + " | " + sec(bl) + " |\n";
+    s += line;
+  }
+  return s;
+}
+
 std::string fig10_table(const ReportResult& r, bool tetrahedron) {
   std::string s;
-  char b[640];
   const RegionsResult* first = nullptr;
   for (const auto& rr : r.ponce.regions)
     if (is_tetrahedron(rr) == tetrahedron && !first) first = &rr;
@@ -246,38 +282,7 @@ std::string fig10_table(const ReportResult& r, bool tetrahedron) {
     else
       s += " not run (m > 4: C(p, 10) subsets at degenerate vertices) | | | | | |\n";
   }
-  if (r.opt.timing) {
-    s += "\nTimes (seconds, this machine, one pattern";
-    s += tetrahedron ? "; the paper's SPARCstation 10 in brackets): contour / Gauss is the ratio the paper reports as "
-                       "2× to 34×.\n\n"
-                     : ").\n\n";
-    s += "| m | Gauss total | Gauss-corrected total | contour total | fcv exact | PPL | cdd DD | cdd block |\n"
-         "|---:|---|---:|---|---:|---:|---:|---:|\n";
-    for (const auto& rr : r.ponce.regions) {
-      if (is_tetrahedron(rr) != tetrahedron) continue;
-      const PatternResult& p = rr.patterns.at(0);
-      const PaperRow* pr = tetrahedron ? paper_row(rr.spec.m) : nullptr;
-      const ProjectionRow* ct = row_of(p, "ponce-projection-contour");
-      const ProjectionRow* gc = row_of(p, "ponce-projection-gauss-corrected");
-      const ProjectionRow* dd = row_of(p, "cdd-vertex-projection");
-      const ProjectionRow* bl = row_of(p, "cdd-block-elimination");
-      auto sec = [&](const ProjectionRow* x) {
-        if (!x) return std::string("-");
-        if (!x->error.empty()) return std::string("not run");
-        std::snprintf(b, sizeof b, "%.3f", x->total_seconds);
-        return std::string(b);
-      };
-      std::snprintf(b, sizeof b, "%.3f", row_of(p, "ponce-projection-gauss")->total_seconds);
-      std::string line = "| " + std::to_string(rr.spec.m) + " | " + b;
-      if (pr) line += " [" + std::to_string(static_cast<int>(pr->total_ge)) + "]";
-      line += " | " + sec(gc) + " | " + sec(ct);
-      if (ct && pr) line += " [" + std::to_string(static_cast<int>(pr->total_ct)) + "]";
-      line += " | " + sec(row_of(p, "ponce-projection-gauss-corrected-exact")) + " | " + sec(row_of(p, "ppl-projection")) +
-              " | " + sec(dd) + " | " + sec(bl) + " |\n";
-      s += line;
-    }
-  }
-  return s;
+  return s + fig10_times(r, tetrahedron);
 }
 
 std::string fig10(const ReportResult& r) { return fig10_table(r, true) + fig10_table(r, false); }
