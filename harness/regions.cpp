@@ -491,14 +491,13 @@ void regions_json(Json& j, const RegionsResult& r, bool with_timing) {
     j.field("facets", p.reference_facets);
     j.field("equalities", p.reference_equalities);
     j.field("oracle", p.reference_oracle);
-    j.key("compared");
-    j.begin_array();
-    for (const auto& c : p.compared) j.value(c);
-    j.end_array();
-    j.key("not_run");
-    j.begin_array();
-    for (const auto& c : p.not_run) j.value(c);
-    j.end_array();
+    for (const auto& [key, names] : {std::pair<const char*, const std::vector<std::string>*>{"compared", &p.compared},
+                                     {"not_run", &p.not_run}}) {
+      j.key(key);
+      j.begin_array();
+      for (const auto& c : *names) j.value(c);
+      j.end_array();
+    }
     j.field("oracles_agree", p.oracles_agree);
     if (!p.reference_error.empty()) j.field("error", p.reference_error);
     j.end_object();

@@ -33,15 +33,21 @@ void init_cdd() {
   (void)init;
 }
 
-// A row scaled to a primitive integer vector (the same half-space): cddlib's GMP arithmetic reduces every product
-// of rationals by gcds, and integer rows make that cheap (the H-to-V step of polyhedron-18 at m = 3: 4 s to 2 s).
-void primitive(std::vector<mpq_class>& r) {
-  mpz_class L = 1, g = 0;
-  for (const auto& x : r) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), x.get_den_mpz_t());
-  for (auto& x : r) x *= L;
-  for (const auto& x : r) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), x.get_num_mpz_t());
-  if (sgn(g) != 0)
-    for (auto& x : r) x /= g;
+// Every row of a cdd matrix scaled to a primitive integer vector (the same half-space): cddlib's GMP arithmetic
+// reduces every product of rationals by gcds, and integer rows make that cheap (the H-to-V step of polyhedron-18 at
+// m = 3: 4 s to 2 s).
+void make_primitive(dd_MatrixPtr M) {
+  for (dd_rowrange i = 0; i < M->rowsize; ++i) {
+    mpz_class L = 1, g = 0;
+    for (dd_colrange j = 0; j < M->colsize; ++j) mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), mpq_denref(M->matrix[i][j]));
+    std::vector<mpq_class> r;
+    for (dd_colrange j = 0; j < M->colsize; ++j) r.push_back(mpq_class(M->matrix[i][j]) * L);
+    for (const auto& x : r) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), x.get_num_mpz_t());
+    for (dd_colrange j = 0; j < M->colsize; ++j) {
+      if (sgn(g) != 0) r[static_cast<std::size_t>(j)] /= g;
+      mpq_set(M->matrix[i][j], r[static_cast<std::size_t>(j)].get_mpq_t());
+    }
+  }
 }
 
 // P's rows as a cdd H-matrix: cdd row (c, g) is c + g·x ≥ 0; ours A x + b ≤ 0 → (−b, −A), primitive.
@@ -52,11 +58,14 @@ dd_MatrixPtr h_matrix(const ponce::GraspPolytope<mpq_class>& P) {
   M->numbtype = dd_Rational;
   for (int i = 0; i < m; ++i) {
     const auto& h = P.rows[static_cast<std::size_t>(i)];
-    std::vector<mpq_class> r{-h.b};
-    for (const auto& x : h.a) r.push_back(-x);
-    primitive(r);
-    for (int j = 0; j <= d; ++j) mpq_set(M->matrix[i][j], r[static_cast<std::size_t>(j)].get_mpq_t());
+    mpq_class v = -h.b;
+    mpq_set(M->matrix[i][0], v.get_mpq_t());
+    for (int j = 0; j < d; ++j) {
+      v = -h.a[static_cast<std::size_t>(j)];
+      mpq_set(M->matrix[i][j + 1], v.get_mpq_t());
+    }
   }
+  make_primitive(M);
   return M;
 }
 
@@ -175,12 +184,7 @@ ProjectionOracle project_cdd(const ponce::GraspPolytope<mpq_class>& P) {
     if (R) dd_FreeMatrix(R);
     return out;
   }
-  for (int i = 0; i < static_cast<int>(R->rowsize); ++i) {  // primitive rows, as for the input
-    std::vector<mpq_class> r;
-    for (int j = 0; j < static_cast<int>(R->colsize); ++j) r.emplace_back(R->matrix[i][j]);
-    primitive(r);
-    for (int j = 0; j < static_cast<int>(R->colsize); ++j) mpq_set(R->matrix[i][j], r[static_cast<std::size_t>(j)].get_mpq_t());
-  }
+  make_primitive(R);  // as for the input
   const int first = static_cast<int>(R->colsize) == d + 1 ? 1 + P.k : 1;  // the eliminated columns kept as zeros, or dropped
   if (full_dimensional(R, err)) {
     // an interior point: cddlib's redundancy removal by ray shooting (dd_RedundantRowsViaShooting), several times
