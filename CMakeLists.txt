@@ -30,13 +30,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# support/: the one clock and the one parallel loop (oneTBB). Depends on nothing of ours.
-add_library(fcv_support STATIC support/parallel.cpp)
+# support/: the one clock, the one parallel loop (oneTBB) and the memory limit. Depends on nothing of ours.
+add_library(fcv_support STATIC support/parallel.cpp support/memory.cpp)
 target_include_directories(fcv_support PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(fcv_support PUBLIC TBB::tbb Threads::Threads)
 
 # model/: contacts, wrenches, quadruple ranks, the method descriptor, file I/O, exact conversions.
-add_library(fcv_model STATIC model/contacts_io.cpp model/method.cpp model/off_mesh.cpp)
+add_library(fcv_model STATIC model/contacts_io.cpp model/method.cpp model/off_mesh.cpp model/quad_list_io.cpp)
 target_link_libraries(fcv_model PUBLIC fcv_support ${GMPXX_LIB} ${GMP_LIB})
 
 # algo/: the papers' algorithms as templates on the scalar, and the FINDINTS machinery (range tree, box masks,

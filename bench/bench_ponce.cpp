@@ -7,7 +7,7 @@
 //   3. the exact concurrent-grasp test (`ponce-concurrent-open-exact`) per grasp vs `complete` per grasp, on the
 //      same sampled grasps of the 3D corpus.
 //   usage: fcv_bench_ponce [--m-max M] [--block-m-max B] [--grasps K]
-//     (projections for m = 3…M, default 8; the block elimination for m ≤ B, default 3 (about 26 s at m = 3);
+//     (projections for m = 3…M, default 8; the block elimination for m ≤ B, default 4 (4 s at m = 3, 20 s at m = 4);
 //      K grasps per solid, default 200)
 #include <cstdio>
 #include <cstdlib>
@@ -41,7 +41,7 @@ std::array<ponce::FaceVertices, 4> tetrahedron_faces() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int m_max = 8, block_max = 3;
+  int m_max = 8, block_max = 4;
   std::uint64_t per = 200;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--m-max") && i + 1 < argc) m_max = std::atoi(argv[++i]);

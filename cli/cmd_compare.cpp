@@ -14,7 +14,7 @@ namespace fcv::cli {
 namespace {
 
 struct CompareArgs {
-  std::string file, methods, oracle, json, certificates, geometry, verdicts;
+  std::string file, methods, oracle, json, certificates, claim_certificates, geometry, verdicts;
   ExternalArgs external;
   std::uint64_t sample = 0, seed = 1;
   bool check = false;
@@ -31,6 +31,25 @@ int report_checks(const CompareResult& r, const CompareOptions& co, const Compar
     if (rc != 0) {
       std::fprintf(stderr, "fcv: BUG: scripts/check_certificates.py rejects the certificates in %s (exit %d)\n",
                    co.certificates.c_str(), rc);
+      status = 1;
+    }
+  }
+  for (const auto& mr : r.methods) {
+    if (mr.claim_certificates.empty()) continue;
+    std::fprintf(stderr, "fcv: %s: %llu claims of FC with certificates in %s (%llu refuted by the oracle, in %s)\n",
+                 mr.method->name().c_str(), static_cast<unsigned long long>(mr.fc), mr.claim_certificates.c_str(),
+                 static_cast<unsigned long long>(mr.false_positive), mr.refuted_certificates.c_str());
+    if (!a.check) continue;
+    std::fflush(stdout);
+    // the claims must pass the independent checker; the refuted ones must all fail it (else the oracle is wrong)
+    const int rc = run_peer_script("check_certificates.py", {mr.claim_certificates, "--contacts", cs.file, "--quiet"});
+    const int rr = run_peer_script("check_certificates.py",
+                                   {mr.refuted_certificates, "--contacts", cs.file, "--quiet", "--expect-invalid"});
+    if (rc != 0 || rr != 0) {
+      std::fprintf(stderr, "fcv: BUG: scripts/check_certificates.py %s (exit %d)\n",
+                   rc != 0 ? ("rejects the claim certificates in " + mr.claim_certificates).c_str()
+                           : ("accepts a refuted claim's certificate in " + mr.refuted_certificates).c_str(),
+                   rc != 0 ? rc : rr);
       status = 1;
     }
   }
@@ -55,12 +74,15 @@ int run_compare(const CompareArgs& a, const Common& common) {
   if (!a.geometry.empty()) geometry = read_contacts_file(a.geometry);
   if (cs.dim != 3 && !a.certificates.empty())
     throw UsageError("--certificates is for dim-3 contacts (the certificates of the oracle 'complete')");
+  if (cs.dim != 3 && !a.claim_certificates.empty())
+    throw UsageError("--claim-certificates is for dim-3 contacts (seed 004's exact sufficient tests)");
   CompareOptions co;
   co.sample = a.sample;
   co.seed = a.seed;
   co.oracle = a.oracle;  // "": the domain's judge
   co.progress = !common.quiet;
   co.certificates = a.certificates;
+  co.claim_certificates = a.claim_certificates;
   co.check_oracles = a.check;
   co.geometry = a.geometry.empty() ? nullptr : &geometry;
   co.keep_verdicts = !a.verdicts.empty();
@@ -91,6 +113,8 @@ void add_compare(CLI::App& app, Commands& c) {
   s->add_option("--sample", a->sample, "K distinct quadruples drawn with a fixed seed instead of all C(n,4)");
   s->add_option("--seed", a->seed, "the sample's seed");
   s->add_option("--certificates", a->certificates, "3D: write the oracle's certificates (JSON) to this file");
+  s->add_option("--claim-certificates", a->claim_certificates,
+                "3D: write the certificate of every FC claim of each method that certifies its claims to DIR/NAME.json");
   s->add_flag("--check-oracles", a->check, "cross-check every exact path on the queries (a disagreement: exit 1)");
   s->add_option("--geometry", a->geometry, "the object's exact geometry: the third reference (docs/exact-geometry.md)");
   Common& common = c.common_for("compare");

@@ -1,42 +1,66 @@
-// cli/cmd_enumerate.cpp — `fcv enumerate FILE --method NAME --out OUT` (the FC quadruples as a quadruple list,
-// docs/formats.md §Quadruple lists) and `fcv classify FILE --method NAME --quads QFILE` (one verdict per listed
-// quadruple).
+// cli/cmd_enumerate.cpp — `fcv enumerate FILE --method NAME --out OUT [--format text|bin]` (the FC quadruples as a
+// quadruple list, docs/formats.md §Quadruple lists) and `fcv classify FILE --method NAME --quads QFILE` (one verdict
+// per listed quadruple; either form of list).
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 
 #include "cli/commands.hpp"
 #include "harness/compare.hpp"
 #include "harness/progress.hpp"
 #include "model/contacts_io.hpp"
+#include "model/quad_list_io.hpp"
 
 namespace fcv::cli {
 
 namespace {
 
 struct EnumerateArgs {
-  std::string file, method, out, quads;
+  std::string file, method, out, quads, format = "text";
   ExternalArgs external;
 };
 
-// Streamed: quadruples arrive grouped by anchor (i, j) in lexicographic order; each group is sorted and written.
+// The (k, l) pairs of one anchor, each one key k·2³² + l, in increasing order: two counting-sort passes (by l, then
+// stably by k: O(size + n)) for a large group, a comparison sort for a small one. FINDINTS' range searches report a
+// group's pairs bucket by bucket, in no index order; a comparison sort took half of the enumeration's time.
+void sort_pairs(std::vector<std::uint64_t>& kl, std::vector<std::uint64_t>& tmp, std::vector<std::uint32_t>& cnt,
+                std::uint32_t n) {
+  if (kl.size() * 8 < n || kl.size() < 64) {
+    std::sort(kl.begin(), kl.end());
+    return;
+  }
+  tmp.resize(kl.size());
+  auto pass = [&](const std::vector<std::uint64_t>& from, std::vector<std::uint64_t>& to, int shift) {
+    cnt.assign(n + 1, 0);
+    for (const std::uint64_t x : from) ++cnt[static_cast<std::uint32_t>(x >> shift) + 1];
+    for (std::uint32_t v = 0; v < n; ++v) cnt[v + 1] += cnt[v];
+    for (const std::uint64_t x : from) to[cnt[static_cast<std::uint32_t>(x >> shift)]++] = x;
+  };
+  pass(kl, tmp, 0);
+  pass(tmp, kl, 32);
+}
+
+// Streamed: quadruples arrive grouped by anchor (i, j) in lexicographic order; each group's (k, l) pairs are sorted
+// and written.
 template <class Write>
 void enumerate_stream(const Method& m, const ContactSet& cs, bool progress, Write& write) {
-  (void)run_method_check(m, cs);
+  (void)run_method_check(m, cs, false);
   struct Ctx {
-    std::vector<Quad> group;
+    std::uint32_t i = 0, j = 0, n = 0;
+    std::vector<std::uint64_t> kl, tmp;
+    std::vector<std::uint32_t> cnt;
     Write* w;
     void flush() {
-      std::sort(group.begin(), group.end());
-      for (const auto& q : group) (*w)(q);
-      group.clear();
+      sort_pairs(kl, tmp, cnt, n);
+      for (const std::uint64_t x : kl) (*w)(Quad{i, j, static_cast<std::uint32_t>(x >> 32), static_cast<std::uint32_t>(x)});
+      kl.clear();
     }
-  } ctx{{}, &write};
+  } ctx{0, 0, static_cast<std::uint32_t>(cs.size()), {}, {}, {}, &write};
   QuadSink sink{[](void* c, const Quad& q) {
                   auto* x = static_cast<Ctx*>(c);
-                  if (!x->group.empty() && (x->group.back()[0] != q[0] || x->group.back()[1] != q[1])) x->flush();
-                  x->group.push_back(q);
+                  if (!x->kl.empty() && (x->i != q[0] || x->j != q[1])) x->flush();
+                  x->i = q[0], x->j = q[1];
+                  x->kl.push_back(std::uint64_t{q[2]} << 32 | q[3]);
                 },
                 &ctx};
   ProgressPrinter pp(m.name(), progress);
@@ -48,7 +72,7 @@ void enumerate_stream(const Method& m, const ContactSet& cs, bool progress, Writ
 // ones are counted on stderr, never listed as FC or silently dropped.
 template <class Write>
 void enumerate_batches(const Method& m, const ContactSet& cs, bool progress, Write& write) {
-  (void)run_method_check(m, cs);
+  (void)run_method_check(m, cs, false);
   ProgressPrinter pp(m.name(), progress);
   const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
   const std::uint64_t total = quad_count(n);
@@ -82,16 +106,10 @@ void enumerate_batches(const Method& m, const ContactSet& cs, bool progress, Wri
 int run_enumerate(const EnumerateArgs& a, const Common& common) {
   const ContactSet cs = read_contacts_file(a.file);
   const Method& m = method_or_spec(a.method, a.external);
-  std::ofstream f(a.out, std::ios::binary);
-  if (!f) throw InputError(a.out, 0, "cannot write file");
+  if (a.format != "text" && a.format != "bin") throw UsageError("--format is text or bin, not '" + a.format + "'");
   const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
-  std::uint64_t count = 0;
-  char line[64];
-  auto write = [&](const Quad& q) {
-    const int len = std::snprintf(line, sizeof line, "%u %u %u %u\n", q[0], q[1], q[2], q[3]);
-    f.write(line, len);
-    ++count;
-  };
+  QuadListWriter out(a.out, n, a.format == "bin" ? QuadListFormat::Binary : QuadListFormat::Text);
+  auto write = [&out](const Quad& q) { out.put(q); };
   if (m.enumerate) {
     enumerate_stream(m, cs, !common.quiet, write);
   } else if (!m.decide_all) {
@@ -104,39 +122,10 @@ int run_enumerate(const EnumerateArgs& a, const Common& common) {
           for (std::uint32_t l = k + 1; l < n; ++l)
             if (v.get(quad_rank(Quad{i, j, k, l}))) write(Quad{i, j, k, l});
   }
-  if (!f) throw InputError(a.out, 0, "cannot write file");
+  out.close();
   std::fprintf(stderr, "fcv: %s: %llu FC quadruples of %llu written to %s\n", m.name().c_str(),
-               static_cast<unsigned long long>(count), static_cast<unsigned long long>(quad_count(n)), a.out.c_str());
+               static_cast<unsigned long long>(out.count()), static_cast<unsigned long long>(quad_count(n)), a.out.c_str());
   return 0;
-}
-
-std::vector<Quad> read_quads(const std::string& path, std::uint32_t n) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, 0, "cannot open file");
-  std::vector<Quad> qs;
-  std::string line;
-  long ln = 0;
-  while (std::getline(f, line)) {
-    ++ln;
-    auto hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    std::istringstream ss(line);
-    std::vector<long long> v;
-    std::string tok;
-    while (ss >> tok) {
-      if (tok.empty() || tok.size() > 9 || tok.find_first_not_of("0123456789") != std::string::npos)
-        throw InputError(path, ln, "bad index '" + tok.substr(0, 20) + "'");
-      v.push_back(std::stoll(tok));
-    }
-    if (v.empty()) continue;
-    if (v.size() != 4) throw InputError(path, ln, "a quadruple line has 4 indices, this one " + std::to_string(v.size()));
-    for (auto x : v)
-      if (x >= n) throw InputError(path, ln, "index " + std::to_string(x) + " out of range (n = " + std::to_string(n) + ")");
-    if (!(v[0] < v[1] && v[1] < v[2] && v[2] < v[3])) throw InputError(path, ln, "indices must satisfy i < j < k < l");
-    qs.push_back(Quad{static_cast<std::uint32_t>(v[0]), static_cast<std::uint32_t>(v[1]),
-                      static_cast<std::uint32_t>(v[2]), static_cast<std::uint32_t>(v[3])});
-  }
-  return qs;
 }
 
 int run_classify(const EnumerateArgs& a) {
@@ -146,7 +135,7 @@ int run_classify(const EnumerateArgs& a) {
   if (!domain_accepts(m.info.domain, cs))
     throw UsageError("method '" + m.name() + "' takes " +
                      (m.spatial() ? "spatial contacts (dim 3)" : "planar frictionless contacts"));
-  const auto qs = read_quads(a.quads, static_cast<std::uint32_t>(cs.size()));
+  const auto qs = read_quad_list(a.quads, static_cast<std::uint32_t>(cs.size()));
   std::vector<Verdict> v;
   m.decide(cs, qs, v);
   std::string out;
@@ -170,6 +159,8 @@ void add_enumerate(CLI::App& app, Commands& c) {
   s->add_option("--method", a->method, "the method that decides: a name, or plugin:NAME=PATH / cmd:NAME=COMMAND")->required();
   add_declare(s, a->external);
   s->add_option("--out", a->out, "the quadruple list to write")->required();
+  s->add_option("--format", a->format, "text (i j k l per line) or bin (docs/formats.md §Quadruple lists)")
+      ->capture_default_str();
   Common& common = c.common_for("enumerate");
   add_common(s, common, false);
   c.runners["enumerate"] = [a, &common] { return run_enumerate(*a, common); };
@@ -182,7 +173,7 @@ void add_classify(CLI::App& app, Commands& c) {
   s->add_option("FILE", a->file, "a contacts file")->required();
   s->add_option("--method", a->method, "the method that decides: a name, or plugin:NAME=PATH / cmd:NAME=COMMAND")->required();
   add_declare(s, a->external);
-  s->add_option("--quads", a->quads, "a quadruple list (i j k l per line)")->required();
+  s->add_option("--quads", a->quads, "a quadruple list (text, i j k l per line, or binary)")->required();
   s->add_option("--out", a->out, "write here instead of stdout");
   Common& common = c.common_for("classify");
   add_common(s, common, false);

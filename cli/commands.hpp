@@ -22,6 +22,7 @@ struct Common {
   bool quiet = false;
   bool no_timing = false;
   unsigned threads = 0;  // 0: the hardware's
+  std::string max_memory;  // --max-memory SIZE ("": the machine's physical memory)
 };
 
 struct Commands {

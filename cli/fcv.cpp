@@ -17,6 +17,7 @@
 #include "harness/regions.hpp"
 #include "harness/external.hpp"
 #include "model/contacts_io.hpp"
+#include "support/memory.hpp"
 #include "support/parallel.hpp"
 
 namespace fcv::cli {
@@ -71,6 +72,8 @@ void add_common(CLI::App* c, Common& o, bool timing) {
   c->add_flag("--quiet", o.quiet, "no progress lines on stderr")->multi_option_policy(CLI::MultiOptionPolicy::Throw);
   c->add_option("--threads", o.threads, "threads of the parallel loops (default: the hardware's)")
       ->check(CLI::Range(1u, 1024u));
+  c->add_option("--max-memory", o.max_memory,
+                "memory for the verdict vectors of all-quadruple runs, e.g. 4G (default: the physical memory)");
   if (timing)
     c->add_flag("--no-timing", o.no_timing, "leave times out of the outputs (same input, same bytes)")
         ->multi_option_policy(CLI::MultiOptionPolicy::Throw);
@@ -131,6 +134,14 @@ int run(int argc, char** argv) {
   for (CLI::App* sub : app.get_subcommands()) {
     const Common* c = cmds.common_of(sub->get_name());
     if (c && c->threads) fcv::set_threads(c->threads);
+    if (c && !c->max_memory.empty()) {
+      const auto b = fcv::parse_size(c->max_memory);
+      if (!b) {
+        std::fprintf(stderr, "fcv: --max-memory: '%s' is not a size (e.g. 4G, 512M, 100000)\n", c->max_memory.c_str());
+        return 2;
+      }
+      fcv::set_memory_limit(*b);
+    }
     return cmds.run(sub->get_name());
   }
   return 2;

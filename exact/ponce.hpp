@@ -34,7 +34,9 @@ ConcurrentExact ponce_concurrent_exactly(const ponce::PyramidSpec& spec, bool op
 Method make_ponce_concurrent_exact(const ponce::PyramidSpec& spec, bool open);
 
 // Prop. 1 on the pyramids (exact/ponce_prop1_exactly.cpp), CGAL's solver over Q.
-bool ponce_prop1_exactly(const ponce::PyramidSpec& spec, const ContactSet& cs, const Quad& q);
+// With certificate: the JSON object of a claim of FC (docs/formats.md §Certificates), set when it returns true.
+bool ponce_prop1_exactly(const ponce::PyramidSpec& spec, const ContactSet& cs, const Quad& q,
+                         std::string* certificate = nullptr);
 Method make_ponce_prop1_exact(const ponce::PyramidSpec& spec);
 
 }  // namespace fcv::ex

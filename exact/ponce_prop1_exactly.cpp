@@ -2,16 +2,47 @@
 // (algo/ponce_concurrent.hpp) evaluated exactly: edge wrenches of the double edges over GMP rationals (torques
 // exact), max t over Σ λ w = 0, Σ λ = 1, λ ≥ t ≥ 0 by CGAL's exact solver over Q; FC when t* > 0. Contract:
 // sufficient for force closure (and, by Prop. 1 and its converse, FC of these edge wrenches when the contacts are
-// not collinear: the same answer as `linearized-4`, which tests docs/ponce.md's claim).
+// not collinear: the same answer as `linearized-4`, which tests docs/ponce.md's claim). Every claim of FC comes with
+// a certificate in `complete`'s format (the forces of the optimal edge combination).
+#include <sstream>
 #include <stdexcept>
 
 #include "algo/ponce_concurrent.hpp"
 #include "exact/ponce.hpp"
 #include "exact/ponce_lp_exact.hpp"
+#include "model/exact_number.hpp"
 
 namespace fcv::ex {
 
-bool ponce_prop1_exactly(const ponce::PyramidSpec& spec, const ContactSet& cs, const Quad& q) {
+namespace {
+// The certificate of a claim (docs/formats.md §Certificates, complete's format): contact i's force is the optimal
+// combination Σ λ_j e_j of its pyramid's edges. Σ λ w = 0 makes the forces balance and their moments vanish
+// exactly; every λ_j ≥ t* > 0 puts each force strictly inside the pyramid, so inside the round cone when the
+// double edges lie on or in it (scripts/check_certificates.py decides that over Q).
+template <class Solution>
+std::string prop1_certificate(const ponce::PyramidSpec& spec, const Quad& q, const std::vector<std::array<mpq_class, 6>>& w,
+                              const Solution& sol) {
+  const std::size_t per = w.size() / 4;
+  std::vector<mpq_class> lambda;
+  for (auto it = sol.variable_values_begin(); lambda.size() < w.size(); ++it) lambda.push_back(ponce_lp::q_of_quotient(*it));
+  std::ostringstream o;
+  o << "{\"quad\":[" << q[0] << "," << q[1] << "," << q[2] << "," << q[3] << "],\"verdict\":\"fc\",\"stage\":\"ponce-prop1-"
+    << ponce::pyramid_label(spec) << "\",\"forces\":[";
+  for (std::size_t i = 0; i < 4; ++i) {
+    o << (i ? "," : "") << "[";
+    for (int d = 0; d < 3; ++d) {
+      mpq_class f = 0;
+      for (std::size_t j = i * per; j < (i + 1) * per; ++j) f += lambda[j] * w[j][static_cast<std::size_t>(d)];
+      o << (d ? "," : "") << "\"" << rational_string(f) << "\"";
+    }
+    o << "]";
+  }
+  o << "]}";
+  return o.str();
+}
+}  // namespace
+
+bool ponce_prop1_exactly(const ponce::PyramidSpec& spec, const ContactSet& cs, const Quad& q, std::string* certificate) {
   using ponce_lp::gq;
   std::vector<std::array<mpq_class, 6>> w;
   try {
@@ -36,7 +67,9 @@ bool ponce_prop1_exactly(const ponce::PyramidSpec& spec, const ContactSet& cs, c
   lp.set_c(k, CGAL::Gmpq(-1));
   const auto sol = CGAL::solve_linear_program(lp, CGAL::Gmpq());
   if (!sol.is_optimal()) return false;
-  return ponce_lp::q_of_quotient(sol.objective_value()) < 0;
+  if (!(ponce_lp::q_of_quotient(sol.objective_value()) < 0)) return false;
+  if (certificate) *certificate = prop1_certificate(spec, q, w, sol);
+  return true;
 }
 
 Method make_ponce_prop1_exact(const ponce::PyramidSpec& spec) {
@@ -48,6 +81,18 @@ Method make_ponce_prop1_exact(const ponce::PyramidSpec& spec) {
   m.decide = batch_of_verdicts([spec](const ContactSet& cs, const Quad& q) {
     return ponce_prop1_exactly(spec, cs, q) ? Verdict::FC : Verdict::NotFC;
   });
+  m.certify_claims = [spec](const ContactSet& cs, const Quads& qs, int, bool with, CertifiedBatch& out) {
+    out.verdicts.assign(qs.size(), Verdict::NotFC);
+    out.stages.assign(qs.size(), "");
+    out.certificates.clear();
+    std::string cert;
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      if (!ponce_prop1_exactly(spec, cs, qs[i], with ? &cert : nullptr)) continue;
+      out.verdicts[i] = Verdict::FC;
+      out.stages[i] = "ponce-prop1";
+      if (with) out.certificates.push_back(cert);
+    }
+  };
   m.concurrent = true;
   m.batch = 256;
   return m;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <stdexcept>
@@ -17,12 +18,12 @@
 #include "model/exact_number.hpp"
 #include "model/wrench.hpp"
 #include "support/clock.hpp"
+#include "support/memory.hpp"
 #include "support/parallel.hpp"
 
 namespace fcv {
 
 namespace {
-constexpr std::uint64_t kMaxQueries = 4000000000ULL;          // 500 MB per verdict vector
 constexpr std::uint64_t kMaxSpatialAll = 200000000ULL;        // a spatial all-quadruple run lists its quadruples
 constexpr std::size_t kExamplesScanned = 1000;
 
@@ -82,13 +83,40 @@ void set_verdict_bits(const std::vector<Verdict>& vs, std::uint64_t i0, Verdicts
   }
 }
 
+// Where certificates go, entry by entry (docs/formats.md §Certificates: one per line, joined by ",\n"). An oracle's:
+// one per query, all to `main`. A method's claims (one per FC verdict): to `main`, or to `refuted` when the oracle
+// says not FC there (a soundness violation; its certificate cannot be valid, and the checker must reject it).
+struct CertSink {
+  std::ofstream* main = nullptr;
+  std::ofstream* refuted = nullptr;
+  const Verdicts* oracle = nullptr;  // with refuted
+  bool first_main = true, first_refuted = true;
+  void put(std::ofstream& o, bool& first, const std::string& c) {
+    o << (first ? "\n" : ",\n") << c;
+    first = false;
+  }
+  void write(const CertifiedBatch& cb, std::uint64_t i0) {
+    std::size_t c = 0;
+    for (std::size_t k = 0; k < cb.verdicts.size() && c < cb.certificates.size(); ++k) {
+      if (!refuted) {
+        put(*main, first_main, cb.certificates[c++]);
+        continue;
+      }
+      if (cb.verdicts[k] != Verdict::FC) continue;
+      const bool refuted_here = !oracle->fc.get(i0 + k) && !oracle->other.get(i0 + k);
+      if (refuted_here) put(*refuted, first_refuted, cb.certificates[c++]);
+      else put(*main, first_main, cb.certificates[c++]);
+    }
+  }
+};
+
 // The verdicts of a method on the queries, batch by batch (a certifying oracle: with stages and certificates).
 void decide_batches(const Method& m, const ContactSet& cs, const Queries& qs, const CompareOptions& opt,
-                    const std::string& label, Verdicts& v, std::ofstream* certs) {
+                    const std::string& label, Verdicts& v, CertSink* certs, const Certify* cf) {
   ProgressPrinter pp(label, opt.progress);
   v.fc = BitVec(qs.count);
   v.other = BitVec(qs.count);
-  const bool certify = static_cast<bool>(m.certify);
+  const bool certify = cf != nullptr;
   const std::size_t chunk = certify ? 4096 : m.batch;
   if (!certify && m.concurrent && chunk % 64 == 0) {  // batches at once, each into its own words
     const std::uint64_t chunks = (qs.count + chunk - 1) / chunk;
@@ -113,34 +141,34 @@ void decide_batches(const Method& m, const ContactSet& cs, const Queries& qs, co
   }
   std::vector<Quad> batch;
   CertifiedBatch cb;
-  bool first = true;
   for (std::uint64_t i0 = 0; i0 < qs.count; i0 += chunk) {
     const std::uint64_t i1 = std::min<std::uint64_t>(qs.count, i0 + chunk);
     qs.slice(i0, i1, batch);
-    if (certify) m.certify(cs, batch, opt.oracle_max_bits, certs != nullptr, cb);
+    if (certify) (*cf)(cs, batch, opt.oracle_max_bits, certs != nullptr, cb);
     else m.decide(cs, batch, cb.verdicts);
     if (cb.verdicts.size() != batch.size())
       throw std::runtime_error("method '" + m.name() + "' answered the wrong number of grasps");
     set_verdict_bits(cb.verdicts, i0, v);
-    if (certify) v.stages.insert(v.stages.end(), cb.stages.begin(), cb.stages.end());
-    if (certs)
-      for (const auto& c : cb.certificates) *certs << (first ? "\n" : ",\n") << c, first = false;
+    if (m.certify) v.stages.insert(v.stages.end(), cb.stages.begin(), cb.stages.end());
+    if (certs) certs->write(cb, i0);
     pp.hook()(i1, qs.count);
   }
 }
 
-// All verdicts: the whole-set run when the method has one and cannot fail, batches otherwise.
+// All verdicts: the whole-set run when the method has one and cannot fail, batches otherwise. A certifying oracle
+// runs its certify(); a method whose claims are asked for (certs, and no certify) its certify_claims().
 Verdicts verdicts(const Method& m, const ContactSet& cs, const Queries& qs, const CompareOptions& opt,
-                  double* seconds, std::ofstream* certs = nullptr, const std::string& label = "") {
+                  double* seconds, CertSink* certs = nullptr, const std::string& label = "") {
   run_method_check(m, cs, qs.all());
   Verdicts v;
-  if (qs.all() && m.decide_all && !m.can_fail && !m.certify) {
+  const Certify* cf = m.certify ? &m.certify : certs && m.certify_claims ? &m.certify_claims : nullptr;
+  if (qs.all() && m.decide_all && !m.can_fail && !cf) {
     v.fc = run_method(m, cs, opt.progress, seconds);
     v.other = BitVec(qs.count);
     return v;
   }
   const Stopwatch sw;
-  decide_batches(m, cs, qs, opt, label.empty() ? m.name() : label, v, certs);
+  decide_batches(m, cs, qs, opt, label.empty() ? m.name() : label, v, certs, cf);
   if (seconds) *seconds = sw.seconds();
   return v;
 }
@@ -159,13 +187,12 @@ Verdicts run_oracle(const ContactSet& cs, const Queries& qs, const CompareOption
   if (certs) {
     out.open(opt.certificates, std::ios::binary);
     if (!out) throw std::runtime_error("cannot write " + opt.certificates);
-    out << "{\"input\":{\"file\":" << Json::quote(cs.file) << ",\"object\":" << Json::quote(cs.object) << ",\"dim\":3,\"n\":"
-        << cs.size() << ",\"mu\":" << mu_text(cs.mu) << "},\"mu\":\"" << rational_string(exact_q(cs.mu))
-        << "\",\"certificates\":[";
+    out << certificate_file_head(cs);
   }
-  Verdicts v = verdicts(*r.oracle, cs, qs, opt, &r.oracle_seconds, certs ? &out : nullptr);
+  CertSink sink{&out};
+  Verdicts v = verdicts(*r.oracle, cs, qs, opt, &r.oracle_seconds, certs ? &sink : nullptr);
   if (certs) {
-    out << "\n]}\n";
+    out << certificate_file_tail();
     if (!out) throw std::runtime_error("cannot write " + opt.certificates);
   }
   r.oracle_fc = v.fc.count();
@@ -181,7 +208,31 @@ Verdicts run_oracle(const ContactSet& cs, const Queries& qs, const CompareOption
   return v;
 }
 
+// An all-quadruple compare holds at its peak the oracle's two verdict vectors, the judged method's two, one exact
+// evaluation (attribution), the third reference's two, the float-wrench references, and with keep_verdicts two per
+// method: refused before any work when that exceeds memory_limit() (--max-memory).
+void check_memory(const ContactSet& cs, const std::vector<const Method*>& ms, const CompareOptions& opt, std::uint64_t q) {
+  std::uint64_t vectors = 5 + (opt.geometry ? 2 : 0) + (opt.keep_verdicts ? 2 * ms.size() : 0);
+  for (const Method* m : ms) vectors += m->rounded_wrenches ? 1 : 0;
+  const std::uint64_t need = vectors * verdict_bytes(q);
+  if (need <= memory_limit()) return;
+  throw std::invalid_argument(std::to_string(cs.size()) + " contacts give " + std::to_string(q) +
+                              " quadruples: this compare keeps up to " + std::to_string(vectors) + " verdict vectors of " +
+                              size_text(verdict_bytes(q)) + " (" + size_text(need) + "), more than --max-memory " +
+                              size_text(memory_limit()) + " allows (a larger --max-memory, or --sample K)");
+}
+
 }  // namespace
+
+std::uint64_t verdict_bytes(std::uint64_t quads) { return (quads + 63) / 64 * 8; }
+
+std::string certificate_file_head(const ContactSet& cs) {
+  return "{\"input\":{\"file\":" + Json::quote(cs.file) + ",\"object\":" + Json::quote(cs.object) + ",\"dim\":3,\"n\":" +
+         std::to_string(cs.size()) + ",\"mu\":" + mu_text(cs.mu) + "},\"mu\":\"" + rational_string(exact_q(cs.mu)) +
+         "\",\"certificates\":[";
+}
+
+std::string certificate_file_tail() { return "\n]}\n"; }
 
 std::uint64_t MethodResult::faults() const {
   switch (method->info.contract) {
@@ -217,9 +268,10 @@ std::uint64_t run_method_check(const Method& m, const ContactSet& cs, bool all_q
     throw std::invalid_argument("method '" + m.name() + "' takes spatial contacts (dim 3)");
   const std::uint64_t q = quad_count(cs.size());
   if (!all_quadruples) return q;
-  if (q > kMaxQueries)
-    throw std::invalid_argument(std::to_string(cs.size()) + " contacts give " + std::to_string(q) +
-                                " quadruples; an all-quadruple run takes at most " + std::to_string(kMaxQueries));
+  if (verdict_bytes(q) > memory_limit())
+    throw std::invalid_argument(std::to_string(cs.size()) + " contacts give " + std::to_string(q) + " quadruples: one " +
+                                "verdict vector of them takes " + size_text(verdict_bytes(q)) + ", more than --max-memory " +
+                                size_text(memory_limit()) + " allows (a larger --max-memory, or --sample K)");
   return q;
 }
 
@@ -520,6 +572,28 @@ void walk_faults(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, co
   if (boundary && mr.boundary_faults) boundary_examples(mr, v, *boundary, qs, opt);
 }
 
+// A method's verdicts; with opt.claim_certificates and a method that certifies its claims, the certificate of each
+// claim of FC goes to DIR/NAME.json (docs/formats.md §Certificates), or to DIR/NAME.refuted.json where the oracle
+// says not FC; mr.claim_certificates and mr.refuted_certificates name them.
+Verdicts method_verdicts(const Method& m, const ContactSet& cs, const Queries& qs, const CompareOptions& opt,
+                         const Verdicts& oracle, MethodResult& mr) {
+  if (opt.claim_certificates.empty() || !m.certify_claims) return verdicts(m, cs, qs, opt, &mr.seconds);
+  std::filesystem::create_directories(opt.claim_certificates);
+  const std::filesystem::path dir(opt.claim_certificates);
+  mr.claim_certificates = (dir / (m.name() + ".json")).string();
+  mr.refuted_certificates = (dir / (m.name() + ".refuted.json")).string();
+  std::ofstream out(mr.claim_certificates, std::ios::binary), ref(mr.refuted_certificates, std::ios::binary);
+  if (!out || !ref) throw std::runtime_error("cannot write " + (out ? mr.refuted_certificates : mr.claim_certificates));
+  out << certificate_file_head(cs);
+  ref << certificate_file_head(cs);
+  CertSink sink{&out, &ref, &oracle};
+  Verdicts v = verdicts(m, cs, qs, opt, &mr.seconds, &sink);
+  out << certificate_file_tail();
+  ref << certificate_file_tail();
+  if (!out || !ref) throw std::runtime_error("cannot write " + (out ? mr.refuted_certificates : mr.claim_certificates));
+  return v;
+}
+
 // One method, start to end.
 MethodResult judge(const Method& m, const ContactSet& cs, const Queries& qs, const Verdicts& oracle,
                    const Truth* truth, const BitVec* boundary, const CompareOptions& opt, CompareResult& r,
@@ -528,7 +602,7 @@ MethodResult judge(const Method& m, const ContactSet& cs, const Queries& qs, con
   mr.method = &m;
   notes.reset();
   const bool is_oracle = &m == r.oracle;
-  const Verdicts v = is_oracle ? oracle : verdicts(m, cs, qs, opt, &mr.seconds);
+  const Verdicts v = is_oracle ? oracle : method_verdicts(m, cs, qs, opt, oracle, mr);
   if (is_oracle) mr.seconds = r.oracle_seconds;
   else if (m.info.tier != Tier::Float) notes.note(m.name());
   const BitVec* bd = m.info.boundary != Boundary::Undeclared ? boundary : nullptr;
@@ -562,6 +636,7 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
   const std::vector<const Method*> ms = resolve(cs, names, opt, r);
   std::vector<Quad> list;
   const Queries qs = choose_queries(cs, opt, r, list);
+  if (qs.all()) check_memory(cs, ms, opt, qs.count);
   StageNotes notes{r};
   const Verdicts oracle = run_oracle(cs, qs, opt, r);
   notes.note(r.oracle->name());

@@ -59,6 +59,9 @@ struct MethodResult {
   std::uint64_t fw_fc = 0, fw_false_positive = 0, fw_false_negative = 0;
   std::map<std::string, std::uint64_t> violations_by_branch;  // filters with an explanation: their faults by branch
   ExactEvaluation exact;                      // filters, on every query (CompareOptions::filters_exactly_everywhere)
+  // CompareOptions::claim_certificates: the files of this method's claims, where the oracle agrees or is undecided,
+  // and where it says not FC (soundness violations: certificates that must fail the checker)
+  std::string claim_certificates, refuted_certificates;
   std::vector<Quad> examples;                 // the first faulting quadruples (lexicographic), for reproduction
   std::vector<bool> example_truth;            // the oracle's verdict on each example (FC or not)
   // against the third reference (CompareOptions::geometry), counted by the contract like the faults
@@ -89,6 +92,9 @@ struct CompareOptions {
   std::uint64_t check_budget = 20000;  // spatial: complete's FC grasps the corrected filter re-decides exactly
   const ContactSet* geometry = nullptr;  // the object's exact geometry: the third reference
   std::string certificates;  // a certifying oracle's certificates go to this file (JSON); "" none
+  // Methods that certify their claims (seed 004's exact sufficient tests): each one's FC claims with certificates go
+  // to DIR/NAME.json, same format; "" none
+  std::string claim_certificates;
   int oracle_max_bits = 256; // a certifying oracle's last precision (complete: 53, 113 or 256)
   // Filters with an exact evaluation: evaluate it on every query (false: only on their faults, for attribution)
   bool filters_exactly_everywhere = true;
@@ -131,10 +137,19 @@ struct CompareResult {
   const MethodResult* result_of(const Method* m) const;  // null when m was not compared
 };
 
+// A certificates file (docs/formats.md §Certificates) of a spatial contact set: the text before the first entry, and
+// after the last (entries are joined by ",\n" and each starts on its own line).
+std::string certificate_file_head(const ContactSet& cs);
+std::string certificate_file_tail();
+
 // Throws std::invalid_argument for unknown/unavailable methods or input they do not take (message for the CLI).
 CompareResult compare(const ContactSet& cs, const std::vector<std::string>& methods, const CompareOptions& opt);
 
-// Throws std::invalid_argument when the method cannot run on this input (unavailable, wrong domain, too large).
+// The bytes of one verdict bit vector of `quads` quadruples.
+std::uint64_t verdict_bytes(std::uint64_t quads);
+
+// Throws std::invalid_argument when the method cannot run on this input (unavailable, wrong domain, or one verdict
+// vector of every quadruple would exceed memory_limit(), support/memory.hpp).
 std::uint64_t run_method_check(const Method& m, const ContactSet& cs, bool all_quadruples = true);
 // All verdicts of one method (FC bits), colex order; checks the method fits the input.
 BitVec run_method(const Method& m, const ContactSet& cs, bool progress, double* seconds = nullptr);

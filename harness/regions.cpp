@@ -29,7 +29,7 @@ const std::vector<RegionAlgorithm>& region_algorithms() {
       {"ponce-projection-gauss-exact", "exact", "Gaussian elimination over Q, CGAL's exact LP"},
       {"ponce-projection-gauss-corrected-exact", "exact", "the corrected Gaussian elimination over Q"},
       {"ponce-projection-contour-exact", "exact", "contour tracking over Q"},
-      {"cdd-block-elimination", "oracle", "cddlib dd_BlockElimination + dd_MatrixCanonicalize over GMP rationals"},
+      {"cdd-block-elimination", "oracle", "cddlib dd_BlockElimination, then ray-shooting redundancy removal, over GMP rationals"},
       {"cdd-vertex-projection", "oracle", "cddlib double description over GMP rationals: P's vertices, projected, their hull"},
       {"ppl-projection", "oracle", "PPL C_Polyhedron, remove_space_dimensions, minimized constraints"},
       {"ponce-regions", "float", "seed 004 §3.3 LP (18 variables, (2') at the 256 box vertices, (5), (6)) on ponce-projection-gauss, Dantzig simplex"},
@@ -302,8 +302,8 @@ struct PatternInputs {
 };
 
 // The reference is PPL's projection (it also gives the vertices of the sample), or cddlib's double description when
-// PPL fails. cddlib's double description always runs beside it (seconds); its block elimination runs when asked for
-// (its redundancy removal takes minutes: exact LPs over GMP).
+// PPL fails. cddlib's double description always runs beside it (seconds, or it declines a large P); its block
+// elimination runs when in the method set (its redundancy removal is exact LPs over GMP: seconds to minutes).
 void run_oracles(const ponce::GraspPolytope<Q>& Pq, const RegionsOptions& opt, PatternResult& pr,
                  orc::Canonical& reference, std::vector<std::vector<Q>>& points) {
   const orc::ProjectionOracle ppl = orc::project_ppl(Pq);  // always: the reference

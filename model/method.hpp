@@ -95,8 +95,8 @@ struct Method {
   Explain explain_exactly;  // optional: the same for the exact evaluation
   Certify certify;          // optional: a certifying oracle (verdicts with certificates)
   // Optional (sufficient exact methods): their verdicts with a certificate for every claim of FC, in the format of
-  // docs/formats.md §Certificates (fc entries only; scripts/check_certificates.py checks them). No CLI command
-  // writes them yet: tests/test_ponce.cpp does.
+  // docs/formats.md §Certificates (fc entries only; scripts/check_certificates.py checks them). `fcv compare
+  // --claim-certificates DIR` writes them.
   Certify certify_claims;
   Failure failure = Failure::SolverFailed;  // what its Failed verdicts are called
   bool can_fail = false;                    // it answers Failed on some inputs (hull or solver errors)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <mutex>
+#include <set>
 
 #include "oracle/projection_oracles.hpp"
 
@@ -48,6 +49,40 @@ void make_primitive(dd_MatrixPtr M) {
       mpq_set(M->matrix[i][j], r[static_cast<std::size_t>(j)].get_mpq_t());
     }
   }
+}
+
+// Every row of a cdd matrix divided by its largest absolute entry (the same half-space). cddlib's GMP linear programs
+// first run in double on the matrix rounded to doubles and only verify the basis found over Q; primitive integer
+// rows of 600-bit entries round to a badly scaled double LP whose criss-cross run gives up after 9000 pivots, and
+// the exact solve starts over (polyhedron-18 at m = 3: shooting 34 s on primitive rows, 8 s on scaled rows).
+void scale_rows(dd_MatrixPtr M) {
+  for (dd_rowrange i = 0; i < M->rowsize; ++i) {
+    mpq_class mx = 0;
+    for (dd_colrange j = 0; j < M->colsize; ++j) mx = std::max(mx, mpq_class(abs(mpq_class(M->matrix[i][j]))));
+    if (sgn(mx) == 0) continue;
+    for (dd_colrange j = 0; j < M->colsize; ++j) {
+      const mpq_class v = mpq_class(M->matrix[i][j]) / mx;
+      mpq_set(M->matrix[i][j], v.get_mpq_t());
+    }
+  }
+}
+
+// R without its repeated rows (the block elimination yields some half-spaces more than once: 789 rows, 689 distinct, for
+// polyhedron-18 at m = 5), which spares each of cddlib's redundancy LPs those rows. R's rows must be primitive.
+dd_MatrixPtr without_repeats(dd_MatrixPtr R) {
+  std::set<std::vector<mpq_class>> seen;
+  dd_rowset rep;
+  set_initialize(&rep, R->rowsize);
+  for (dd_rowrange i = 0; i < R->rowsize; ++i) {
+    std::vector<mpq_class> r;
+    for (dd_colrange j = 0; j < R->colsize; ++j) r.emplace_back(R->matrix[i][j]);
+    r.emplace_back(set_member(i + 1, R->linset) ? 1 : 0);
+    if (!seen.insert(std::move(r)).second) set_addelem(rep, i + 1);
+  }
+  dd_MatrixPtr K = dd_MatrixSubmatrix(R, rep);
+  set_free(rep);
+  dd_FreeMatrix(R);
+  return K;
 }
 
 // P's rows as a cdd H-matrix: cdd row (c, g) is c + g·x ≥ 0; ours A x + b ≤ 0 → (−b, −A), primitive.
@@ -185,6 +220,8 @@ ProjectionOracle project_cdd(const ponce::GraspPolytope<mpq_class>& P) {
     return out;
   }
   make_primitive(R);  // as for the input
+  R = without_repeats(R);
+  scale_rows(R);  // for the linear programs below
   const int first = static_cast<int>(R->colsize) == d + 1 ? 1 + P.k : 1;  // the eliminated columns kept as zeros, or dropped
   if (full_dimensional(R, err)) {
     // an interior point: cddlib's redundancy removal by ray shooting (dd_RedundantRowsViaShooting), several times

@@ -41,16 +41,19 @@ const std::vector<std::string> kConcurrent = {"ponce-concurrent-closed", "ponce-
 
 // The projection cases of the report: the paper's tetrahedron (Fig. 10, Table 1), and four faces of polyhedron-18
 // (two top and two bottom triangles, opposite in pairs: a grasp of the kind of the paper's Fig. 12). Its polytope
-// has thousands of vertices (2642 at m = 3, against the tetrahedron's 12), so PPL takes the projection-cone route,
-// and that route's cost bounds its m: 5 s at m = 3, 23 s at m = 4, 157 s at m = 5, 946 s at m = 6 (Table 1's range).
-// The exact regions LP (CGAL over the exact projection's box rows) runs on the tetrahedron at m = 3 only: on
-// polyhedron-18 it had not finished after minutes.
+// has thousands of vertices (2642 at m = 3, against the tetrahedron's 12), so cddlib's double description declines
+// it and PPL takes the projection-cone route; cddlib's block elimination is its second oracle. Those two routes'
+// cost bounds its m: PPL 5 s at m = 3, 23 s at m = 4, 157 s at m = 5, 946 s at m = 6 (Table 1's range); the block
+// elimination 8 s, 44 s, 147 s, and more at m = 6. On the tetrahedron, cddlib's double description is the second
+// oracle at every m, and the block elimination runs as a third for m ≤ 4 (4 s, 20 s). The exact regions LP (CGAL
+// over the exact projection's box rows) runs on the tetrahedron at m = 3 only: on polyhedron-18 it had not finished
+// after minutes.
 struct RegionCase {
   const char* mesh;
   std::array<int, 4> faces;
   unsigned m_max, block_m_max, corrected_m_max, regions_exact_m_max;
 };
-const RegionCase kRegionCases[] = {{"tetrahedron", {0, 1, 2, 3}, 8, 3, 5, 3}, {"polyhedron-18", {6, 9, 13, 16}, 6, 3, 4, 0}};
+const RegionCase kRegionCases[] = {{"tetrahedron", {0, 1, 2, 3}, 8, 4, 5, 3}, {"polyhedron-18", {6, 9, 13, 16}, 6, 6, 4, 0}};
 
 CompareOptions sample_options(const ReportResult& r) {
   CompareOptions o;

@@ -567,7 +567,7 @@ def compare_mismatches(cmp, doc, contacts, keys, counts, total):
 
 
 def run(json_path, contacts_override=None, quiet=False, use_sympy=False, out=sys.stdout, err=sys.stderr,
-        max_undecided=0, compare_json=None):
+        max_undecided=0, compare_json=None, expect_invalid=False):
     doc = load_certificates(json_path)
     cmp = load_compare_json(compare_json) if compare_json is not None else None
     cpath = locate_contacts(doc, json_path, contacts_override)
@@ -599,7 +599,7 @@ def run(json_path, contacts_override=None, quiet=False, use_sympy=False, out=sys
         print('invalid: file: %s' % m, file=out)
     for m in cmp_mismatches[:MAX_COMPARE_LINES]:
         print('invalid: compare: %s' % m, file=out)
-    for idx, quad, reason in invalid[:MAX_INVALID_LINES]:
+    for idx, quad, reason in ([] if expect_invalid else invalid[:MAX_INVALID_LINES]):
         if quad is None:
             print('invalid: entry %d: %s' % (idx, reason), file=out)
         else:
@@ -607,6 +607,12 @@ def run(json_path, contacts_override=None, quiet=False, use_sympy=False, out=sys
     too_many = counts['undecided'] > max_undecided
     if too_many:
         print('too many undecided: %d > %d (--max-undecided)' % (counts['undecided'], max_undecided), file=out)
+    if expect_invalid:
+        # claims the oracle refuted: every certificate must fail (a valid one would prove the oracle wrong)
+        valid = total - len(invalid)
+        if valid:
+            print('expected every certificate to be invalid: %d of %d are valid' % (valid, total), file=out)
+        return 1 if valid or mismatches or cmp_mismatches else 0
     return 1 if invalid or mismatches or cmp_mismatches or too_many else 0
 
 
@@ -629,6 +635,8 @@ def main(argv=None):
                          'exactly its queries')
     ap.add_argument('--max-undecided', metavar='N', type=_count_arg, default=0,
                     help='fail when more than N certificates are "undecided" (default 0)')
+    ap.add_argument('--expect-invalid', action='store_true',
+                    help='succeed only when every certificate is invalid (claims the oracle refuted)')
     ap.add_argument('--quiet', action='store_true', help='no progress on stderr')
     ap.add_argument('--sympy-rank', action='store_true', help='rank every quad with sympy.Matrix.rank')
     args = ap.parse_args(argv)
@@ -636,7 +644,8 @@ def main(argv=None):
         sys.set_int_max_str_digits(0)  # exact rationals may have long numerators
     try:
         return run(args.certificates, args.contacts, args.quiet, args.sympy_rank,
-                   max_undecided=args.max_undecided, compare_json=args.compare_json)
+                   max_undecided=args.max_undecided, compare_json=args.compare_json,
+                   expect_invalid=args.expect_invalid)
     except (InputError, InternalError) as e:
         print('check_certificates: %s' % e, file=sys.stderr)
         return 2

@@ -8,8 +8,12 @@
     v.verdicts['naive']  # uint8 array, one per query: 0 not FC, 1 FC, 2 failed, 3 undecided (the oracle only)
     v.quads            # (queries, 4) uint32 array of contact indices (all-quadruple runs: generated, colex order)
 
-As a command: `fcv_verdicts.py FILE` prints one line per column with its counts. Errors: `fcv: FILE:0: message`
-on stderr, exit 2.
+It also reads the binary quadruple lists of `fcv enumerate --format bin` (docs/formats.md §Quadruple lists):
+
+    q = fcv_verdicts.read_quads('fc.bin')   # QuadList: .n, and .quads, a (count, 4) uint16/uint32 array (memory-mapped)
+
+As a command: `fcv_verdicts.py FILE` prints one line per column with its counts (a quadruple list: n and the
+count). Errors: `fcv: FILE:0: message` on stderr, exit 2.
 """
 import struct
 import sys
@@ -18,6 +22,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 MAGIC = b'FCVVERD1'
+QUADS_MAGIC = b'FCVQUAD1'
+INCOMPLETE = 2 ** 64 - 1
 NAMES = {0: 'not-fc', 1: 'fc', 2: 'failed', 3: 'undecided'}
 
 
@@ -84,11 +90,48 @@ def read(path):
     return v
 
 
+@dataclass
+class QuadList:
+    n: int
+    quads: np.ndarray  # (count, 4), i < j < k < l per row, rows in lexicographic order
+
+
+def read_quads(path):
+    """A binary quadruple list, its quadruples memory-mapped (no copy of a file of billions of rows)."""
+    with open(path, 'rb') as f:
+        head = f.read(32)
+    if head[:8] != QUADS_MAGIC:
+        raise FormatError('not a binary quadruple list (no FCVQUAD1 magic)')
+    if len(head) < 32:
+        raise FormatError('truncated header')
+    version, width, n, count = struct.unpack_from('<IIQQ', head, 8)
+    if version != 1:
+        raise FormatError('version %d (this reader knows 1)' % version)
+    if width not in (2, 4):
+        raise FormatError('index width %d (2 or 4)' % width)
+    if count == INCOMPLETE:
+        raise FormatError('incomplete file (its writer did not finish)')
+    import os
+    size = os.path.getsize(path)
+    if size != 32 + 4 * width * count:
+        raise FormatError('%d bytes; the header announces %d' % (size, 32 + 4 * width * count))
+    if count == 0:
+        return QuadList(n, np.zeros((0, 4), dtype='<u%d' % width))
+    q = np.memmap(path, dtype='<u%d' % width, mode='r', offset=32, shape=(count, 4))
+    return QuadList(n, q)
+
+
 def main(argv):
     if len(argv) != 2:
         print('usage: fcv_verdicts.py FILE', file=sys.stderr)
         return 2
     try:
+        with open(argv[1], 'rb') as f:
+            is_quads = f.read(8) == QUADS_MAGIC
+        if is_quads:
+            q = read_quads(argv[1])
+            print('%s: quadruple list, n %d, %d quadruples' % (argv[1], q.n, len(q.quads)))
+            return 0
         v = read(argv[1])
     except (OSError, FormatError) as e:
         print('fcv: %s:0: %s' % (argv[1], e), file=sys.stderr)

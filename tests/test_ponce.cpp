@@ -182,10 +182,9 @@ int check_claims(const ContactSet& set, const std::vector<Quad>& qs, const std::
   m->certify_claims(cs, qs, 0, true, cb);
   *claims = cb.certificates.size();
   std::ofstream out((dir / "certs.json").string());
-  out << "{\"input\":{\"file\":\"" << cs.file << "\",\"object\":\"" << cs.object << "\",\"dim\":3,\"n\":" << cs.size()
-      << ",\"mu\":" << cs.mu << "},\"mu\":\"" << rational_string(exact_q(cs.mu)) << "\",\"certificates\":[";
+  out << certificate_file_head(cs);
   for (std::size_t i = 0; i < cb.certificates.size(); ++i) out << (i ? ",\n" : "\n") << cb.certificates[i];
-  out << "\n]}\n";
+  out << certificate_file_tail();
   out.close();
   const std::string src = FCV_SOURCE_DIR;
   const std::string cmd = src + "/.venv/bin/python " + src + "/scripts/check_certificates.py " +
@@ -236,9 +235,12 @@ TEST(PonceConcurrent, SufficientTestsAreSoundWithFrictionAndTheirCertificatesChe
     for (std::size_t i = 0; i < qs.size(); ++i)
       if (v[i] == Verdict::FC) { EXPECT_EQ(truth[i], Verdict::FC) << name << " quad " << i; }
   }
-  std::size_t claims = 0;
-  check_claims(cs, qs, "ponce-concurrent-open-exact", &claims);
-  claims_total += claims;
+  for (const char* name : {"ponce-concurrent-open-exact", "ponce-prop1-inscribed-4-exact"}) {
+    std::size_t claims = 0;
+    check_claims(cs, qs, name, &claims);
+    EXPECT_GT(claims, 0u) << name;
+    claims_total += claims;
+  }
   EXPECT_GT(claims_total, 0u);
 }
 

@@ -173,15 +173,21 @@ TEST(PonceProjection, PplRoutesGiveTheSameProjection) {
   EXPECT_GE(compared, 2);
 }
 
-// polyhedron-18 (faces 6, 9, 13, 16; its P has thousands of vertices): PPL takes the projection-cone route,
-// cddlib's double description declines, and cddlib's block elimination and fcv's exact projection give PPL's set.
-TEST(PonceProjection, Polyhedron18ExactProjectionEqualsBothOracles) {
+std::array<ponce::FaceVertices, 4> polyhedron18_faces() {
   const OffMesh poly = read_off_file(std::string(FCV_SOURCE_DIR) + "/corpus/3d/meshes/polyhedron-18.off");
   std::array<ponce::FaceVertices, 4> fv;
   const std::array<int, 4> f = {6, 9, 13, 16};
   for (int i = 0; i < 4; ++i)
     for (int v : poly.faces[static_cast<std::size_t>(f[static_cast<std::size_t>(i)])])
       fv[static_cast<std::size_t>(i)].push_back(poly.vertices[static_cast<std::size_t>(v)]);
+  return fv;
+}
+
+// polyhedron-18 (faces 6, 9, 13, 16; its P has thousands of vertices): PPL takes the projection-cone route,
+// cddlib's double description declines, and cddlib's block elimination and fcv's exact projection give PPL's set
+// (m = 3); at m = 4 (24 s for PPL, 44 s for the block elimination) the block elimination checks fcv's set.
+TEST(PonceProjection, Polyhedron18ExactProjectionEqualsBothOracles) {
+  const auto fv = polyhedron18_faces();
   const auto P = ponce::grasp_polytope<Q>(fv, 0.17632698070846498, ponce::PyramidSpec{3, false, false}, 0);
   const auto ppl = orc::project_ppl(P);
   ASSERT_TRUE(ppl.ok) << ppl.error;
@@ -196,6 +202,12 @@ TEST(PonceProjection, Polyhedron18ExactProjectionEqualsBothOracles) {
   const auto ours = ex::ponce_projection_exactly(P, ponce::ProjectionAlgorithm::GaussCorrected);
   EXPECT_EQ(canonical_of(ours.facets), ppl.facets);
   EXPECT_FALSE(ppl.facets.empty());
+
+  const auto P4 = ponce::grasp_polytope<Q>(fv, 0.17632698070846498, ponce::PyramidSpec{4, false, false}, 0);
+  const auto block4 = orc::project_cdd(P4);
+  ASSERT_TRUE(block4.ok) << block4.error;
+  EXPECT_EQ(block4.facets.size(), 152u);
+  EXPECT_EQ(canonical_of(ex::ponce_projection_exactly(P4, ponce::ProjectionAlgorithm::GaussCorrected).facets), block4.facets);
 }
 
 // Clarkson's final step decides the same predicate as §4.1.1's (each candidate against all the others, CGAL's exact

@@ -62,6 +62,54 @@ def test_tampered_certificates_are_rejected(fcv, tmp_path):
         assert r.returncode == 1, (kind, r.stdout, r.stderr)
 
 
+def test_claim_certificates_of_the_exact_sufficient_tests_pass_the_checker(fcv, tmp_path):
+    # seed 004's exact sufficient tests: one file per method, one fc entry per claim (the JSON's fc count), each
+    # accepted by scripts/check_certificates.py (run by --check-oracles, and here again); a tampered one is rejected
+    out, js = tmp_path / 'claims', tmp_path / 'c.json'
+    methods = ['ponce-concurrent-open-exact', 'ponce-prop1-inscribed-4-exact']
+    r = run(fcv, 'compare', ROOT / 'corpus' / '3d' / 'sphere.contacts', '--methods', ','.join(methods),
+            '--sample', 300, '--claim-certificates', out, '--check-oracles', '--json', js, '--quiet')
+    assert r.returncode == 0, r.stderr
+    rows = {m['name']: m for m in json.loads(js.read_text())['methods']}
+    for name in methods:
+        c = json.loads((out / (name + '.json')).read_text())
+        assert [x['verdict'] for x in c['certificates']] == ['fc'] * rows[name]['fc']
+        assert json.loads((out / (name + '.refuted.json')).read_text())['certificates'] == []
+        assert '%s: %d claims of FC with certificates' % (name, rows[name]['fc']) in r.stderr
+        ok = run(sys.executable, CHECKER, out / (name + '.json'), '--quiet')
+        assert ok.returncode == 0 and 'invalid 0' in ok.stdout, ok.stdout + ok.stderr
+    c = json.loads((out / 'ponce-prop1-inscribed-4-exact.json').read_text())
+    assert c['certificates'], 'the sample should hold claims of Prop. 1'
+    p1 = out / 'ponce-prop1-inscribed-4-exact.json'
+    assert run(sys.executable, CHECKER, p1, '--quiet', '--expect-invalid').returncode == 1  # valid ones: not refuted
+    c['certificates'][0]['forces'][1] = c['certificates'][0]['forces'][0]
+    bad = tmp_path / 'bad.json'
+    bad.write_text(json.dumps(c))
+    assert run(sys.executable, CHECKER, bad, '--quiet').returncode == 1
+    r = run(fcv, 'compare', ROOT / 'corpus' / '2d' / 'hexagon.contacts', '--methods', 'naive', '--claim-certificates',
+            tmp_path / 'x', '--quiet')
+    assert r.returncode == 2 and 'dim-3' in r.stderr
+
+
+def test_refuted_claims_go_apart_and_every_one_fails_the_checker(fcv, tmp_path):
+    # at mu = 0 the closed reading claims frictionless grasps (never FC in 3D): its soundness violations go to
+    # NAME.refuted.json, and --check-oracles demands that the checker rejects every one of them
+    src = (ROOT / 'corpus' / '3d' / 'sphere.contacts').read_text().splitlines()
+    f = tmp_path / 'sphere0.contacts'
+    f.write_text('\n'.join('mu 0x0p+0' if l.startswith('mu ') else l for l in src) + '\n')
+    out, js = tmp_path / 'claims', tmp_path / 'c.json'
+    r = run(fcv, 'compare', f, '--methods', 'ponce-concurrent-closed-exact', '--sample', 300, '--claim-certificates',
+            out, '--check-oracles', '--json', js, '--quiet')
+    assert r.returncode == 0, r.stderr
+    row = json.loads(js.read_text())['methods'][0]
+    refuted = json.loads((out / 'ponce-concurrent-closed-exact.refuted.json').read_text())['certificates']
+    assert row['false_positive'] > 0 and len(refuted) == row['false_positive']
+    assert json.loads((out / 'ponce-concurrent-closed-exact.json').read_text())['certificates'] == []
+    p = out / 'ponce-concurrent-closed-exact.refuted.json'
+    assert run(sys.executable, CHECKER, p, '--quiet').returncode == 1
+    assert run(sys.executable, CHECKER, p, '--quiet', '--expect-invalid').returncode == 0
+
+
 def test_certificates_are_deterministic(fcv, tmp_path):
     (tmp_path / 'a').mkdir()
     (tmp_path / 'b').mkdir()

@@ -1,0 +1,113 @@
+"""Quadruple lists in both forms (docs/formats.md §Quadruple lists): `enumerate --format bin` holds exactly the
+quadruples of the text form, `classify` reads either, scripts/fcv_verdicts.py reads the binary one, every defect of
+a binary file is one `fcv: FILE:LINE:` line with exit 2; no ceiling on n for streaming enumerators; --max-memory."""
+import struct
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, run
+
+sys.path.insert(0, str(ROOT / 'scripts'))
+import fcv_verdicts  # noqa: E402
+
+HEX = ROOT / 'corpus' / '2d' / 'hexagon.contacts'
+
+
+def text_quads(path):
+    rows = [list(map(int, l.split())) for l in path.read_text().splitlines()]
+    return np.array(rows, dtype=np.int64).reshape(-1, 4)
+
+
+@pytest.mark.parametrize('method', ['findints', 'exact', 'qd'])  # a stream, a whole-set run, batches
+def test_binary_enumeration_holds_the_text_one(fcv, tmp_path, method):
+    t, b = tmp_path / 'q.txt', tmp_path / 'q.bin'
+    f = ROOT / 'corpus' / '2d' / 'rectangle-tilted.contacts'
+    r1 = run(fcv, 'enumerate', f, '--method', method, '--out', t, '--quiet')
+    r2 = run(fcv, 'enumerate', f, '--method', method, '--out', b, '--format', 'bin', '--quiet')
+    assert r1.returncode == 0 and r2.returncode == 0, r1.stderr + r2.stderr
+    q = fcv_verdicts.read_quads(b)
+    want = text_quads(t)
+    assert q.n == 200 and q.quads.dtype == np.uint16 and len(want) > 1000
+    assert np.array_equal(q.quads.astype(np.int64), want)
+    assert r1.stderr.split(' written')[0] == r2.stderr.split(' written')[0]  # the same count said
+    head = b.read_bytes()[:32]
+    assert head[:8] == b'FCVQUAD1' and struct.unpack('<IIQQ', head[8:]) == (1, 2, 200, len(want))
+
+
+def test_classify_reads_both_forms_alike(fcv, tmp_path):
+    t, b = tmp_path / 'q.txt', tmp_path / 'q.bin'
+    assert run(fcv, 'enumerate', HEX, '--method', 'findints', '--out', t, '--quiet').returncode == 0
+    assert run(fcv, 'enumerate', HEX, '--method', 'findints', '--out', b, '--format', 'bin', '--quiet').returncode == 0
+    small_t, small_b = tmp_path / 's.txt', tmp_path / 's.bin'
+    rows = t.read_text().splitlines()[::5000]
+    small_t.write_text('\n'.join(rows) + '\n')
+    q = np.array([list(map(int, r.split())) for r in rows], dtype='<u2')
+    small_b.write_bytes(b'FCVQUAD1' + struct.pack('<IIQQ', 1, 2, 200, len(q)) + q.tobytes())
+    a = run(fcv, 'classify', HEX, '--method', 'exact', '--quads', small_t)
+    c = run(fcv, 'classify', HEX, '--method', 'exact', '--quads', small_b)
+    assert a.returncode == 0 and c.returncode == 0, a.stderr + c.stderr
+    assert a.stdout == c.stdout and len(a.stdout.splitlines()) == len(rows)
+
+
+def binary(tmp_path, name, n=200, count=None, quads=((0, 1, 2, 3),), width=2, version=1, extra=b''):
+    q = np.array(quads, dtype='<u%d' % width).reshape(-1, 4)
+    p = tmp_path / name
+    p.write_bytes(b'FCVQUAD1' + struct.pack('<IIQQ', version, width, n, len(q) if count is None else count)
+                  + q.tobytes() + extra)
+    return p
+
+
+def test_defects_of_a_binary_list_are_one_line_each(fcv, tmp_path):
+    cases = [
+        (binary(tmp_path, 'v.bin', version=2), ':0: binary quadruple list: unknown version 2'),
+        (binary(tmp_path, 'w.bin', n=100), ':0: binary quadruple list written for n = 100'),
+        (binary(tmp_path, 'i.bin', count=2 ** 64 - 1), ':0: binary quadruple list is incomplete'),
+        (binary(tmp_path, 's.bin', count=3), ':2: binary quadruple list: 3 quadruples announced, 1 present'),
+        (binary(tmp_path, 'o.bin', quads=((0, 1, 2, 3), (1, 2, 3, 200))), ':2: index 200 out of range (n = 200)'),
+        (binary(tmp_path, 'u.bin', quads=((3, 2, 1, 0),)), ':1: indices must satisfy i < j < k < l'),
+        (binary(tmp_path, 't.bin', extra=b'\0'), ':2: binary quadruple list: bytes after the announced 1'),
+    ]
+    short = tmp_path / 'h.bin'
+    short.write_bytes(b'FCVQUAD1\x01\x00')
+    cases.append((short, ':0: binary quadruple list: header cut short'))
+    w3 = tmp_path / 'w3.bin'
+    w3.write_bytes(b'FCVQUAD1' + struct.pack('<IIQQ', 1, 3, 200, 0))
+    cases.append((w3, ':0: binary quadruple list: index width 3 (2 or 4)'))
+    for path, said in cases:
+        r = run(fcv, 'classify', HEX, '--method', 'exact', '--quads', path)
+        assert r.returncode == 2, (path.name, r.stderr)
+        assert r.stderr.count('\n') == 1 and r.stderr.startswith('fcv: ' + str(path) + said), (path.name, r.stderr)
+    with pytest.raises(fcv_verdicts.FormatError):
+        fcv_verdicts.read_quads(binary(tmp_path, 'p.bin', count=5))
+    good = binary(tmp_path, 'g.bin', quads=((0, 1, 2, 3), (4, 5, 6, 7)))
+    r = run(fcv, 'classify', HEX, '--method', 'exact', '--quads', good)
+    assert r.returncode == 0 and len(r.stdout.splitlines()) == 2
+
+
+def test_enumerate_use_errors(fcv, tmp_path):
+    r = run(fcv, 'enumerate', HEX, '--method', 'findints', '--out', tmp_path / 'x', '--format', 'csv')
+    assert r.returncode == 2 and "--format is text or bin" in r.stderr
+    r = run(fcv, 'enumerate', HEX, '--method', 'findints', '--out', tmp_path / 'no' / 'such' / 'dir' / 'x')
+    assert r.returncode == 2 and r.stderr.count('\n') == 1 and 'cannot write file' in r.stderr
+
+
+def test_streaming_enumeration_has_no_ceiling_on_n(fcv, tmp_path):
+    # 570 contacts: C(570, 4) = 4.35e9 quadruples, above the old all-quadruple ceiling of 4e9; FINDINTS streams them
+    obj = tmp_path / 'big'
+    assert run(sys.executable, ROOT / 'scripts' / 'gen_corpus_2d.py', '--count', 570, obj).returncode == 0
+    r = run(fcv, 'enumerate', obj / 'circle.contacts', '--method', 'findints', '--out', '/dev/null', '--format', 'bin',
+            '--quiet')
+    assert r.returncode == 0, r.stderr
+    assert 'FC quadruples of 4352184270 written' in r.stderr
+
+
+def test_max_memory_refuses_before_the_run_and_says_how_much(fcv):
+    r = run(fcv, 'compare', HEX, '--methods', 'findints,naive', '--max-memory', '10M', '--quiet')
+    assert r.returncode == 2 and r.stderr.count('\n') == 1
+    assert '64684950 quadruples' in r.stderr and 'more than --max-memory 10.0 MiB' in r.stderr
+    r = run(fcv, 'compare', HEX, '--methods', 'findints', '--max-memory', 'lots', '--quiet')
+    assert r.returncode == 2 and "'lots' is not a size" in r.stderr
+    r = run(fcv, 'compare', HEX, '--methods', 'findints', '--max-memory', '1G', '--quiet')
+    assert r.returncode == 0, r.stderr
