@@ -244,8 +244,9 @@ void findints(FindintsWork<T>& ws, std::uint32_t a, std::uint32_t b, Sink& sink)
 // Algorithm 1: FINDINTS for every anchor pair, in lexicographic order (streams) or, with `colex`, in
 // colexicographic order (bit vectors): the same pairs and calls (fcv::for_each_anchor).
 template <class T, bool Corrected, class Sink>
-void algorithm1(const fcv::ContactSet& cs, Sink& sink, const fcv::Progress& progress, bool colex = false) {
+void algorithm1(const fcv::ContactSet& cs, Sink& sink, const fcv::Progress& progress, bool colex = false,
+                fcv::Shard shard = {}) {
   FindintsWork<T> ws(cs);
-  fcv::for_each_anchor(ws.n, colex, progress,
-                       [&](std::uint32_t i, std::uint32_t j) { findints<T, Corrected>(ws, i, j, sink); });
+  fcv::for_each_anchor(
+      ws.n, colex, progress, [&](std::uint32_t i, std::uint32_t j) { findints<T, Corrected>(ws, i, j, sink); }, shard);
 }

@@ -91,8 +91,8 @@ int main(int argc, char** argv) {
       // streamed: the enumerators' own output (a sink that counts and checksums), no bit vector
       std::uint64_t sum = 0;
       QuadSink sink{[](void* c, const Quad& q) { *static_cast<std::uint64_t*>(c) += q[0] ^ (q[3] << 8); }, &sum};
-      const double tfs = best_of(reps, [&] { (*find_method("findints")).enumerate(cs, sink, Progress{}); });
-      const double txs = best_of(reps, [&] { ex::findints_exact_stream(cs, sink, Progress{}); });
+      const double tfs = best_of(reps, [&] { (*find_method("findints")).enumerate(cs, sink, Progress{}, Shard{}); });
+      const double txs = best_of(reps, [&] { ex::findints_exact_stream(cs, sink, Progress{}, Shard{}); });
       t_naive[n].push_back(tn);
       t_fi[n].push_back(tf);
       t_fx[n].push_back(tx);

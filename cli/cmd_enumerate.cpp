@@ -16,9 +16,20 @@ namespace fcv::cli {
 namespace {
 
 struct EnumerateArgs {
-  std::string file, method, out, quads, format = "text";
+  std::string file, method, out, quads, format = "text", shard;
   ExternalArgs external;
 };
+
+// "K/N", 0 ≤ K < N: one shard of the anchors (model/quad.hpp Shard); "" the whole run.
+Shard parse_shard(const std::string& text) {
+  if (text.empty()) return {};
+  unsigned long k = 0, n = 0;
+  char tail = 0;
+  if (text.find_first_not_of("0123456789/") != std::string::npos ||
+      std::sscanf(text.c_str(), "%lu/%lu%c", &k, &n, &tail) != 2 || n == 0 || k >= n || n > 1000000)
+    throw UsageError("--shard is K/N with 0 <= K < N <= 1000000, not '" + text + "'");
+  return {static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(n)};
+}
 
 // The (k, l) pairs of one anchor, each one key k·2³² + l, in increasing order: two counting-sort passes (by l, then
 // stably by k: O(size + n)) for a large group, a comparison sort for a small one. FINDINTS' range searches report a
@@ -43,7 +54,7 @@ void sort_pairs(std::vector<std::uint64_t>& kl, std::vector<std::uint64_t>& tmp,
 // Streamed: quadruples arrive grouped by anchor (i, j) in lexicographic order; each group's (k, l) pairs are sorted
 // and written.
 template <class Write>
-void enumerate_stream(const Method& m, const ContactSet& cs, bool progress, Write& write) {
+void enumerate_stream(const Method& m, const ContactSet& cs, bool progress, Shard shard, Write& write) {
   (void)run_method_check(m, cs, false);
   struct Ctx {
     std::uint32_t i = 0, j = 0, n = 0;
@@ -64,18 +75,19 @@ void enumerate_stream(const Method& m, const ContactSet& cs, bool progress, Writ
                 },
                 &ctx};
   ProgressPrinter pp(m.name(), progress);
-  m.enumerate(cs, sink, pp.hook());
+  m.enumerate(cs, sink, pp.hook(), shard);
   ctx.flush();
 }
 
-// Methods without a whole-set run answer in batches: lexicographic order, FC ones written; the failed or undecided
-// ones are counted on stderr, never listed as FC or silently dropped.
+// Methods without a whole-set run (and every method on a shard) answer in batches: lexicographic order, FC ones
+// written; the failed or undecided ones are counted on stderr, never listed as FC or silently dropped.
 template <class Write>
-void enumerate_batches(const Method& m, const ContactSet& cs, bool progress, Write& write) {
+void enumerate_batches(const Method& m, const ContactSet& cs, bool progress, Shard shard, Write& write) {
   (void)run_method_check(m, cs, false);
   ProgressPrinter pp(m.name(), progress);
   const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
-  const std::uint64_t total = quad_count(n);
+  std::uint64_t total = 0;
+  for_each_anchor(n, false, Progress{}, [&](std::uint32_t, std::uint32_t j) { total += binom(n - 1 - j, 2); }, shard);
   std::vector<Quad> batch;
   std::vector<Verdict> st;
   std::uint64_t undecided = 0, done = 0;
@@ -89,13 +101,14 @@ void enumerate_batches(const Method& m, const ContactSet& cs, bool progress, Wri
     pp.hook()(done, total);
     batch.clear();
   };
-  for (std::uint32_t i = 0; i < n; ++i)
-    for (std::uint32_t j = i + 1; j < n; ++j)
-      for (std::uint32_t k = j + 1; k < n; ++k)
-        for (std::uint32_t l = k + 1; l < n; ++l) {
-          batch.push_back(Quad{i, j, k, l});
-          if (batch.size() == 4096) flush();
-        }
+  auto anchor = [&](std::uint32_t i, std::uint32_t j) {
+    for (std::uint32_t k = j + 1; k < n; ++k)
+      for (std::uint32_t l = k + 1; l < n; ++l) {
+        batch.push_back(Quad{i, j, k, l});
+        if (batch.size() == 4096) flush();
+      }
+  };
+  for_each_anchor(n, false, Progress{}, anchor, shard);
   if (!batch.empty()) flush();
   if (undecided)
     std::fprintf(stderr, "fcv: %s: %llu quadruples undecided (%s), not listed\n", m.name().c_str(),
@@ -110,10 +123,11 @@ int run_enumerate(const EnumerateArgs& a, const Common& common) {
   const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
   QuadListWriter out(a.out, n, a.format == "bin" ? QuadListFormat::Binary : QuadListFormat::Text);
   auto write = [&out](const Quad& q) { out.put(q); };
+  const Shard shard = parse_shard(a.shard);
   if (m.enumerate) {
-    enumerate_stream(m, cs, !common.quiet, write);
-  } else if (!m.decide_all) {
-    enumerate_batches(m, cs, !common.quiet, write);
+    enumerate_stream(m, cs, !common.quiet, shard, write);
+  } else if (!m.decide_all || !shard.all()) {
+    enumerate_batches(m, cs, !common.quiet, shard, write);
   } else {
     const BitVec v = run_method(m, cs, !common.quiet);
     for (std::uint32_t i = 0; i < n; ++i)
@@ -123,8 +137,9 @@ int run_enumerate(const EnumerateArgs& a, const Common& common) {
             if (v.get(quad_rank(Quad{i, j, k, l}))) write(Quad{i, j, k, l});
   }
   out.close();
-  std::fprintf(stderr, "fcv: %s: %llu FC quadruples of %llu written to %s\n", m.name().c_str(),
-               static_cast<unsigned long long>(out.count()), static_cast<unsigned long long>(quad_count(n)), a.out.c_str());
+  std::fprintf(stderr, "fcv: %s: %llu FC quadruples of %llu%s written to %s\n", m.name().c_str(),
+               static_cast<unsigned long long>(out.count()), static_cast<unsigned long long>(quad_count(n)),
+               shard.all() ? "" : (" (shard " + a.shard + ")").c_str(), a.out.c_str());
   return 0;
 }
 
@@ -161,6 +176,8 @@ void add_enumerate(CLI::App& app, Commands& c) {
   s->add_option("--out", a->out, "the quadruple list to write")->required();
   s->add_option("--format", a->format, "text (i j k l per line) or bin (docs/formats.md §Quadruple lists)")
       ->capture_default_str();
+  s->add_option("--shard", a->shard, "K/N: only shard K of N (anchor ranges; the N outputs in order K = 0…N−1 "
+                                     "concatenate to the whole list)");
   Common& common = c.common_for("enumerate");
   add_common(s, common, false);
   c.runners["enumerate"] = [a, &common] { return run_enumerate(*a, common); };

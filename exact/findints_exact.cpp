@@ -55,8 +55,8 @@ class Engine {
 
   // anchors in lexicographic order (streams), or colexicographic (bit vectors; fcv::for_each_anchor)
   template <class Sink>
-  void run(Sink& sink, const Progress& progress, bool colex = false) {
-    for_each_anchor(n_, colex, progress, [&](std::uint32_t i, std::uint32_t j) { findints(i, j, sink); });
+  void run(Sink& sink, const Progress& progress, bool colex = false, Shard shard = {}) {
+    for_each_anchor(n_, colex, progress, [&](std::uint32_t i, std::uint32_t j) { findints(i, j, sink); }, shard);
   }
 
  private:
@@ -276,13 +276,14 @@ void all(const ContactSet& cs, bool faithful, BitVec& out, const Progress& progr
 
 }  // namespace
 
-void findints_exact_enumerate(const ContactSet& cs, bool faithful, const QuadSink& sink, const Progress& progress) {
+void findints_exact_enumerate(const ContactSet& cs, bool faithful, const QuadSink& sink, const Progress& progress,
+                              Shard shard) {
   auto s = [&](std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) { sink(Quad{i, j, k, l}); };
-  Engine(cs, faithful).run(s, progress);
+  Engine(cs, faithful).run(s, progress, false, shard);
 }
 
-void findints_exact_stream(const ContactSet& cs, const QuadSink& sink, const Progress& progress) {
-  findints_exact_enumerate(cs, false, sink, progress);
+void findints_exact_stream(const ContactSet& cs, const QuadSink& sink, const Progress& progress, Shard shard) {
+  findints_exact_enumerate(cs, false, sink, progress, shard);
 }
 
 void findints_exact_all(const ContactSet& cs, BitVec& out, const Progress& progress) { all(cs, false, out, progress); }

@@ -28,10 +28,11 @@
 
 namespace fcv::ex {
 
-void findints_exact_enumerate(const ContactSet& cs, bool faithful, const QuadSink& sink, const Progress& progress);
+void findints_exact_enumerate(const ContactSet& cs, bool faithful, const QuadSink& sink, const Progress& progress,
+                              Shard shard = {});
 void findints_exact_all(const ContactSet& cs, BitVec& out, const Progress& progress);            // corrected
 void findints_faithful_exact_all(const ContactSet& cs, BitVec& out, const Progress& progress);   // faithful
-void findints_exact_stream(const ContactSet& cs, const QuadSink& sink, const Progress& progress);  // corrected
+void findints_exact_stream(const ContactSet& cs, const QuadSink& sink, const Progress& progress, Shard shard);  // corrected
 bool findints_exact_decide(const ContactSet& cs, const Quad& q);
 
 // findints' exact evaluation on one quadruple (Algorithm 1 on its four contacts decides it alone), faithful reading.

@@ -13,9 +13,9 @@ void run_all(const fcv::ContactSet& cs, fcv::BitVec& out, const fcv::Progress& p
   algorithm1<double, kCorrected>(cs, s, progress, /*colex=*/true);
 }
 
-void enumerate(const fcv::ContactSet& cs, const fcv::QuadSink& sink, const fcv::Progress& progress) {
+void enumerate(const fcv::ContactSet& cs, const fcv::QuadSink& sink, const fcv::Progress& progress, fcv::Shard shard) {
   StreamSink s{sink};
-  algorithm1<double, kCorrected>(cs, s, progress);
+  algorithm1<double, kCorrected>(cs, s, progress, false, shard);
 }
 
 bool decide(const fcv::ContactSet& cs, const fcv::Quad& q) {

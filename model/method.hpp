@@ -66,7 +66,7 @@ using BatchDecide = std::function<void(const ContactSet&, const Quads&, std::vec
 using WholeSetRun = std::function<void(const ContactSet&, BitVec&, const Progress&)>;
 using OneQuad = std::function<bool(const ContactSet&, const Quad&)>;
 using Explain = std::function<std::string(const ContactSet&, const Quad&)>;
-using Enumerate = std::function<void(const ContactSet&, const QuadSink&, const Progress&)>;
+using Enumerate = std::function<void(const ContactSet&, const QuadSink&, const Progress&, Shard)>;
 
 // A certifying oracle's run: verdicts, and per grasp the stage that produced its certificate and (when asked) the
 // certificate as a JSON object (docs/formats.md §Certificates).
@@ -90,7 +90,7 @@ struct Method {
   WholeSetRun exactly_all;
   // Optional (planar): the wrenches as this code rounds them (the float-wrench reference, docs/faults.md).
   std::function<std::vector<FloatWrench>(const ContactSet&)> rounded_wrenches;
-  Enumerate enumerate;      // optional: stream the FC quadruples without storing O(n⁴) anything
+  Enumerate enumerate;      // optional: stream the FC quadruples (of one shard) without storing O(n⁴) anything
   Explain explain;          // optional: which test and branch decided a grasp
   Explain explain_exactly;  // optional: the same for the exact evaluation
   Certify certify;          // optional: a certifying oracle (verdicts with certificates)

@@ -217,12 +217,41 @@ struct QuadSink {
   void operator()(const Quad& q) const { fn(ctx, q); }
 };
 
+// A deterministic share of an all-quadruple run (`fcv enumerate --shard K/N`): the anchor pairs (i, j) in
+// lexicographic order, anchor (i, j) weighing its C(n − 1 − j, 2) quadruples, and shard K holding the anchors whose
+// first quadruple has lexicographic position p with ⌊p·N / C(n,4)⌋ = K. The shards partition the anchors; each is a
+// contiguous run of the lexicographic order of quadruples, so the shards' outputs concatenated in order K = 0…N−1
+// are the unsharded output.
+struct Shard {
+  std::uint32_t k = 0, count = 1;
+  bool all() const { return count == 1; }
+  std::uint32_t of(std::uint64_t position, std::uint64_t total) const {
+    return total ? static_cast<std::uint32_t>(static_cast<unsigned __int128>(position) * count / total) : 0;
+  }
+};
+
 // The anchor pairs (i, j), i < j, j + 2 < n, of the FINDINTS enumerators (thesis Algorithm 1), each once, with
 // progress after each outer step: in lexicographic order (i outer: the order quadruple streams promise) or, with
 // `colex`, colexicographic (j outer): into a colex-ranked bit vector every quadruple (·, j, k, l) of one j then
 // lands in the j-th run of its (k, l) block, so the writes of one j stay in C(n − j − 1, 2) cache lines.
 template <class F>
-void for_each_anchor(std::uint32_t n, bool colex, const Progress& progress, F&& f) {
+void for_each_anchor(std::uint32_t n, bool colex, const Progress& progress, F&& f, Shard shard = {}) {
+  if (!shard.all() && !colex) {  // lexicographic, this shard's anchors only; progress over the shard's quadruples
+    const std::uint64_t total = quad_count(n);
+    std::uint64_t mine = 0, p = 0, done = 0;
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = i + 1; j + 2 < n; p += binom(n - 1 - j, 2), ++j) mine += shard.of(p, total) == shard.k ? binom(n - 1 - j, 2) : 0;
+    p = 0;
+    for (std::uint32_t i = 0; i < n && shard.of(p, total) <= shard.k; ++i) {
+      for (std::uint32_t j = i + 1; j + 2 < n; ++j) {
+        const std::uint64_t w = binom(n - 1 - j, 2);
+        if (shard.of(p, total) == shard.k) f(i, j), done += w;
+        p += w;
+      }
+      progress(done, mine);
+    }
+    return;
+  }
   if (colex) {
     std::uint64_t done = 0;
     for (std::uint32_t j = 1; j + 2 < n; ++j) {

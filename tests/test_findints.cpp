@@ -277,7 +277,7 @@ TEST(Findints, StreamingEqualsBitVector) {
                     ++x->n;
                   },
                   &ctx};
-    m->enumerate(cs, sink, Progress{});
+    m->enumerate(cs, sink, Progress{}, Shard{});
     EXPECT_TRUE(b == s);
     EXPECT_EQ(ctx.n, b.count());
   }

@@ -130,7 +130,7 @@ TEST(Findints, EveryPathGivesTheSameBits) {
       }
       BitVec streamed(quad_count(n));
       QuadSink sink{[](void* c, const Quad& q) { static_cast<BitVec*>(c)->set(quad_rank(q), true); }, &streamed};
-      m->enumerate(cs, sink, Progress{});
+      m->enumerate(cs, sink, Progress{}, Shard{});
       EXPECT_TRUE(streamed == ref) << cs.object << ": stream differs from the bit vector";
     }
     BitVec ex_bits(quad_count(n)), ex_scalar(quad_count(n)), ex_stream(quad_count(n));
@@ -140,7 +140,7 @@ TEST(Findints, EveryPathGivesTheSameBits) {
       ex::findints_exact_all(cs, ex_scalar, Progress{});
     }
     QuadSink sink{[](void* c, const Quad& q) { static_cast<BitVec*>(c)->set(quad_rank(q), true); }, &ex_stream};
-    ex::findints_exact_stream(cs, sink, Progress{});
+    ex::findints_exact_stream(cs, sink, Progress{}, Shard{});
     EXPECT_TRUE(ex_bits == ex_scalar) << cs.object << ": findints-exact, vector and scalar box masks differ";
     EXPECT_TRUE(ex_bits == ex_stream) << cs.object << ": findints-exact, stream differs from the bit vector";
   }
@@ -209,8 +209,8 @@ TEST(Findints, MoreThan511PointsPerAnchor) {
                     &t};
   };
   Tally f, e;
-  (*find_method("findints")).enumerate(cs, sink_of(f), Progress{});
-  ex::findints_exact_stream(cs, sink_of(e), Progress{});
+  (*find_method("findints")).enumerate(cs, sink_of(f), Progress{}, Shard{});
+  ex::findints_exact_stream(cs, sink_of(e), Progress{}, Shard{});
   EXPECT_GT(e.n, 0u);
   EXPECT_EQ(f.n, e.n);
   EXPECT_EQ(f.sum, e.sum);

@@ -111,3 +111,41 @@ def test_max_memory_refuses_before_the_run_and_says_how_much(fcv):
     assert r.returncode == 2 and "'lots' is not a size" in r.stderr
     r = run(fcv, 'compare', HEX, '--methods', 'findints', '--max-memory', '1G', '--quiet')
     assert r.returncode == 0, r.stderr
+
+
+def subset(tmp_path, src, count):
+    """`count` contacts spread over a corpus file (every k-th), as a contacts file of its own."""
+    lines = src.read_text().splitlines()
+    head = [l for l in lines if not l.startswith('count ') and not l[:1] in '0123456789-' and not l.startswith('0x')
+            and not l.startswith('-0x')]
+    rows = [l for l in lines if l.startswith('0x') or l.startswith('-0x')]
+    rows = rows[::len(rows) // count][:count]
+    p = tmp_path / ('%s-%d.contacts' % (src.stem, count))
+    p.write_text('\n'.join(head + ['count %d' % count] + rows) + '\n')
+    return p
+
+
+@pytest.mark.parametrize('method', ['findints', 'findints-exact', 'exact', 'qd'])
+def test_shards_concatenate_to_the_whole_enumeration(fcv, tmp_path, method):
+    f = subset(tmp_path, HEX, 60)
+    whole = tmp_path / 'whole.txt'
+    r = run(fcv, 'enumerate', f, '--method', method, '--out', whole, '--quiet')
+    assert r.returncode == 0, r.stderr
+    assert len(whole.read_text().splitlines()) > 1000
+    for n in (1, 2, 7, 64):
+        parts = []
+        for k in range(n):
+            p = tmp_path / ('part-%d-%d.txt' % (n, k))
+            r = run(fcv, 'enumerate', f, '--method', method, '--out', p, '--shard', '%d/%d' % (k, n), '--quiet')
+            assert r.returncode == 0, r.stderr
+            assert n == 1 or '(shard %d/%d)' % (k, n) in r.stderr
+            parts.append(p.read_bytes())
+        assert b''.join(parts) == whole.read_bytes(), (method, n)
+        if n == 7:
+            assert sum(1 for x in parts if x) >= 4  # the work is spread, not all in one shard
+
+
+def test_shard_use_errors(fcv, tmp_path):
+    for bad in ('3/3', '1/0', 'x', '1/2/3', '-1/2', '2'):
+        r = run(fcv, 'enumerate', HEX, '--method', 'findints', '--out', tmp_path / 'x', '--shard', bad)
+        assert r.returncode == 2 and '--shard is K/N' in r.stderr, (bad, r.stderr)
