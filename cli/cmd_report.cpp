@@ -125,7 +125,7 @@ void add_report(CLI::App& app, Commands& c) {
   s->add_option("--ponce-sample", a->ponce_sample, "seed 004: grasps per object for Lemma 1, the concurrent tests "
                 "and Def. 6 (0: none)")->capture_default_str();
   s->add_option("--ponce-m-max", a->ponce_m_max, "seed 004: Fig. 10 / Table 1 on the tetrahedron for m = 3 … this, and "
-                "on polyhedron-18 for m = 3 … min(5, this) (0: none)")->capture_default_str();
+                "on polyhedron-18 for m = 3 … min(6, this) (0: none)")->capture_default_str();
   s->add_flag("--no-pictures", a->no_pictures, "no plots.json, pictures or report.html");
   add_external(s, a->external);
   Common& common = c.common_for("report");

@@ -95,18 +95,13 @@ Method make_ponce_concurrent_exact(const ponce::PyramidSpec& spec, bool open) {
   m.decide = batch_of_verdicts([spec, open](const ContactSet& cs, const Quad& q) {
     return ponce_concurrent_exactly(spec, open, cs, q).fc ? Verdict::FC : Verdict::NotFC;
   });
-  m.certify_claims = [spec, open](const ContactSet& cs, const Quads& qs, int, bool with, CertifiedBatch& out) {
-    out.verdicts.assign(qs.size(), Verdict::NotFC);
-    out.stages.assign(qs.size(), "");
-    out.certificates.clear();
-    for (std::size_t i = 0; i < qs.size(); ++i) {
-      const ConcurrentExact r = ponce_concurrent_exactly(spec, open, cs, qs[i]);
-      if (!r.fc) continue;
-      out.verdicts[i] = Verdict::FC;
-      out.stages[i] = "pattern-" + std::to_string(r.pattern);
-      if (with) out.certificates.push_back(r.certificate);
-    }
-  };
+  m.certify_claims = claims_certifier([spec, open](const ContactSet& cs, const Quad& q, std::string* cert, std::string& stage) {
+    ConcurrentExact r = ponce_concurrent_exactly(spec, open, cs, q);
+    if (!r.fc) return false;
+    stage = "pattern-" + std::to_string(r.pattern);
+    if (cert) *cert = std::move(r.certificate);
+    return true;
+  });
   m.concurrent = true;
   m.batch = 256;
   return m;

@@ -81,18 +81,11 @@ Method make_ponce_prop1_exact(const ponce::PyramidSpec& spec) {
   m.decide = batch_of_verdicts([spec](const ContactSet& cs, const Quad& q) {
     return ponce_prop1_exactly(spec, cs, q) ? Verdict::FC : Verdict::NotFC;
   });
-  m.certify_claims = [spec](const ContactSet& cs, const Quads& qs, int, bool with, CertifiedBatch& out) {
-    out.verdicts.assign(qs.size(), Verdict::NotFC);
-    out.stages.assign(qs.size(), "");
-    out.certificates.clear();
-    std::string cert;
-    for (std::size_t i = 0; i < qs.size(); ++i) {
-      if (!ponce_prop1_exactly(spec, cs, qs[i], with ? &cert : nullptr)) continue;
-      out.verdicts[i] = Verdict::FC;
-      out.stages[i] = "ponce-prop1";
-      if (with) out.certificates.push_back(cert);
-    }
-  };
+  m.certify_claims = claims_certifier([spec](const ContactSet& cs, const Quad& q, std::string* cert, std::string& stage) {
+    if (!ponce_prop1_exactly(spec, cs, q, cert)) return false;
+    stage = "ponce-prop1";
+    return true;
+  });
   m.concurrent = true;
   m.batch = 256;
   return m;

@@ -208,6 +208,13 @@ Verdicts run_oracle(const ContactSet& cs, const Queries& qs, const CompareOption
   return v;
 }
 
+// The one refusal of a run that does not fit --max-memory: "N contacts give Q quadruples: WHAT [SIZE], more than …".
+[[noreturn]] void refuse_memory(const ContactSet& cs, std::uint64_t q, const std::string& what, std::uint64_t bytes) {
+  throw std::invalid_argument(std::to_string(cs.size()) + " contacts give " + std::to_string(q) + " quadruples: " + what +
+                              (bytes ? " " + size_text(bytes) : std::string()) + ", more than --max-memory " +
+                              size_text(memory_limit()) + " allows (a larger --max-memory, or --sample K)");
+}
+
 // An all-quadruple compare holds at its peak the oracle's two verdict vectors, the judged method's two, one exact
 // evaluation (attribution), the third reference's two, the float-wrench references, and with keep_verdicts two per
 // method: refused before any work when that exceeds memory_limit() (--max-memory).
@@ -216,10 +223,10 @@ void check_memory(const ContactSet& cs, const std::vector<const Method*>& ms, co
   for (const Method* m : ms) vectors += m->rounded_wrenches ? 1 : 0;
   const std::uint64_t need = vectors * verdict_bytes(q);
   if (need <= memory_limit()) return;
-  throw std::invalid_argument(std::to_string(cs.size()) + " contacts give " + std::to_string(q) +
-                              " quadruples: this compare keeps up to " + std::to_string(vectors) + " verdict vectors of " +
-                              size_text(verdict_bytes(q)) + " (" + size_text(need) + "), more than --max-memory " +
-                              size_text(memory_limit()) + " allows (a larger --max-memory, or --sample K)");
+  refuse_memory(cs, q,
+                "this compare keeps up to " + std::to_string(vectors) + " verdict vectors of " +
+                    size_text(verdict_bytes(q)) + " (" + size_text(need) + ")",
+                0);
 }
 
 }  // namespace
@@ -268,10 +275,7 @@ std::uint64_t run_method_check(const Method& m, const ContactSet& cs, bool all_q
     throw std::invalid_argument("method '" + m.name() + "' takes spatial contacts (dim 3)");
   const std::uint64_t q = quad_count(cs.size());
   if (!all_quadruples) return q;
-  if (verdict_bytes(q) > memory_limit())
-    throw std::invalid_argument(std::to_string(cs.size()) + " contacts give " + std::to_string(q) + " quadruples: one " +
-                                "verdict vector of them takes " + size_text(verdict_bytes(q)) + ", more than --max-memory " +
-                                size_text(memory_limit()) + " allows (a larger --max-memory, or --sample K)");
+  if (verdict_bytes(q) > memory_limit()) refuse_memory(cs, q, "one verdict vector of them takes", verdict_bytes(q));
   return q;
 }
 

@@ -83,4 +83,18 @@ BatchDecide batch_of_verdicts(std::function<Verdict(const ContactSet&, const Qua
   };
 }
 
+Certify claims_certifier(ClaimOne one) {
+  return [one = std::move(one)](const ContactSet& cs, const Quads& qs, int, bool with, CertifiedBatch& out) {
+    out.verdicts.assign(qs.size(), Verdict::NotFC);
+    out.stages.assign(qs.size(), "");
+    out.certificates.clear();
+    std::string cert;
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      if (!one(cs, qs[i], with ? &cert : nullptr, out.stages[i])) continue;
+      out.verdicts[i] = Verdict::FC;
+      if (with) out.certificates.push_back(cert);
+    }
+  };
+}
+
 }  // namespace fcv

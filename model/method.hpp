@@ -124,4 +124,9 @@ BatchDecide batch_of(OneQuad one);
 // A batch decider from a per-quadruple verdict.
 BatchDecide batch_of_verdicts(std::function<Verdict(const ContactSet&, const Quad&)> one);
 
+// A Method::certify_claims from one grasp's decision: true for a claim of FC, with its certificate (when asked:
+// certificate non-null) and its stage.
+using ClaimOne = std::function<bool(const ContactSet&, const Quad&, std::string* certificate, std::string& stage)>;
+Certify claims_certifier(ClaimOne one);
+
 }  // namespace fcv
