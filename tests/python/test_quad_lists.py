@@ -36,6 +36,23 @@ def test_binary_enumeration_holds_the_text_one(fcv, tmp_path, method):
     assert head[:8] == b'FCVQUAD1' and struct.unpack('<IIQQ', head[8:]) == (1, 2, 200, len(want))
 
 
+def test_binary_indices_above_255_keep_their_high_byte(fcv, tmp_path):
+    # 300 contacts: indices 256…299 need both bytes of each 2-byte index
+    obj = tmp_path / 'big'
+    assert run(sys.executable, ROOT / 'scripts' / 'gen_corpus_2d.py', '--count', 300, obj).returncode == 0
+    t, b = tmp_path / 'q.txt', tmp_path / 'q.bin'
+    f = obj / 'hexagon.contacts'
+    assert run(fcv, 'enumerate', f, '--method', 'findints', '--out', t, '--quiet').returncode == 0
+    assert run(fcv, 'enumerate', f, '--method', 'findints', '--out', b, '--format', 'bin', '--quiet').returncode == 0
+    q = fcv_verdicts.read_quads(b).quads
+    data = t.read_bytes()
+    assert len(q) == data.count(b'\n')
+    tail = data[-4000000:].split(b'\n', 1)[1].decode().split()  # the last rows: large i, j, k, l
+    want = np.array(tail, dtype=np.int64).reshape(-1, 4)
+    assert int(want.max()) >= 256
+    assert np.array_equal(q[-len(want):].astype(np.int64), want)
+
+
 def test_classify_reads_both_forms_alike(fcv, tmp_path):
     t, b = tmp_path / 'q.txt', tmp_path / 'q.bin'
     assert run(fcv, 'enumerate', HEX, '--method', 'findints', '--out', t, '--quiet').returncode == 0
