@@ -125,8 +125,9 @@ file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp CONTENT 
 # harness/: the registry, the one comparison, fault classification, JSON, the embedded corpus.
 add_library(fcv_harness STATIC harness/registry.cpp harness/compare.cpp harness/compare_render.cpp
             harness/queries.cpp harness/geometry_reference.cpp harness/oracle_check.cpp harness/progress.cpp
-            harness/embedded_corpus.cpp harness/external.cpp harness/verdicts_file.cpp harness/regions.cpp ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)
-target_link_libraries(fcv_harness PUBLIC fcv_peers)
+            harness/embedded_corpus.cpp harness/external.cpp harness/verdicts_file.cpp harness/regions.cpp harness/compare_partial.cpp ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(fcv_harness PUBLIC fcv_peers nlohmann_json::nlohmann_json)
 
 # fuzz/: degeneracy generators, the fcv fuzz campaign, the shrinker (libFuzzer targets: fuzz/build.sh).
 add_library(fcv_fuzzlib STATIC fuzz/generators.cpp fuzz/generators3d.cpp fuzz/campaign.cpp fuzz/shrink.cpp)
@@ -159,7 +160,6 @@ if(FCV_FUZZ_TARGETS)
 endif()
 
 # gate/: the CI gate (above report/: its pictures share the report's plotting script).
-find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 add_library(fcv_gate STATIC gate/config.cpp gate/gate.cpp gate/outputs.cpp)

@@ -4,6 +4,7 @@
 
 #include "cli/commands.hpp"
 #include "harness/compare.hpp"
+#include "harness/compare_partial.hpp"
 #include "harness/compare_render.hpp"
 #include "harness/verdicts_file.hpp"
 #include "model/contacts_io.hpp"
@@ -14,7 +15,7 @@ namespace fcv::cli {
 namespace {
 
 struct CompareArgs {
-  std::string file, methods, oracle, json, certificates, claim_certificates, geometry, verdicts;
+  std::string file, methods, oracle, json, certificates, claim_certificates, geometry, verdicts, shard, partial;
   ExternalArgs external;
   std::uint64_t sample = 0, seed = 1;
   bool check = false;
@@ -76,7 +77,17 @@ int run_compare(const CompareArgs& a, const Common& common) {
     throw UsageError("--certificates is for dim-3 contacts (the certificates of the oracle 'complete')");
   if (cs.dim != 3 && !a.claim_certificates.empty())
     throw UsageError("--claim-certificates is for dim-3 contacts (seed 004's exact sufficient tests)");
+  const Shard shard = parse_shard(a.shard);
+  if (!shard.all()) {
+    if (a.sample) throw UsageError("--shard splits every quadruple; it does not take --sample");
+    if (!a.verdicts.empty()) throw UsageError("--shard does not take --verdicts (per-grasp outputs of one shard)");
+    if (a.check) throw UsageError("--shard does not take --check-oracles (run it on the whole set)");
+    if (!a.certificates.empty() || !a.claim_certificates.empty())
+      throw UsageError("--shard does not take --certificates or --claim-certificates");
+  }
+  if (!a.partial.empty() && a.sample) throw UsageError("--partial is for all-quadruple runs (no --sample)");
   CompareOptions co;
+  co.shard = shard;
   co.sample = a.sample;
   co.seed = a.seed;
   co.oracle = a.oracle;  // "": the domain's judge
@@ -89,6 +100,7 @@ int run_compare(const CompareArgs& a, const Common& common) {
   co.keep_oracle = co.keep_verdicts;
   const CompareResult r = compare(cs, methods, co);
   if (!a.verdicts.empty()) write_verdicts_file(a.verdicts, cs, r);
+  if (!a.partial.empty()) write_text(a.partial, partial_json(r, cs, co.max_examples));
   std::fputs(compare_table(r).c_str(), stdout);
   if (!a.json.empty()) {
     Json j;
@@ -117,9 +129,40 @@ void add_compare(CLI::App& app, Commands& c) {
                 "3D: write the certificate of every FC claim of each method that certifies its claims to DIR/NAME.json");
   s->add_flag("--check-oracles", a->check, "cross-check every exact path on the queries (a disagreement: exit 1)");
   s->add_option("--geometry", a->geometry, "the object's exact geometry: the third reference (docs/exact-geometry.md)");
+  s->add_option("--shard", a->shard, "K/N: only shard K of N of the quadruples (docs/sharding.md); fcv merge joins the N --partial files");
+  s->add_option("--partial", a->partial, "write this run's mergeable partial result (docs/formats.md §Partial results)");
   Common& common = c.common_for("compare");
   add_common(s, common, true);
   c.runners["compare"] = [a, &common] { return run_compare(*a, common); };
+}
+
+namespace {
+
+struct MergeArgs {
+  std::vector<std::string> partials;
+  std::string json;
+};
+
+}  // namespace
+
+void add_merge(CLI::App& app, Commands& c) {
+  static MergeArgs args;
+  MergeArgs* a = &args;
+  CLI::App* s = app.add_subcommand("merge", "join the partial results of the N shards of one compare into its table and JSON");
+  s->add_option("PARTIAL", a->partials, "the shards' --partial files, in any order")->required();
+  s->add_option("--json", a->json, "write the compare JSON (docs/cli.md) to this file");
+  Common& common = c.common_for("merge");
+  add_common(s, common, true);
+  c.runners["merge"] = [a, &common] {
+    const CompareResult r = merge_partials(a->partials);
+    std::fputs(compare_table(r).c_str(), stdout);
+    if (!a->json.empty()) {
+      Json j;
+      compare_json(j, r, !common.no_timing);
+      write_text(a->json, j.str() + "\n");
+    }
+    return 0;
+  };
 }
 
 }  // namespace fcv::cli

@@ -20,17 +20,6 @@ struct EnumerateArgs {
   ExternalArgs external;
 };
 
-// "K/N", 0 ≤ K < N: one shard of the anchors (model/quad.hpp Shard); "" the whole run.
-Shard parse_shard(const std::string& text) {
-  if (text.empty()) return {};
-  unsigned long k = 0, n = 0;
-  char tail = 0;
-  if (text.find_first_not_of("0123456789/") != std::string::npos ||
-      std::sscanf(text.c_str(), "%lu/%lu%c", &k, &n, &tail) != 2 || n == 0 || k >= n || n > 1000000)
-    throw UsageError("--shard is K/N with 0 <= K < N <= 1000000, not '" + text + "'");
-  return {static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(n)};
-}
-
 // The (k, l) pairs of one anchor, each one key k·2³² + l, in increasing order: two counting-sort passes (by l, then
 // stably by k: O(size + n)) for a large group, a comparison sort for a small one. FINDINTS' range searches report a
 // group's pairs bucket by bucket, in no index order; a comparison sort took half of the enumeration's time.

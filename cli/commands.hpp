@@ -45,6 +45,7 @@ void add_shrink(CLI::App& app, Commands& c);     // cli/cmd_fuzz.cpp
 void add_gate(CLI::App& app, Commands& c);       // cli/cmd_gate.cpp
 void add_import(CLI::App& app, Commands& c);     // cli/cmd_import.cpp
 void add_regions(CLI::App& app, Commands& c);    // cli/cmd_regions.cpp
+void add_merge(CLI::App& app, Commands& c);      // cli/cmd_compare.cpp
 
 // External methods (docs/external-methods.md): --method SPEC (repeated), --declare NAME:KEY=VALUE,…, --timeout.
 struct ExternalArgs {
@@ -61,6 +62,7 @@ std::vector<std::string> register_external_args(const ExternalArgs& e);
 // helpers (cli/fcv.cpp)
 void add_common(CLI::App* c, Common& o, bool timing);
 std::vector<std::string> split_commas(const std::string& s);
+Shard parse_shard(const std::string& text);  // --shard K/N ("": the whole run); UsageError when malformed
 void write_text(const std::string& path, const std::string& text);
 const Method& method_or_usage(const std::string& name);
 

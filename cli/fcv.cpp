@@ -22,6 +22,17 @@
 
 namespace fcv::cli {
 
+// "K/N", 0 ≤ K < N: one shard of the anchors (model/quad.hpp Shard); "" the whole run.
+Shard parse_shard(const std::string& text) {
+  if (text.empty()) return {};
+  unsigned long k = 0, n = 0;
+  char tail = 0;
+  if (text.find_first_not_of("0123456789/") != std::string::npos ||
+      std::sscanf(text.c_str(), "%lu/%lu%c", &k, &n, &tail) != 2 || n == 0 || k >= n || n > 1000000)
+    throw UsageError("--shard is K/N with 0 <= K < N <= 1000000, not '" + text + "'");
+  return {static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(n)};
+}
+
 std::vector<std::string> split_commas(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);
@@ -117,6 +128,7 @@ int run(int argc, char** argv) {
   add_gate(app, cmds);
   add_import(app, cmds);
   add_regions(app, cmds);
+  add_merge(app, cmds);
   app.add_subcommand("methods", "list every method: name, tier, contract, input domain, source");
   const auto known = app.get_subcommands([&](const CLI::App* s) { return argc >= 2 && s->get_name() == argv[1]; });
   if (argc >= 2 && argv[1][0] != '-' && known.empty()) {

@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cstring>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -51,6 +54,12 @@ class Engine {
     stride_ = n_ + 8;
     ka_.resize(7 * stride_), kb_.resize(7 * stride_), idx_.resize(7 * stride_);
     flags_.resize(n_);
+  }
+
+  // built from these wrenches, in this reading (EnginePool)
+  bool same(const std::vector<PlanarWrenchExpr>& w, bool faithful) const {
+    return faithful == faithful_ && w.size() == w_.size() &&
+           std::memcmp(w.data(), w_.data(), w.size() * sizeof(PlanarWrenchExpr)) == 0;
   }
 
   // anchors in lexicographic order (streams), or colexicographic (bit vectors; fcv::for_each_anchor)
@@ -276,10 +285,55 @@ void all(const ContactSet& cs, bool faithful, BitVec& out, const Progress& progr
 
 }  // namespace
 
+namespace {
+
+// Engines kept for the next shard of the same contacts (a sharded compare runs one per shard, and building the
+// pencils is O(n² lg n) exact signs): an engine is lent to one caller at a time; at most kKept stay idle.
+class EnginePool {
+ public:
+  struct Lease {  // the engine goes back when the lease ends
+    EnginePool& pool;
+    std::unique_ptr<Engine> engine;
+    ~Lease() { pool.give_back(std::move(engine)); }
+  };
+  std::unique_ptr<Engine> take(const ContactSet& cs, bool faithful) {
+    const auto w = exact_wrench_exprs(cs);
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      for (auto it = idle_.begin(); it != idle_.end(); ++it)
+        if ((*it)->same(w, faithful)) {
+          std::unique_ptr<Engine> e = std::move(*it);
+          idle_.erase(it);
+          return e;
+        }
+    }
+    return std::make_unique<Engine>(cs, faithful);
+  }
+  void give_back(std::unique_ptr<Engine> e) {
+    std::lock_guard<std::mutex> lock(mu_);
+    idle_.insert(idle_.begin(), std::move(e));
+    if (idle_.size() > kKept) idle_.pop_back();
+  }
+
+ private:
+  static constexpr std::size_t kKept = 4;
+  std::mutex mu_;
+  std::vector<std::unique_ptr<Engine>> idle_;  // most recently returned first
+};
+
+EnginePool& engine_pool() {
+  static EnginePool p;
+  return p;
+}
+
+}  // namespace
+
 void findints_exact_enumerate(const ContactSet& cs, bool faithful, const QuadSink& sink, const Progress& progress,
                               Shard shard) {
   auto s = [&](std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) { sink(Quad{i, j, k, l}); };
-  Engine(cs, faithful).run(s, progress, false, shard);
+  if (shard.all()) return Engine(cs, faithful).run(s, progress, false, shard);
+  const EnginePool::Lease lease{engine_pool(), engine_pool().take(cs, faithful)};
+  lease.engine->run(s, progress, false, shard);
 }
 
 void findints_exact_stream(const ContactSet& cs, const QuadSink& sink, const Progress& progress, Shard shard) {

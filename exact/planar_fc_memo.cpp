@@ -9,6 +9,10 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <mutex>
+
+#include "support/parallel.hpp"
 
 namespace fcv::ex {
 
@@ -225,6 +229,88 @@ void SignTable::run_all(BitVec& out, const Progress& progress) const {
   }
 }
 
+LexSignTable::LexSignTable(const std::vector<PlanarWrenchExpr>& w) : n_(static_cast<std::uint32_t>(w.size())) {
+  c2_.resize(n_ + 1);
+  c3_.resize(n_ + 1);
+  for (std::uint32_t i = 0; i <= n_; ++i) c2_[i] = binom(i, 2), c3_[i] = binom(i, 3);
+  s_.assign(binom(n_, 3), 0);
+  if (n_ < 3) return;
+  const Orientations orient(w);
+  parallel_for(n_ - 2, [&](std::size_t ai) {
+    const auto a = static_cast<std::uint32_t>(ai);
+    for (std::uint32_t b = a + 1; b + 1 < n_; ++b) {
+      std::int8_t* r = const_cast<std::int8_t*>(row(a, b));
+      Orientations::Cross c{};
+      {
+        CGAL::Protect_FPU_rounding<true> guard;
+        c = orient.cross(a, b);
+      }
+      SignStats unused;
+      filtered_batch(
+          n_ - b - 1,
+          [&](std::uint64_t x) {
+            const auto cc = static_cast<std::uint32_t>(b + 1 + x);
+            const int s = orient.filtered_sign(c, cc);
+            r[cc] = static_cast<std::int8_t>(s);
+            return s != 2;
+          },
+          [&](std::uint64_t x) {
+            const auto cc = static_cast<std::uint32_t>(b + 1 + x);
+            r[cc] = static_cast<std::int8_t>(orient.exact_sign(a, b, cc, unused));
+          },
+          nullptr);
+    }
+  }, 1);
+}
+
+void LexSignTable::run_shard(Shard shard, BitVec& out, const Progress& progress) const {
+  BitWriter bits(out);
+  const std::uint32_t n = n_;
+  for_each_anchor(n, false, progress, [&](std::uint32_t i, std::uint32_t j) {
+    const std::int8_t* rij = row(i, j);
+    for (std::uint32_t k = j + 1; k < n; ++k) {
+      const int s_ijk = rij[k];
+      const std::int8_t* rik = k + 1 < n ? row(i, k) : nullptr;
+      const std::int8_t* rjk = k + 1 < n ? row(j, k) : nullptr;
+      for (std::uint32_t l = k + 1; l < n; ++l) {
+        const int s_jkl = rjk[l];
+        bits.push((s_jkl != 0) & (rik[l] == -s_jkl) & (rij[l] == s_jkl) & (s_ijk == -s_jkl));
+      }
+    }
+  }, shard);
+}
+
+std::shared_ptr<const LexSignTable> lex_sign_table(const std::vector<PlanarWrenchExpr>& w) {
+  // two entries: a compare's chunks alternate between the exact wrenches (the judge `exact`) and one method's
+  // rounded ones (its float-wrench reference)
+  struct Entry {
+    std::vector<PlanarWrenchExpr> key;
+    std::shared_ptr<const LexSignTable> table;
+  };
+  static std::mutex mu;
+  static Entry entries[2];
+  static unsigned newest = 0;
+  auto same = [&](const Entry& e) {
+    if (!e.table || e.key.size() != w.size()) return false;
+    for (std::size_t i = 0; i < w.size(); ++i)
+      if (std::memcmp(&e.key[i], &w[i], sizeof(PlanarWrenchExpr)) != 0) return false;
+    return true;
+  };
+  std::lock_guard<std::mutex> lock(mu);
+  for (unsigned e = 0; e < 2; ++e)
+    if (same(entries[e])) return entries[e].table;
+  Entry& old = entries[newest ^ 1u];
+  old.table.reset();  // the old table's memory first
+  old.table = std::make_shared<const LexSignTable>(w);
+  old.key = w;
+  newest ^= 1u;
+  return old.table;
+}
+
+void planar_fc_exact_shard(const std::vector<PlanarWrenchExpr>& w, Shard shard, BitVec& out, const Progress& progress) {
+  lex_sign_table(w)->run_shard(shard, out, progress);
+}
+
 bool planar_fc_exact(const ContactSet& cs, const Quad& q) {
   const auto& c = cs.contacts;
   const PlanarWrenchExpr w0 = exact_wrench_expr(c[q[0]]), w1 = exact_wrench_expr(c[q[1]]),
@@ -245,9 +331,13 @@ void planar_fc_exact_all(const ContactSet& cs, BitVec& out, const Progress& prog
 }
 
 Method make_exact() {
-  return planar_method({"exact", Tier::Exact, Contract::DecidesFC, Domain::PlanarFrictionless,
+  Method m = planar_method({"exact", Tier::Exact, Contract::DecidesFC, Domain::PlanarFrictionless,
                         "docs/background.md, seed 004 Lemma 1: memoised filtered exact signs", {"planar-exact", "judge"}},
                        planar_fc_exact,
                        [](const ContactSet& cs, BitVec& out, const Progress& p) { planar_fc_exact_all(cs, out, p); });
+  m.decide_shard = [](const ContactSet& cs, Shard shard, BitVec& out, const Progress& p) {
+    planar_fc_exact_shard(exact_wrench_exprs(cs), shard, out, p);
+  };
+  return m;
 }
 }  // namespace fcv::ex

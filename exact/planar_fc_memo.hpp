@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "model/contacts.hpp"
@@ -101,6 +102,31 @@ class SignTable {
   std::vector<std::int8_t> s_;
   SignStats stats_;
 };
+
+// The same signs laid out in lexicographic order of the triples (a, b, c): for a fixed pair (a, b) the signs of
+// every c > b are one contiguous row, so the quadruples of an anchor (i, j) in lexicographic order read four rows
+// sequentially — the layout of a shard (docs/sharding.md), whose quadruples run in lexicographic order. Built in
+// parallel over a; det(w_a, w_b, w_c) = w_c · (w_a × w_b), one cross product per row.
+class LexSignTable {
+ public:
+  explicit LexSignTable(const std::vector<PlanarWrenchExpr>& w);
+  const std::int8_t* row(std::uint32_t a, std::uint32_t b) const {  // row[c] = sign det(w_a, w_b, w_c), c > b
+    return s_.data() + (c3_[n_] - c3_[n_ - a] + c2_[n_ - 1 - a] - c2_[n_ - b]) - (b + 1);
+  }
+  // The quadruples of one shard (shard.count > 1), lexicographic, one bit each.
+  void run_shard(Shard shard, BitVec& out, const Progress& progress) const;
+
+ private:
+  std::uint32_t n_;
+  std::vector<std::uint64_t> c2_, c3_;
+  std::vector<std::int8_t> s_;
+};
+
+// The lexicographic sign table of these wrenches, kept for the next calls with the same wrenches (the shards of one
+// compare share it; the two most recent tables are kept, safe across threads).
+std::shared_ptr<const LexSignTable> lex_sign_table(const std::vector<PlanarWrenchExpr>& w);
+// One shard of planar_fc_exact_all.
+void planar_fc_exact_shard(const std::vector<PlanarWrenchExpr>& w, Shard shard, BitVec& out, const Progress& progress);
 
 bool planar_fc_exact(const ContactSet& cs, const Quad& q);
 // The exact decision on four given wrenches.

@@ -21,6 +21,14 @@ void run_all(const fcv::ContactSet& cs, fcv::BitVec& out, const fcv::Progress& p
                            });
 }
 
+void run_shard(const fcv::ContactSet& cs, fcv::Shard shard, fcv::BitVec& out, const fcv::Progress& progress) {
+  const auto w = all_wrenches(cs);
+  fcv::for_each_quad_lex(static_cast<std::uint32_t>(w.size()), shard, out, progress,
+                         [&](std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) {
+                           return naive_fc<Scalar, kCorrected>(w[i], w[j], w[k], w[l]);
+                         });
+}
+
 bool decide(const fcv::ContactSet& cs, const fcv::Quad& q) {
   const auto& c = cs.contacts;
   return naive_fc<Scalar, kCorrected>(planar_wrench<Scalar>(c[q[0]]), planar_wrench<Scalar>(c[q[1]]),
@@ -40,5 +48,6 @@ fcv::Method make_variant(const char* name, const char* source) {
       {name, fcv::Tier::Float, fcv::Contract::DecidesFC, fcv::Domain::PlanarFrictionless, source, {"planar-float"}},
       decide, run_all);
   m.rounded_wrenches = float_wrenches;
+  m.decide_shard = run_shard;
   return m;
 }

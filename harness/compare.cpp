@@ -7,8 +7,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <atomic>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "exact/planar_boundary.hpp"
 #include "exact/planar_fc_memo.hpp"
@@ -25,7 +28,20 @@ namespace fcv {
 
 namespace {
 constexpr std::uint64_t kMaxSpatialAll = 200000000ULL;        // a spatial all-quadruple run lists its quadruples
-constexpr std::size_t kExamplesScanned = 1000;
+
+// The k lexicographically smallest quadruples offered (examples: the same for any order of the walk, and for any
+// split into shards, whose quadruples are lexicographic runs).
+struct Smallest {
+  std::size_t k;
+  std::vector<std::pair<Quad, bool>> items;  // sorted
+  explicit Smallest(std::size_t k_) : k(k_) {}
+  void offer(const Quad& q, bool truth) {
+    if (k == 0 || (items.size() == k && !(q < items.back().first))) return;
+    auto it = std::lower_bound(items.begin(), items.end(), q, [](const auto& a, const Quad& b) { return a.first < b; });
+    items.insert(it, {q, truth});
+    if (items.size() > k) items.pop_back();
+  }
+};
 
 // One method's verdicts on the queries: FC bits, and the Failed (or, for an oracle, Undecided) ones.
 struct Verdicts {
@@ -167,6 +183,15 @@ Verdicts verdicts(const Method& m, const ContactSet& cs, const Queries& qs, cons
     v.other = BitVec(qs.count);
     return v;
   }
+  if (qs.sharded() && !m.can_fail && !cf && (m.decide_shard || m.enumerate)) {  // the shard's bulk run
+    const Stopwatch sw;
+    ProgressPrinter pp(label.empty() ? m.name() : label, opt.progress);
+    v.fc = BitVec(qs.count);
+    v.other = BitVec(qs.count);
+    (m.decide_shard ? m.decide_shard : shard_run_of(m.enumerate))(cs, qs.shard, v.fc, pp.hook());
+    if (seconds) *seconds = sw.seconds();
+    return v;
+  }
   const Stopwatch sw;
   decide_batches(m, cs, qs, opt, label.empty() ? m.name() : label, v, certs, cf);
   if (seconds) *seconds = sw.seconds();
@@ -218,9 +243,13 @@ Verdicts run_oracle(const ContactSet& cs, const Queries& qs, const CompareOption
 // An all-quadruple compare holds at its peak the oracle's two verdict vectors, the judged method's two, one exact
 // evaluation (attribution), the third reference's two, the float-wrench references, and with keep_verdicts two per
 // method: refused before any work when that exceeds memory_limit() (--max-memory).
-void check_memory(const ContactSet& cs, const std::vector<const Method*>& ms, const CompareOptions& opt, std::uint64_t q) {
+std::uint64_t peak_vectors(const std::vector<const Method*>& ms, const CompareOptions& opt) {
   std::uint64_t vectors = 5 + (opt.geometry ? 2 : 0) + (opt.keep_verdicts ? 2 * ms.size() : 0);
-  for (const Method* m : ms) vectors += m->rounded_wrenches ? 1 : 0;
+  for (const Method* m : ms) vectors += m && m->rounded_wrenches ? 1 : 0;
+  return vectors;
+}
+void check_memory(const ContactSet& cs, const std::vector<const Method*>& ms, const CompareOptions& opt, std::uint64_t q) {
+  const std::uint64_t vectors = peak_vectors(ms, opt);
   const std::uint64_t need = vectors * verdict_bytes(q);
   if (need <= memory_limit()) return;
   refuse_memory(cs, q,
@@ -332,8 +361,10 @@ std::vector<const Method*> resolve(const ContactSet& cs, const std::vector<std::
 
 // The queries: explicit, a sample, or every quadruple (colex ranks in 2D; a lexicographic list in 3D, whose methods
 // all decide in batches).
-Queries choose_queries(const ContactSet& cs, const CompareOptions& opt, CompareResult& r, std::vector<Quad>& list) {
+Queries choose_queries(const ContactSet& cs, const CompareOptions& opt, CompareResult& r, std::vector<Quad>& list,
+                       const LexRanker& lex) {
   Queries qs;
+  const ShardSpan span = shard_span(static_cast<std::uint32_t>(cs.size()), opt.shard);
   const bool spatial = r.domain == Domain::SpatialFrictional;
   if (opt.quads || opt.sample) {
     if (!spatial) run_method_check(*r.oracle, cs, false);  // input kind
@@ -347,8 +378,17 @@ Queries choose_queries(const ContactSet& cs, const CompareOptions& opt, CompareR
       throw std::invalid_argument(std::to_string(cs.size()) + " contacts: too many quadruples for an all-quadruple "
                                   "spatial run; use --sample K");
     list = sample_quads(static_cast<std::uint32_t>(cs.size()), quad_count(cs.size()), 1);  // all, lexicographic
+    if (!opt.shard.all())  // the shard's run of them
+      list = std::vector<Quad>(list.begin() + static_cast<std::ptrdiff_t>(span.start),
+                               list.begin() + static_cast<std::ptrdiff_t>(span.start + span.count));
     qs.list = &list;
     qs.count = list.size();
+  } else if (!opt.shard.all()) {
+    qs.shard = opt.shard;
+    qs.n = static_cast<std::uint32_t>(cs.size());
+    qs.lex = &lex;
+    qs.start = span.start;
+    qs.count = span.count;
   } else {
     qs.count = quad_count(cs.size());
   }
@@ -473,7 +513,10 @@ const BitVec& float_wrench_reference(const Method& m, const ContactSet& cs, cons
   if (it != cache.end()) return it->second;
   BitVec b(qs.count);
   const auto exprs = given_wrench_exprs(wr);
-  if (!qs.all()) {
+  if (qs.sharded()) {
+    ProgressPrinter pp(m.name() + " (exact verdict on its float wrenches)", opt.progress);
+    ex::planar_fc_exact_shard(exprs, qs.shard, b, pp.hook());
+  } else if (!qs.all()) {
     for (std::uint64_t i = 0; i < qs.count; ++i) {
       const Quad q = qs.at(i);
       b.set(i, ex::planar_fc_exact_given(exprs[q[0]], exprs[q[1]], exprs[q[2]], exprs[q[3]]));
@@ -517,17 +560,16 @@ void evaluate_exactly(MethodResult& mr, const Verdicts& v, const Verdicts& oracl
 void boundary_examples(MethodResult& mr, const Verdicts& v, const BitVec& boundary, const Queries& qs,
                        const CompareOptions& opt) {
   const Boundary b = mr.method->info.boundary;
-  std::vector<Quad> ex;
-  for (std::size_t wi = 0; wi < boundary.words().size() && ex.size() < kExamplesScanned; ++wi) {
+  Smallest ex(opt.max_examples);
+  QueryWalker walk(qs);
+  for (std::size_t wi = 0; wi < boundary.words().size(); ++wi) {
     std::uint64_t x = boundary.words()[wi] & (b == Boundary::NotFC ? v.fc.words()[wi] : ~v.fc.words()[wi]);
-    for (; x && ex.size() < kExamplesScanned; x &= x - 1) {
+    for (; x; x &= x - 1) {
       const std::uint64_t idx = wi * 64 + static_cast<unsigned>(__builtin_ctzll(x));
-      if (idx < qs.count) ex.push_back(qs.at(idx));
+      if (idx < qs.count) ex.offer(walk.at(idx), false);
     }
   }
-  std::sort(ex.begin(), ex.end());
-  if (ex.size() > opt.max_examples) ex.resize(opt.max_examples);
-  mr.boundary_examples = std::move(ex);
+  for (const auto& e : ex.items) mr.boundary_examples.push_back(e.first);
 }
 
 // The faults of one method, in query order: attribution, branches, examples.
@@ -535,16 +577,19 @@ void walk_faults(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, co
                  const Queries& qs, const CompareOptions& opt, const BitVec* boundary) {
   const Method& m = *mr.method;
   const bool filter = m.filter(), sufficient = m.info.contract == Contract::Sufficient;
-  const bool per_quad_exact = !qs.all() && m.exactly;  // explicit quadruples of a large set: no O(n⁴) run
-  BitVec exactly;
-  if (m.exactly_all && mr.attributed && !per_quad_exact) {
-    exactly = BitVec(quad_count(cs.size()));
+  const bool per_quad_exact = !qs.whole_set() && m.exactly;  // explicit quadruples of a large set: no O(n⁴) run
+  BitVec exactly;  // indexed like the queries
+  const bool faults = mr.false_positive + mr.false_negative > 0;
+  if (mr.attributed && faults && !per_quad_exact && ((qs.all() && m.exactly_all) || (qs.sharded() && m.exactly_shard))) {
+    exactly = BitVec(qs.count);
     ProgressPrinter pp(m.name() + " (evaluated exactly)", opt.progress);
-    m.exactly_all(cs, exactly, pp.hook());
+    if (qs.all()) m.exactly_all(cs, exactly, pp.hook());
+    else m.exactly_shard(cs, qs.shard, exactly, pp.hook());
   }
-  std::vector<std::pair<Quad, bool>> ex;  // (quadruple, the oracle's verdict)
+  Smallest ex(opt.max_examples);  // (quadruple, the oracle's verdict)
   if (opt.per_contact) mr.fp_per_contact.assign(cs.size(), 0), mr.fn_per_contact.assign(cs.size(), 0);
   const auto &a = v.fc.words(), &o = oracle.fc.words(), &u = oracle.other.words();
+  QueryWalker walk(qs);
   for (std::size_t wi = 0; wi < a.size(); ++wi) {
     std::uint64_t x = (a[wi] ^ o[wi]) & ~u[wi];
     if (boundary) x &= ~boundary->words()[wi];  // judged apart (boundary_examples)
@@ -553,26 +598,22 @@ void walk_faults(MethodResult& mr, const Verdicts& v, const Verdicts& oracle, co
     while (x) {
       const std::uint64_t idx = wi * 64 + static_cast<unsigned>(__builtin_ctzll(x));
       x &= x - 1;
-      const Quad q = qs.at(idx);
+      const Quad q = walk.at(idx);
       const bool said = v.fc.get(idx), truth = oracle.fc.get(idx);
-      if (ex.size() < kExamplesScanned) ex.emplace_back(q, truth);
+      ex.offer(q, truth);
       if (opt.per_contact)
         for (std::uint32_t c : q) ++(said ? mr.fp_per_contact : mr.fn_per_contact)[c];
       if (filter && m.explain && !said) ++mr.violations_by_branch[m.explain(cs, q)];
       if (!mr.attributed) continue;
       Attribution& at = said ? mr.fp_attr : mr.fn_attr;
       const bool has_exact = per_quad_exact || exactly.size() || m.exactly;
-      const bool exact_eval = !has_exact ? truth
-                              : per_quad_exact || !exactly.size() ? m.exactly(cs, q)
-                                                                  : exactly.get(quad_rank(q));
+      const bool exact_eval = !has_exact ? truth : exactly.size() ? exactly.get(idx) : m.exactly(cs, q);
       if (exact_eval != truth) ++at.algorithmic;
       else if (fw && fw->get(idx) != truth) ++at.input;
       else ++at.rounding;
     }
   }
-  std::sort(ex.begin(), ex.end());
-  if (ex.size() > opt.max_examples) ex.resize(opt.max_examples);
-  for (const auto& [q, truth] : ex) mr.examples.push_back(q), mr.example_truth.push_back(truth);
+  for (const auto& [q, truth] : ex.items) mr.examples.push_back(q), mr.example_truth.push_back(truth);
   if (boundary && mr.boundary_faults) boundary_examples(mr, v, *boundary, qs, opt);
 }
 
@@ -629,7 +670,8 @@ MethodResult judge(const Method& m, const ContactSet& cs, const Queries& qs, con
 
 }  // namespace
 
-CompareResult compare(const ContactSet& cs, const std::vector<std::string>& names, const CompareOptions& opt) {
+// One comparison: every query (all, a sample, explicit ones, or one shard of them).
+CompareResult compare_one(const ContactSet& cs, const std::vector<std::string>& names, const CompareOptions& opt) {
   CompareResult r;
   r.domain = cs.dim == 3 ? Domain::SpatialFrictional : Domain::PlanarFrictionless;
   r.file = cs.file;
@@ -639,8 +681,9 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
   r.n = cs.size();
   const std::vector<const Method*> ms = resolve(cs, names, opt, r);
   std::vector<Quad> list;
-  const Queries qs = choose_queries(cs, opt, r, list);
-  if (qs.all()) check_memory(cs, ms, opt, qs.count);
+  const LexRanker lex(static_cast<std::uint32_t>(cs.size()));
+  const Queries qs = choose_queries(cs, opt, r, list, lex);
+  if (qs.whole_set()) check_memory(cs, ms, opt, qs.count);
   StageNotes notes{r};
   const Verdicts oracle = run_oracle(cs, qs, opt, r);
   notes.note(r.oracle->name());
@@ -673,6 +716,181 @@ CompareResult compare(const ContactSet& cs, const std::vector<std::string>& name
         judge(*m, cs, qs, oracle, opt.geometry ? &truth : nullptr, &boundary, opt, r, notes, fw_cache));
   if (opt.keep_verdicts && !qs.all()) r.query_list = list;
   return r;
+}
+
+namespace {
+
+template <class T>
+void add_map(std::map<std::string, T>& a, const std::map<std::string, T>& b) {
+  for (const auto& [k, v] : b) a[k] += v;
+}
+void add_stages(StageCounts& a, const StageCounts& b) {
+  a.interval += b.interval, a.error_free += b.error_free, a.mpzf += b.mpzf;
+  a.gmp += b.gmp, a.core += b.core, a.undecided += b.undecided;
+}
+void add_attr(Attribution& a, const Attribution& b) { a.input += b.input, a.rounding += b.rounding, a.algorithmic += b.algorithmic; }
+void add_counts(std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b) {
+  if (a.size() < b.size()) a.resize(b.size(), 0);
+  for (std::size_t i = 0; i < b.size(); ++i) a[i] += b[i];
+}
+template <class T>
+void append_first(std::vector<T>& a, const std::vector<T>& b, std::size_t k) {
+  for (std::size_t i = 0; i < b.size() && a.size() < k; ++i) a.push_back(b[i]);
+}
+
+void merge_method(MethodResult& a, const MethodResult& b, std::size_t max_examples) {
+  a.fc += b.fc, a.failed += b.failed, a.failed_fc += b.failed_fc;
+  a.false_positive += b.false_positive, a.false_negative += b.false_negative;
+  a.fc_on_undecided += b.fc_on_undecided, a.rejected_not_fc += b.rejected_not_fc;
+  a.seconds += b.seconds;
+  a.attributed = a.attributed || b.attributed;
+  add_attr(a.fp_attr, b.fp_attr);
+  add_attr(a.fn_attr, b.fn_attr);
+  a.float_wrench = a.float_wrench || b.float_wrench;
+  a.fw_fc += b.fw_fc, a.fw_false_positive += b.fw_false_positive, a.fw_false_negative += b.fw_false_negative;
+  add_map(a.violations_by_branch, b.violations_by_branch);
+  ExactEvaluation& e = a.exact;
+  e.present = e.present || b.exact.present;
+  e.seconds += b.exact.seconds;
+  e.float_vs_exact += b.exact.float_vs_exact, e.soundness_violations += b.exact.soundness_violations;
+  e.rejected_not_fc += b.exact.rejected_not_fc;
+  add_stages(e.stages, b.exact.stages);
+  add_map(e.violations_by_branch, b.exact.violations_by_branch);
+  // examples: the lexicographically first; every quadruple of b comes after every one of a
+  const std::size_t had = a.examples.size();
+  append_first(a.examples, b.examples, max_examples);
+  for (std::size_t i = 0; had + i < a.examples.size(); ++i) a.example_truth.push_back(b.example_truth[i]);
+  a.geo_false_positive += b.geo_false_positive, a.geo_false_negative += b.geo_false_negative;
+  a.geo_boundary_fc += b.geo_boundary_fc;
+  a.boundary_declared = a.boundary_declared || b.boundary_declared;
+  a.boundary_grasps += b.boundary_grasps, a.boundary_fc += b.boundary_fc, a.boundary_faults += b.boundary_faults;
+  append_first(a.boundary_examples, b.boundary_examples, max_examples);
+  add_counts(a.fp_per_contact, b.fp_per_contact);
+  add_counts(a.fn_per_contact, b.fn_per_contact);
+}
+
+// The chunks of a bulk planar compare (docs/sharding.md §Chunks): how many quadruples one chunk holds so that its
+// verdict vectors, times the chunks decided at once, and the lexicographic sign table fit --max-memory.
+std::uint64_t chunk_quads(const ContactSet& cs, std::uint64_t vectors, unsigned tables, unsigned workers,
+                          const CompareOptions& opt) {
+  if (opt.chunk_quads) return opt.chunk_quads;
+  const std::uint64_t table = tables * binom(cs.size(), 3), limit = memory_limit();
+  const std::uint64_t per = limit > table ? (limit - table) / (vectors * workers) : 0;
+  const std::uint64_t quads = std::min<std::uint64_t>(std::uint64_t{1} << 31, per * 8);
+  if (quads < (std::uint64_t{1} << 20))
+    refuse_memory(cs, quad_count(cs.size()), "a chunk of 2^20 of them with the sign table takes",
+                  vectors * workers * verdict_bytes(std::uint64_t{1} << 20) + table);
+  return quads;
+}
+
+// Chunks may run side by side when every method is fcv's own planar code (no subprocess, no plugin, no filter
+// with per-query stage tallies).
+bool chunks_side_by_side(const std::vector<const Method*>& ms) {
+  for (const Method* m : ms)
+    if (!m || m->filter() || m->info.has_tag("external") || m->info.has_tag("python") || m->info.has_tag("peer") ||
+        m->info.has_tag("hull-peer"))
+      return false;
+  return true;
+}
+
+// A bulk planar compare in chunks: the shard opt.shard (or the whole set) cut into S sub-shards of the shard
+// order (shard K of N is the union of shards K·S … K·S + S − 1 of N·S), each compared alone, merged in order.
+CompareResult compare_chunked(const ContactSet& cs, const std::vector<std::string>& names, const CompareOptions& opt,
+                              std::uint64_t vectors, bool side_by_side) {
+  if (opt.keep_verdicts || opt.keep_oracle)
+    throw std::invalid_argument("per-grasp outputs (--verdicts) keep every quadruple's verdict; they do not fit "
+                                "--max-memory " + size_text(memory_limit()) + " here, or this run is sharded");
+  if (opt.check_oracles)
+    throw std::invalid_argument("--check-oracles runs on an unsharded compare that fits --max-memory (its paths "
+                                "compare whole verdict vectors)");
+  const auto n = static_cast<std::uint32_t>(cs.size());
+  const unsigned workers = side_by_side ? std::max(1u, threads()) : 1u;
+  const ShardSpan span = shard_span(n, opt.shard);
+  // the lexicographic sign tables the chunks share: the judge `exact`'s, and the float-wrench references' (the cache
+  // of exact/planar_fc_memo keeps two)
+  unsigned tables = 0;
+  for (const auto& n : names) {
+    const Method* m = find_method(n);
+    tables += m && m->rounded_wrenches ? 1 : 0;
+    tables += m && m->decide_shard && m->info.tier != Tier::Float ? 1 : 0;
+  }
+  const Method* oracle = find_method(opt.oracle.empty() ? judge_of(Domain::PlanarFrictionless).name() : opt.oracle);
+  tables += oracle && oracle->decide_shard ? 1 : 0;
+  const std::uint64_t per = chunk_quads(cs, vectors, std::min(tables, 2u), workers, opt);
+  std::uint64_t S = (span.count + per - 1) / std::max<std::uint64_t>(per, 1);
+  if (span.count >= (std::uint64_t{workers} << 24)) S = std::max<std::uint64_t>(S, workers);  // worth the cores
+  if (opt.shard.all()) S = std::max<std::uint64_t>(S, 2);  // the sub-shards must be shards (count > 1)
+  S = std::max<std::uint64_t>(S, 1);
+  if (S * opt.shard.count > 0xffffffffULL) throw std::invalid_argument("too many shards");
+  std::vector<CompareResult> parts(S);
+  ProgressPrinter pp("compare, " + std::to_string(S) + " chunks", opt.progress);
+  std::atomic<std::uint64_t> next{0}, done{0};
+  std::mutex mu;
+  std::exception_ptr failure;
+  auto work = [&] {
+    for (std::uint64_t s; (s = next.fetch_add(1)) < S;) {
+      try {
+        CompareOptions o = opt;
+        o.shard = Shard{static_cast<std::uint32_t>(opt.shard.k * S + s), static_cast<std::uint32_t>(opt.shard.count * S)};
+        o.progress = false;
+        parts[s] = compare_one(cs, names, o);
+        const std::uint64_t d = done.fetch_add(parts[s].queries) + parts[s].queries;
+        std::lock_guard<std::mutex> lock(mu);
+        pp.hook()(d, span.count);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!failure) failure = std::current_exception();
+        next = S;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  CompareResult r = std::move(parts[0]);
+  for (std::uint64_t s = 1; s < S; ++s) merge_compare(r, parts[s], opt.max_examples);
+  r.shard = opt.shard;
+  r.stages.clear();  // (one chunk's own tallies too: docs/sharding.md §What a merge keeps)
+  return r;
+}
+
+}  // namespace
+
+void merge_compare(CompareResult& a, const CompareResult& b, std::size_t max_examples) {
+  if (a.methods.size() != b.methods.size() || a.oracle != b.oracle || a.n != b.n)
+    throw std::invalid_argument("merge: the two results compare different methods, oracles or contact sets");
+  a.queries += b.queries;
+  a.oracle_fc += b.oracle_fc, a.oracle_not_fc += b.oracle_not_fc, a.oracle_undecided += b.oracle_undecided;
+  a.oracle_seconds += b.oracle_seconds;
+  add_map(a.certificate_stages, b.certificate_stages);
+  for (std::size_t i = 0; i < a.methods.size(); ++i) merge_method(a.methods[i], b.methods[i], max_examples);
+  a.boundary_grasps += b.boundary_grasps;
+  a.boundary_computed = a.boundary_computed || b.boundary_computed;
+  GeometryReference &g = a.geometry;
+  const GeometryReference& h = b.geometry;
+  g.fc += h.fc, g.boundary += h.boundary, g.undecided += h.undecided;
+  g.input_false_positive += h.input_false_positive, g.input_false_negative += h.input_false_negative;
+  g.seconds += h.seconds;
+  a.stages.clear();  // the work of each part, not of the whole (docs/sharding.md §What a merge keeps)
+}
+
+CompareResult compare(const ContactSet& cs, const std::vector<std::string>& names, const CompareOptions& opt) {
+  const bool bulk_planar = cs.dim != 3 && !opt.quads && !opt.sample;
+  if (!bulk_planar) {
+    CompareResult r = compare_one(cs, names, opt);
+    r.shard = opt.shard;
+    if (!opt.shard.all()) r.stages.clear();
+    return r;
+  }
+  std::vector<const Method*> ms;
+  for (const auto& n : names) ms.push_back(find_method(n));
+  const std::uint64_t vectors = peak_vectors(ms, opt);
+  const bool fits = vectors * verdict_bytes(quad_count(cs.size())) <= memory_limit();
+  if (fits && opt.shard.all() && !opt.chunk_quads) return compare_one(cs, names, opt);
+  ms.push_back(find_method(opt.oracle.empty() ? judge_of(Domain::PlanarFrictionless).name() : opt.oracle));
+  return compare_chunked(cs, names, opt, vectors, chunks_side_by_side(ms));
 }
 
 }  // namespace fcv

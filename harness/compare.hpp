@@ -102,6 +102,11 @@ struct CompareOptions {
   bool keep_oracle = false;       // the oracle's verdict (and certificate stage) per query, in the result
   bool per_contact = false;       // MethodResult::fp_per_contact / fn_per_contact
   bool keep_verdicts = false;     // MethodResult::verdict_fc / verdict_failed, CompareResult::query_list
+  // One shard of every quadruple (docs/sharding.md): its results merge with the other shards' (merge_compare) into
+  // the whole run's. The planar bulk run is also cut into chunks when its verdict vectors would exceed --max-memory
+  // (or into chunks of this many quadruples, when set): same results, in bounded memory.
+  Shard shard;
+  std::uint64_t chunk_quads = 0;
 };
 
 struct CompareResult {
@@ -132,7 +137,8 @@ struct CompareResult {
   GeometryReference geometry;
   // which stage decided the signs of each exact run, by run: the oracle and every exact method by name, "exact on
   // the float wrenches of M", "oracle check"; runs that computed no sign are absent
-  std::vector<std::pair<std::string, StageCounts>> stages;
+  std::vector<std::pair<std::string, StageCounts>> stages;  // empty for a sharded or chunked run
+  Shard shard;  // the shard these results cover (all: every query)
   bool ok() const;  // the kernel checker found no disagreement
   const MethodResult* result_of(const Method* m) const;  // null when m was not compared
 };
@@ -144,6 +150,10 @@ std::string certificate_file_tail();
 
 // Throws std::invalid_argument for unknown/unavailable methods or input they do not take (message for the CLI).
 CompareResult compare(const ContactSet& cs, const std::vector<std::string>& methods, const CompareOptions& opt);
+
+// Adds part's results to a (the next shard, in shard order: a's examples stay the lexicographically first). Throws
+// std::invalid_argument when they do not compare the same methods on the same set.
+void merge_compare(CompareResult& a, const CompareResult& part, std::size_t max_examples = 5);
 
 // The bytes of one verdict bit vector of `quads` quadruples.
 std::uint64_t verdict_bytes(std::uint64_t quads);

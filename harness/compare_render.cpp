@@ -159,13 +159,15 @@ void planar_json(Json& j, const CompareResult& r, bool with_timing) {
     j.key("oracle_check");
     oracle_check_json(j, r.check);
   }
-  j.key("stages");
-  j.begin_object();
-  for (const auto& [name, c] : r.stages) {
-    j.key(name);
-    stages_json(j, c);
+  if (with_timing) {  // how the run's work went, like its times: a sharded run's parts repeat their precomputation
+    j.key("stages");
+    j.begin_object();
+    for (const auto& [name, c] : r.stages) {
+      j.key(name);
+      stages_json(j, c);
+    }
+    j.end_object();
   }
-  j.end_object();
   j.end_object();
 }
 

@@ -26,11 +26,16 @@ namespace fcv {
 
 namespace {
 
-// A method joined to its exact evaluation: one quadruple, and (enumerators) a whole-set run.
-Method exactly(Method m, OneQuad one, WholeSetRun all = nullptr) {
+// A method joined to its exact evaluation: one quadruple, and (enumerators) a whole-set run and its shards.
+Method exactly(Method m, OneQuad one, WholeSetRun all = nullptr, Enumerate shards = nullptr) {
   m.exactly = std::move(one);
   m.exactly_all = std::move(all);
+  if (shards) m.exactly_shard = shard_run_of(std::move(shards));
   return m;
+}
+
+void faithful_stream(const ContactSet& cs, const QuadSink& sink, const Progress& p, Shard shard) {
+  ex::findints_exact_enumerate(cs, true, sink, p, shard);
 }
 
 // seed 000's filter, joined to its exact evaluation and that evaluation's explanation.
@@ -82,8 +87,9 @@ std::deque<Method> build() {
       exactly(flt::make_naive_fma(), ex::naive_exactly),
       exactly(flt::make_naive_corrected(), ex::naive_corrected_exactly),
       exactly(flt::make_naive_ld(), ex::naive_exactly),
-      exactly(flt::make_findints(), ex::findints_faithful_exactly, ex::findints_faithful_exact_all),
-      exactly(flt::make_findints_corrected(), ex::findints_exact_decide, ex::findints_exact_all),
+      exactly(flt::make_findints(), ex::findints_faithful_exactly, ex::findints_faithful_exact_all, faithful_stream),
+      exactly(flt::make_findints_corrected(), ex::findints_exact_decide, ex::findints_exact_all,
+              ex::findints_exact_stream),
       ex::make_findints_exact(),
       exactly(flt::make_qd(), ex::qd_exactly),
       flt::make_qhull_graspit(),

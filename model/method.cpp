@@ -63,6 +63,14 @@ Method planar_method(MethodInfo info, OneQuad one, WholeSetRun all) {
   return m;
 }
 
+ShardRun shard_run_of(Enumerate e) {
+  return [e = std::move(e)](const ContactSet& cs, Shard shard, BitVec& out, const Progress& progress) {
+    ShardBitSink bits(out, static_cast<std::uint32_t>(cs.size()), shard_span(static_cast<std::uint32_t>(cs.size()), shard).start);
+    QuadSink sink{[](void* c, const Quad& q) { (*static_cast<ShardBitSink*>(c))(q); }, &bits};
+    e(cs, sink, progress, shard);
+  };
+}
+
 bool decides_fc(const Method& m, const ContactSet& cs, const Quad& q) {
   std::vector<Verdict> v;
   m.decide(cs, {q}, v);

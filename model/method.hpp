@@ -67,6 +67,9 @@ using WholeSetRun = std::function<void(const ContactSet&, BitVec&, const Progres
 using OneQuad = std::function<bool(const ContactSet&, const Quad&)>;
 using Explain = std::function<std::string(const ContactSet&, const Quad&)>;
 using Enumerate = std::function<void(const ContactSet&, const QuadSink&, const Progress&, Shard)>;
+// The verdicts of one shard (shard.count > 1) of the quadruples, one bit each (FC) by lexicographic position within
+// the shard (model/quad.hpp shard_span), out sized by the caller; methods without failures only.
+using ShardRun = std::function<void(const ContactSet&, Shard, BitVec&, const Progress&)>;
 
 // A certifying oracle's run: verdicts, and per grasp the stage that produced its certificate and (when asked) the
 // certificate as a JSON object (docs/formats.md §Certificates).
@@ -88,6 +91,9 @@ struct Method {
   // quadruple, or a whole-set run (enumerators: the same exact decisions on every quadruple at once).
   OneQuad exactly;
   WholeSetRun exactly_all;
+  // Optional: the shard forms of decide_all and exactly_all (a sharded compare, docs/sharding.md). Without them a
+  // shard is decided by `enumerate` when the method has one, else in batches (and evaluated exactly per quadruple).
+  ShardRun decide_shard, exactly_shard;
   // Optional (planar): the wrenches as this code rounds them (the float-wrench reference, docs/faults.md).
   std::function<std::vector<FloatWrench>(const ContactSet&)> rounded_wrenches;
   Enumerate enumerate;      // optional: stream the FC quadruples (of one shard) without storing O(n⁴) anything
@@ -115,6 +121,9 @@ struct Method {
 
 // A planar method that never fails, from its one-quadruple decision and its whole-set run.
 Method planar_method(MethodInfo info, OneQuad one, WholeSetRun all);
+
+// A shard run from an enumerator (its FC quadruples of the shard, set in the shard's bit vector).
+ShardRun shard_run_of(Enumerate e);
 
 // One quadruple through a method's batch decider: true when it answers FC.
 bool decides_fc(const Method& m, const ContactSet& cs, const Quad& q);

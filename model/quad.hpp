@@ -268,6 +268,98 @@ void for_each_anchor(std::uint32_t n, bool colex, const Progress& progress, F&& 
   }
 }
 
+// Lexicographic positions of quadruples of n indices (the order of quadruple lists and of shards):
+// pos(i, j, k, l) = C(n,4) − C(n−i,4) + C(n−1−i,3) − C(n−j,3) + C(n−1−j,2) − C(n−k,2) + (l − k − 1), the quadruples
+// before i, then those of i before anchor (i, j), then the pairs (k', l') of anchor (i, j) before (k, l).
+class LexRanker {
+ public:
+  explicit LexRanker(std::uint32_t n) : n_(n), c2_(n + 1), c3_(n + 1), c4_(n + 1) {
+    for (std::uint32_t x = 0; x <= n; ++x) c2_[x] = binom(x, 2), c3_[x] = binom(x, 3), c4_[x] = binom(x, 4);
+  }
+  std::uint64_t anchor(std::uint32_t i, std::uint32_t j) const {  // the position of (i, j, j+1, j+2)
+    return c4_[n_] - c4_[n_ - i] + c3_[n_ - 1 - i] - c3_[n_ - j];
+  }
+  std::uint64_t operator()(std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) const {
+    return anchor(i, j) + c2_[n_ - 1 - j] - c2_[n_ - k] + (l - k - 1);
+  }
+  // The quadruple at lexicographic position p < C(n, 4): a binary search per index.
+  Quad unrank(std::uint64_t p) const {
+    Quad q{};
+    std::uint32_t lo = 0;
+    auto search = [&](std::uint32_t first, std::uint32_t last, auto&& pos) {  // largest x in [first, last] with pos(x) <= p
+      while (first < last) {
+        const std::uint32_t mid = first + (last - first + 1) / 2;
+        if (pos(mid) <= p) first = mid;
+        else last = mid - 1;
+      }
+      return first;
+    };
+    q[0] = search(0, n_ - 4, [&](std::uint32_t i) { return c4_[n_] - c4_[n_ - i]; });
+    lo = q[0];
+    q[1] = search(lo + 1, n_ - 3, [&](std::uint32_t j) { return anchor(lo, j); });
+    const std::uint64_t a = anchor(q[0], q[1]);
+    const std::uint32_t j = q[1];
+    q[2] = search(j + 1, n_ - 2, [&](std::uint32_t k) { return a + c2_[n_ - 1 - j] - c2_[n_ - k]; });
+    q[3] = static_cast<std::uint32_t>(p - (a + c2_[n_ - 1 - j] - c2_[n_ - q[2]])) + q[2] + 1;
+    return q;
+  }
+
+ private:
+  std::uint32_t n_;
+  std::vector<std::uint64_t> c2_, c3_, c4_;
+};
+
+// Where a shard lies in the lexicographic order of the C(n, 4) quadruples: positions [start, start + count).
+struct ShardSpan {
+  std::uint64_t start = 0, count = 0;
+};
+inline ShardSpan shard_span(std::uint32_t n, Shard shard) {
+  const std::uint64_t total = quad_count(n);
+  if (shard.all()) return {0, total};
+  ShardSpan s;
+  bool seen = false;
+  std::uint64_t p = 0;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j + 2 < n; ++j) {
+      const std::uint64_t w = binom(n - 1 - j, 2);
+      const std::uint32_t k = shard.of(p, total);
+      if (k == shard.k) {
+        if (!seen) s.start = p, seen = true;
+        s.count += w;
+      }
+      p += w;
+    }
+  if (!seen) s.start = 0;
+  return s;
+}
+
+// A sink of an enumerator's quadruples of one shard into a bit vector indexed by lexicographic position within the
+// shard (the shard form of ColexBitSink).
+class ShardBitSink {
+ public:
+  ShardBitSink(BitVec& out, std::uint32_t n, std::uint64_t start) : out_(out), rank_(n), start_(start) {}
+  void operator()(const Quad& q) {
+    const std::uint64_t r = rank_(q[0], q[1], q[2], q[3]) - start_;
+    out_.words()[r >> 6] |= std::uint64_t{1} << (r & 63);
+  }
+
+ private:
+  BitVec& out_;
+  LexRanker rank_;
+  std::uint64_t start_;
+};
+
+// Every quadruple of one shard (shard.count > 1) in lexicographic order (so the k-th call has position start + k),
+// progress per first index; f(i, j, k, l) returns the verdict, appended to out (sized shard_span(n, shard).count).
+template <class F>
+void for_each_quad_lex(std::uint32_t n, Shard shard, BitVec& out, const Progress& progress, F&& f) {
+  BitWriter bits(out);
+  for_each_anchor(n, false, progress, [&](std::uint32_t i, std::uint32_t j) {
+    for (std::uint32_t k = j + 1; k < n; ++k)
+      for (std::uint32_t l = k + 1; l < n; ++l) bits.push(f(i, j, k, l));
+  }, shard);
+}
+
 // Visits every quadruple i<j<k<l of n indices in colex order (so the k-th call has colex rank k) and reports
 // progress once per value of l. f(i, j, k, l) returns the verdict, which is appended to out.
 template <class F>

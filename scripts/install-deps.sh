@@ -5,7 +5,7 @@
 #        clang with libFuzzer and the sanitizers (fuzz/build.sh)
 #   Python: a virtual environment in .venv with sympy, mpmath, numpy, scipy, matplotlib, pytest, cvxpy, clarabel,
 #        PyYAML (the CI examples' tests)
-#   headless Chromium (the test that opens report.html)
+#   headless Chromium (the test that opens report.html); GNU time (bench/bench_large_n.py reads peak memory)
 # Safe to run again: apt-get and pip skip what is already there.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -16,7 +16,7 @@ debs=(build-essential cmake ninja-build pkg-config
       libglpk-dev libppl-dev libcdd-dev
       chromium-headless-shell
       clang libclang-rt-14-dev
-      python3-venv)
+      python3-venv time)
 
 missing=()
 for p in "${debs[@]}"; do

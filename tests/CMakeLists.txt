@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 set(FCV_TESTS test_contacts_io test_degenerate test_agreement test_lp test_naive test_harness test_findints test_peers test_regressions
     test_complete test_fuzz_spatial test_nsc_filter test_angle test_findints_paths test_exact_tier test_exact_geometry
-    test_toy_method test_external_plugin test_ponce test_ponce_regions)
+    test_toy_method test_external_plugin test_ponce test_ponce_regions test_shards)
 foreach(t ${FCV_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE fcv_harness GTest::gtest_main)

@@ -120,10 +120,13 @@ def test_streaming_enumeration_has_no_ceiling_on_n(fcv, tmp_path):
     assert 'FC quadruples of 4352184270 written' in r.stderr
 
 
-def test_max_memory_refuses_before_the_run_and_says_how_much(fcv):
-    r = run(fcv, 'compare', HEX, '--methods', 'findints,naive', '--max-memory', '10M', '--quiet')
-    assert r.returncode == 2 and r.stderr.count('\n') == 1
-    assert '64684950 quadruples' in r.stderr and 'more than --max-memory 10.0 MiB' in r.stderr
+def test_max_memory_refuses_before_the_run_and_says_how_much(fcv, tmp_path):
+    # a compare runs in chunks that fit (docs/sharding.md); what cannot fit is refused before any work
+    r = run(fcv, 'compare', HEX, '--methods', 'findints,naive', '--max-memory', '1M', '--quiet')
+    assert r.returncode == 2 and r.stderr.count('\n') == 1, r.stderr
+    assert '64684950 quadruples' in r.stderr and 'more than --max-memory 1.0 MiB' in r.stderr
+    r = run(fcv, 'enumerate', HEX, '--method', 'exact', '--out', tmp_path / 'x', '--max-memory', '2M', '--quiet')
+    assert r.returncode == 2 and 'one verdict vector of them takes' in r.stderr, r.stderr
     r = run(fcv, 'compare', HEX, '--methods', 'findints', '--max-memory', 'lots', '--quiet')
     assert r.returncode == 2 and "'lots' is not a size" in r.stderr
     r = run(fcv, 'compare', HEX, '--methods', 'findints', '--max-memory', '1G', '--quiet')

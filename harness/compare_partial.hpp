@@ -1,0 +1,32 @@
+// harness/compare_partial.hpp — the partial result of one shard of a compare (docs/formats.md §Partial results):
+// every count, tally and example of the shard's CompareResult, with the input's digest and the shard, written by
+// `fcv compare --shard K/N --partial FILE` and read back by `fcv merge`, which adds the N shards in order
+// (merge_compare) and renders the whole run's table and JSON — byte for byte those of the unsharded run.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "harness/compare.hpp"
+#include "model/contacts.hpp"
+
+namespace fcv {
+
+// A digest of a contact set's numbers (FNV-1a over dim, μ and every coordinate's bits), in hex: shards of one input.
+std::string contacts_digest(const ContactSet& cs);
+
+struct PartialResult {
+  CompareResult result;
+  std::string digest;
+  std::uint64_t max_examples = 5;
+};
+
+// The partial result's text (JSON, one line).
+std::string partial_json(const CompareResult& r, const ContactSet& cs, std::size_t max_examples);
+// Reads one partial result; a method fcv does not know (an external method of the shard's run) is registered from
+// its recorded description, as a method that cannot be run. Throws std::invalid_argument "PATH: what is wrong".
+PartialResult read_partial(const std::string& path);
+// The N partial results of one run (any order on input), checked (one input, one set of methods, every shard
+// once) and merged in shard order. Throws std::invalid_argument.
+CompareResult merge_partials(const std::vector<std::string>& paths);
+
+}  // namespace fcv
