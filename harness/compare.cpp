@@ -774,7 +774,11 @@ void merge_method(MethodResult& a, const MethodResult& b, std::size_t max_exampl
 std::uint64_t chunk_quads(const ContactSet& cs, std::uint64_t vectors, unsigned tables, unsigned workers,
                           const CompareOptions& opt) {
   if (opt.chunk_quads) return opt.chunk_quads;
-  const std::uint64_t table = tables * binom(cs.size(), 3), limit = memory_limit();
+  // besides the vectors and the tables: the FINDINTS engines (pencils, ranks and Gram bounds, 21 n² bytes each; a
+  // few live and up to four pooled) and the rest of the process, so that the resident set stays within the limit
+  const std::uint64_t n = cs.size();
+  const std::uint64_t limit = memory_limit();
+  const std::uint64_t table = tables * binom(n, 3) + 8 * 21 * n * n + std::min<std::uint64_t>(limit / 8, 256 << 20);
   const std::uint64_t per = limit > table ? (limit - table) / (vectors * workers) : 0;
   const std::uint64_t quads = std::min<std::uint64_t>(std::uint64_t{1} << 31, per * 8);
   if (quads < (std::uint64_t{1} << 20))

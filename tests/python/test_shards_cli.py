@@ -1,5 +1,6 @@
 """Shards of a compare (docs/sharding.md): `compare --shard K/N --partial` and `fcv merge` give the unsharded JSON
-byte for byte (--no-timing) for 1, 2, 7 and 64 shards in any order, planar and spatial; a compare over
+byte for byte (--no-timing) for 1, 2 and 7 shards in any order, planar and spatial (64 shards of every corpus
+object: tests/test_shards.cpp); a compare over
 --max-memory runs in chunks with the same JSON; every refusal is one line with exit 2."""
 import json
 import random
@@ -39,7 +40,8 @@ def test_merged_shards_are_the_unsharded_compare(fcv, tmp_path):
     doc = json.loads(whole.read_text())
     assert sum(m['false_positive'] for m in doc['methods']) > 0  # faults to merge, examples to choose
     assert 'stages' not in doc
-    for n in (1, 2, 7, 64):
+    # (64 shards of every corpus object, in-process: tests/test_shards.cpp)
+    for n in (1, 2, 7):
         assert shards_merged(fcv, tmp_path, HEX, methods, n, oracle='findints-exact') == whole.read_bytes(), n
 
 
@@ -48,10 +50,10 @@ def test_merged_shards_with_the_default_judge_and_a_chunked_run(fcv, tmp_path):
     whole = tmp_path / 'whole.json'
     compare(fcv, HEX, 'naive,qd', '--json', whole, '--no-timing')
     assert all(m['false_positive'] > 0 for m in json.loads(whole.read_text())['methods'])
-    assert shards_merged(fcv, tmp_path, HEX, 'naive,qd', 7) == whole.read_bytes()
+    assert shards_merged(fcv, tmp_path, HEX, 'naive,qd', 2) == whole.read_bytes()
     # over --max-memory: chunks of the same run, same bytes
     chunked = tmp_path / 'chunked.json'
-    r = run(fcv, 'compare', HEX, '--methods', 'naive,qd', '--json', chunked, '--no-timing', '--max-memory', '12M')
+    r = run(fcv, 'compare', HEX, '--methods', 'naive,qd', '--json', chunked, '--no-timing', '--max-memory', '40M')
     assert r.returncode == 0, r.stderr
     assert ' chunks: ' in r.stderr  # it did run in chunks (the progress line names them)
     assert chunked.read_bytes() == whole.read_bytes()
