@@ -58,7 +58,7 @@ target_link_libraries(fcv_float PUBLIC fcv_algo CGAL::CGAL ${MPFR_LIB})
 set_source_files_properties(float/naive_fma.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma")
 
 # exact/: the same algorithms evaluated exactly, and the exact deciders (never float/).
-add_library(fcv_exact STATIC exact/planar_fc_gmp.cpp exact/planar_fc_memo.cpp exact/findints_exact.cpp
+add_library(fcv_exact STATIC exact/planar_fc_gmp.cpp exact/planar_fc_memo.cpp exact/pencils.cpp exact/findints_exact.cpp
             exact/planar_boundary.cpp exact/naive_exactly.cpp exact/qd_exactly.cpp exact/facet_rule_exactly.cpp
             exact/nsc_filter_exact.cpp exact/isolated_worker.cpp
             exact/ponce_lemma1_exactly.cpp exact/ponce_theta_span_exactly.cpp exact/ponce_concurrent_exactly.cpp

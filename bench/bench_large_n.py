@@ -1,18 +1,20 @@
 #!/usr/bin/env python3
 """bench/bench_large_n.py — all-quadruple compares at large n, in bounded memory (docs/sharding.md).
 
-For each n (default 200, 400, 700, 1000) and object (hexagon, circle; scripts/gen_corpus_2d.py --count n), runs
+For each n (default 200, 400, 700, 1000, 2000) and object (hexagon, circle; scripts/gen_corpus_2d.py --count n), runs
 
     fcv compare OBJ --methods findints --oracle findints-exact --max-memory 4G
     fcv compare OBJ --methods naive    --oracle findints-exact --max-memory 4G   (n <= --naive-max)
 
+(above n = --big-n, only the --big-objects: the hexagon at n = 2000)
 and prints, per run: wall seconds, peak resident memory (GNU time's %M), the chunks, and from the JSON the
 oracle's FC count, each method's FC/FP/FN, attribution and `seconds` (summed over the chunks: CPU seconds when
 chunks run side by side). Then the growth exponent of each time over the n measured (least squares of log t on
 log n). With --shards N1,N2,… it also checks at the largest n that merging N shards (compare --shard K/N
 --partial, fcv merge) gives the unsharded JSON byte for byte (--no-timing). Nothing is asserted on time.
 
-    .venv/bin/python bench/bench_large_n.py [--n 200,400,700,1000] [--objects hexagon,circle] [--naive-max 1000]
+    .venv/bin/python bench/bench_large_n.py [--n 200,400,700,1000,2000] [--objects hexagon,circle] [--naive-max 1000]
+                                            [--big-n 1000] [--big-objects hexagon]
                                             [--shards 2,7,64] [--fcv build/fcv] [--work build/bench-large]
 """
 import argparse
@@ -61,9 +63,11 @@ def exponent(points):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('--n', default='200,400,700,1000')
+    ap.add_argument('--n', default='200,400,700,1000,2000')
     ap.add_argument('--objects', default='hexagon,circle')
     ap.add_argument('--naive-max', type=int, default=1000)
+    ap.add_argument('--big-n', type=int, default=1000, help='above this n, run only --big-objects')
+    ap.add_argument('--big-objects', default='hexagon')
     ap.add_argument('--shards', default='')
     ap.add_argument('--max-memory', default='4G')
     ap.add_argument('--fcv', default=os.path.join(ROOT, 'build/fcv'))
@@ -79,6 +83,8 @@ def main():
     for n in ns:
         d = corpus(a.work, n)
         for obj in objects:
+            if n > a.big_n and obj not in a.big_objects.split(','):
+                continue
             f = os.path.join(d, obj + '.contacts')
             for method in ('findints', 'naive'):
                 if method == 'naive' and n > a.naive_max:

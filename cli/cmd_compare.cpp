@@ -81,7 +81,9 @@ int run_compare(const CompareArgs& a, const Common& common) {
   if (!shard.all()) {
     if (a.sample) throw UsageError("--shard splits every quadruple; it does not take --sample");
     if (!a.verdicts.empty()) throw UsageError("--shard does not take --verdicts (per-grasp outputs of one shard)");
-    if (a.check) throw UsageError("--shard does not take --check-oracles (run it on the whole set)");
+    if (a.check && cs.dim == 3)
+      throw UsageError("--shard does not take --check-oracles on spatial contacts (its sample of complete's FC "
+                       "grasps is the whole set's; run it unsharded)");
     if (!a.certificates.empty() || !a.claim_certificates.empty())
       throw UsageError("--shard does not take --certificates or --claim-certificates");
   }
@@ -160,6 +162,13 @@ void add_merge(CLI::App& app, Commands& c) {
       Json j;
       compare_json(j, r, !common.no_timing);
       write_text(a->json, j.str() + "\n");
+    }
+    if (r.checked && !r.check.ok()) {  // the shards' kernel checkers, merged
+      for (const auto& b : r.check.bugs) std::fprintf(stderr, "fcv: BUG: %s", b.c_str());
+      std::fprintf(stderr, "fcv: BUG: exact paths disagree on %llu of %llu queries\n",
+                   static_cast<unsigned long long>(r.check.disagreements),
+                   static_cast<unsigned long long>(r.check.queries));
+      return 1;
     }
     return 0;
   };

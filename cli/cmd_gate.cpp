@@ -1,5 +1,5 @@
-// cli/cmd_gate.cpp — `fcv gate CONFIG [--junit OUT] [--plots DIR] [--baseline FILE [--update-baseline]]`
-// (docs/gate.md): the CI gate. Exit 0 within the thresholds (or no regression against the baseline), 1 when a
+// cli/cmd_gate.cpp — `fcv gate CONFIG [--junit OUT] [--plots DIR] [--baseline FILE [--update-baseline]]`,
+// `fcv gate CONFIG --shard K/N --partial OUT` and `fcv gate CONFIG --merge PARTIAL… [outputs]` (docs/gate.md): the CI gate. Exit 0 within the thresholds (or no regression against the baseline), 1 when a
 // test case fails or fcv's exact paths disagree, 2 for a bad config or input.
 #include <cstdio>
 #include <cstdlib>
@@ -15,14 +15,31 @@ namespace fcv::cli {
 namespace {
 
 struct GateArgs {
-  std::string config, junit, plots, baseline, json, reproducers;
+  std::string config, junit, plots, baseline, json, reproducers, shard, partial;
+  std::vector<std::string> merge;
   bool update_baseline = false, github = false, no_github = false;
 };
+
+// --shard K/N --partial OUT: the shard's partial result only (docs/gate.md §Shards).
+int run_gate_shard_cmd(const GateArgs& a, const gate::GateConfig& c, const Common& common) {
+  if (a.partial.empty() || a.shard.empty()) throw UsageError("--shard K/N and --partial OUT go together");
+  if (!a.merge.empty()) throw UsageError("--merge joins the shards' partial results; it does not take --shard");
+  if (!a.junit.empty() || !a.json.empty() || !a.plots.empty() || !a.baseline.empty() || !a.reproducers.empty())
+    throw UsageError("a gate shard writes its --partial file only; give --junit, --json, --plots, --baseline and "
+                     "--reproducers to the --merge run");
+  gate::GateOptions o;
+  o.shard = parse_shard(a.shard);
+  o.progress = !common.quiet;
+  write_text(a.partial, gate::run_gate_shard(c, o));
+  return 0;
+}
 
 int run_gate_cmd(const GateArgs& a, const Common& common) {
   if (a.update_baseline && a.baseline.empty()) throw UsageError("--update-baseline needs --baseline FILE");
   const gate::GateConfig c = gate::read_gate_config(a.config);
+  if (!a.shard.empty() || !a.partial.empty()) return run_gate_shard_cmd(a, c, common);
   gate::GateOptions o;
+  o.merge = a.merge;
   o.baseline = a.baseline;
   o.update_baseline = a.update_baseline;
   o.progress = !common.quiet;
@@ -75,6 +92,10 @@ void add_gate(CLI::App& app, Commands& c) {
   s->add_flag("--update-baseline", a->update_baseline, "write the baseline file (--baseline) from this run");
   s->add_option("--reproducers", a->reproducers,
                 "write the failing cases' reproducers (contacts files) here (default: beside --junit)");
+  s->add_option("--shard", a->shard, "K/N: only shard K of N of the all-quadruple corpus objects, to --partial (docs/gate.md §Shards)");
+  s->add_option("--partial", a->partial, "write the shard's mergeable partial result here");
+  s->add_option("--merge", a->merge, "judge the corpus from these shards' --partial files (every shard once), then fuzz")
+      ->expected(1, -1);
   s->add_flag("--github", a->github, "print GitHub Actions annotations (default: when GITHUB_ACTIONS=true)");
   s->add_flag("--no-github", a->no_github, "never print GitHub Actions annotations");
   Common& common = c.common_for("gate");

@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "exact/pencils.hpp"
 #include "exact/planar_fc_memo.hpp"
 #include "model/filtered.hpp"
 #include "model/stage_tally.hpp"
@@ -33,6 +34,7 @@ class Engine {
       : faithful_(faithful),
         w_(exact_wrench_exprs(cs)),
         n_(static_cast<std::uint32_t>(w_.size())),
+        pencils_(w_),
         search_(static_cast<std::uint32_t>(cs.size())) {
     for (const auto& e : w_) {
       exact_.push_back({M(e.fx), M(e.fy), M(e.a) * M(e.b) - M(e.c) * M(e.d)});
@@ -50,7 +52,6 @@ class Engine {
           gram_[static_cast<std::size_t>(i) * n_ + j] = {g.inf(), g.sup()};
         }
     }
-    build_pencils();  // in the default rounding mode: Orientations sets its own for the interval stage
     stride_ = n_ + 8;
     ka_.resize(7 * stride_), kb_.resize(7 * stride_), idx_.resize(7 * stride_);
     flags_.resize(n_);
@@ -69,89 +70,9 @@ class Engine {
   }
 
  private:
-  // The pencil of each apex c: the lines span(w_c, w_x), x ≠ c, in their exact angular order about w_c.
-  // Projected along w_c, w_x becomes a plane vector g_x (orientation: sign det(w_c, w_x, w_y) is the sign of
-  // g_x × g_y); g_x = 0 when w_x ∥ w_c. With a reference line r (the first x with g_x ≠ 0), h_x = ±1 picks the
-  // representative u_x = h_x g_x in the closed upper half plane of g_r (the ray along g_r on r's line itself),
-  // and pos_x is the rank of u_x's angle in [0, π), equal angles (one line) sharing a rank. Then, exactly,
-  //     sign det(w_c, w_x, w_y) = h_x · h_y · sign(pos_y − pos_x)        (h = 0 when g = 0)
-  // (two vectors of angles ψ_x < ψ_y in [0, π) have a positive cross product). This one row of n ranks per apex
-  // replaces the n² orientation signs with apex c; it is built with O(n lg n) exact signs per apex.
-  void build_pencils() {
-    pos_.assign(static_cast<std::size_t>(n_) * n_, 0);
-    h_.assign(static_cast<std::size_t>(n_) * n_, 0);
-    groups_.assign(n_, 1);  // (an apex whose every other wrench is parallel to it has no lines: never used)
-    if (n_ < 2) return;
-    const Orientations orient(w_);
-    SignStats stats;
-    std::vector<Orientations::Cross> cr(n_);
-    std::vector<std::uint32_t> order;
-    std::vector<std::int8_t> online(n_);
-    for (std::uint32_t c = 0; c < n_; ++c) {
-      std::uint32_t* pos = pos_.data() + static_cast<std::size_t>(c) * n_;
-      std::int8_t* h = h_.data() + static_cast<std::size_t>(c) * n_;
-      auto parallel = [&](std::uint32_t x) {  // w_x ∥ w_c (or equal): the exact cross product is zero
-        const auto& u = exact_[c];
-        const auto& v = exact_[x];
-        return CGAL::sign(u[1] * v[2] - u[2] * v[1]) == 0 && CGAL::sign(u[2] * v[0] - u[0] * v[2]) == 0 &&
-               CGAL::sign(u[0] * v[1] - u[1] * v[0]) == 0;
-      };
-      // sign det(w_c, w_x, w_y) = sign w_y · (w_c × w_x)
-      auto det = [&](std::uint32_t x, std::uint32_t y) {
-        return filtered([&] { return certain_sign(orient.filtered_sign(cr[x], y)); },
-                        [&] { return orient.exact_sign(c, x, y, stats); }, nullptr);
-      };
-      order.clear();
-      {
-        CGAL::Protect_FPU_rounding<true> guard;
-        for (std::uint32_t x = 0; x < n_; ++x)
-          if (x != c) cr[x] = orient.cross(c, x);
-      }
-      std::uint32_t ref = n_;
-      for (std::uint32_t x = 0; x < n_; ++x) {
-        if (x == c) continue;
-        bool zero_cross;
-        {
-          CGAL::Protect_FPU_rounding<true> guard;
-          zero_cross = cr[x].lo[0] <= 0 && cr[x].hi[0] >= 0 && cr[x].lo[1] <= 0 && cr[x].hi[1] >= 0 &&
-                       cr[x].lo[2] <= 0 && cr[x].hi[2] >= 0;
-        }
-        if (zero_cross && parallel(x)) continue;  // h = 0: no line
-        if (ref == n_) ref = x;
-        order.push_back(x);
-      }
-      if (ref == n_) continue;
-      for (std::uint32_t x : order) {
-        const int s = x == ref ? 0 : det(ref, x);
-        online[x] = s == 0;
-        if (s != 0) {
-          h[x] = static_cast<std::int8_t>(s);
-        } else {  // on the reference line: the sign of g_x · g_r = (w_c × w_x)·(w_c × w_r)
-          const auto& u = exact_[c];
-          auto cross = [&](std::uint32_t y) {
-            const auto& v = exact_[y];
-            return std::array<M, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-          };
-          const auto gx = cross(x), gr = cross(ref);
-          h[x] = static_cast<std::int8_t>(CGAL::sign(gx[0] * gr[0] + gx[1] * gr[1] + gx[2] * gr[2]));
-        }
-      }
-      // u_x before u_y: angle 0 (the reference line) first, then h_x h_y det(w_c, w_x, w_y) > 0
-      auto before = [&](std::uint32_t x, std::uint32_t y) {
-        if (online[x] || online[y]) return online[x] && !online[y];
-        return h[x] * h[y] * det(x, y) > 0;
-      };
-      std::sort(order.begin(), order.end(), before);
-      std::uint32_t rank = 0;
-      for (std::size_t i = 0; i < order.size(); ++i) {
-        if (i > 0 && before(order[i - 1], order[i])) ++rank;
-        pos[order[i]] = rank;
-      }
-      groups_[c] = rank + 1;
-    }
-  }
-  std::uint32_t pos(std::uint32_t c, std::uint32_t x) const { return pos_[static_cast<std::size_t>(c) * n_ + x]; }
-  int h(std::uint32_t c, std::uint32_t x) const { return h_[static_cast<std::size_t>(c) * n_ + x]; }
+  // The pencils of the apexes (exact/pencils.hpp): sign det(w_c, w_x, w_y) = h_x · h_y · sign(pos_y − pos_x).
+  std::uint32_t pos(std::uint32_t c, std::uint32_t x) const { return pencils_.pos(c, x); }
+  int h(std::uint32_t c, std::uint32_t x) const { return pencils_.h(c, x); }
 
   I gram_i(std::uint32_t i, std::uint32_t j) const {
     const auto& g = gram_[static_cast<std::size_t>(i) * n_ + j];
@@ -185,7 +106,7 @@ class Engine {
   void findints(std::uint32_t a, std::uint32_t b, Sink& sink) {
     const int hab = h(a, b);
     if (hab == 0) return;  // w_b ∥ w_a: every point is on the f'_y axis
-    const std::uint32_t pab = pos(a, b), pba = pos(b, a), ga = groups_[a], gb = groups_[b];
+    const std::uint32_t pab = pos(a, b), pba = pos(b, a), ga = pencils_.groups(a), gb = pencils_.groups(b);
     undecided_.clear();  // the contacts whose flag the filter decides: not on the axis
     for (std::uint32_t q = b + 1; q < n_; ++q) {
       if (pos(a, q) == pab || h(a, q) == 0) flags_[q] = 3;  // det(w_a, w_b, w_q) = 0: on the axis
@@ -263,9 +184,7 @@ class Engine {
   bool faithful_;
   std::vector<PlanarWrenchExpr> w_;
   std::uint32_t n_;
-  std::vector<std::uint32_t> pos_;  // pos_[c·n + x]: rank of x's line in the pencil of c
-  std::vector<std::int8_t> h_;      // h_[c·n + x]: the representative's sign, 0 when w_x ∥ w_c
-  std::vector<std::uint32_t> groups_;  // number of distinct lines in each pencil
+  Pencils pencils_;  // built in the default rounding mode, before the Gram bounds
   std::vector<std::array<M, 3>> exact_;
   std::vector<std::array<double, 2>> gram_;
   std::uint32_t stride_ = 0;

@@ -1,5 +1,10 @@
 // exact/planar_fc_memo.cpp — see planar_fc_memo.hpp.
 #include "exact/planar_fc_memo.hpp"
+#include "exact/pencils.hpp"
+#include "exact/wrench_cache.hpp"
+#include "support/memory.hpp"
+
+#include <atomic>
 
 #include "model/filtered.hpp"
 #include "model/stage_tally.hpp"
@@ -208,7 +213,10 @@ SignTable::SignTable(const std::vector<PlanarWrenchExpr>& w) : n_(static_cast<st
 
 }
 
-void SignTable::run_all(BitVec& out, const Progress& progress) const {
+// Every quadruple in colex order, decided from its four signs by decide(S_012, S_013, S_023, S_123) (positions in
+// the quadruple); a zero S_123 answers false in both rules below, so its run of i is written at once.
+template <class Decide>
+void SignTable::run_all_by(BitVec& out, const Progress& progress, Decide decide) const {
   BitWriter bits(out);
   for (std::uint32_t l = 3; l < n_; ++l) {
     for (std::uint32_t k = 2; k < l; ++k) {
@@ -221,12 +229,24 @@ void SignTable::run_all(BitVec& out, const Progress& progress) const {
           for (std::uint32_t i = 0; i < j; ++i) bits.push(false);
           continue;
         }
-        for (std::uint32_t i = 0; i < j; ++i)
-          bits.push((s_ikl[i] == -s_jkl) & (s_ijl[i] == s_jkl) & (s_ijk[i] == -s_jkl));
+        for (std::uint32_t i = 0; i < j; ++i) bits.push(decide(s_ijk[i], s_ijl[i], s_ikl[i], s_jkl));
       }
     }
     progress(quad_count(l + 1), quad_count(n_));
   }
+}
+
+void SignTable::run_all(BitVec& out, const Progress& progress) const {
+  run_all_by(out, progress, [](int s012, int s013, int s023, int s123) {
+    return (s023 == -s123) & (s013 == s123) & (s012 == -s123);  // fc_from_signs with s123 ≠ 0
+  });
+}
+
+void SignTable::run_all_naive(bool corrected, BitVec& out, const Progress& progress) const {
+  run_all_by(out, progress, [corrected](int s012, int s013, int s023, int s123) {
+    const int sigma = s012 < 0 ? -1 : 1, tau = s012 > 0 ? -1 : 1;
+    return !(corrected && s012 == 0) & (sigma * s013 < 0) & (tau * s023 < 0) & (sigma * s123 < 0);
+  });
 }
 
 LexSignTable::LexSignTable(const std::vector<PlanarWrenchExpr>& w) : n_(static_cast<std::uint32_t>(w.size())) {
@@ -280,35 +300,51 @@ void LexSignTable::run_shard(Shard shard, BitVec& out, const Progress& progress)
   }, shard);
 }
 
-std::shared_ptr<const LexSignTable> lex_sign_table(const std::vector<PlanarWrenchExpr>& w) {
-  // two entries: a compare's chunks alternate between the exact wrenches (the judge `exact`) and one method's
-  // rounded ones (its float-wrench reference)
-  struct Entry {
-    std::vector<PlanarWrenchExpr> key;
-    std::shared_ptr<const LexSignTable> table;
-  };
-  static std::mutex mu;
-  static Entry entries[2];
-  static unsigned newest = 0;
-  auto same = [&](const Entry& e) {
-    if (!e.table || e.key.size() != w.size()) return false;
-    for (std::size_t i = 0; i < w.size(); ++i)
-      if (std::memcmp(&e.key[i], &w[i], sizeof(PlanarWrenchExpr)) != 0) return false;
-    return true;
-  };
-  std::lock_guard<std::mutex> lock(mu);
-  for (unsigned e = 0; e < 2; ++e)
-    if (same(entries[e])) return entries[e].table;
-  Entry& old = entries[newest ^ 1u];
-  old.table.reset();  // the old table's memory first
-  old.table = std::make_shared<const LexSignTable>(w);
-  old.key = w;
-  newest ^= 1u;
-  return old.table;
+void LexSignTable::run_shard_naive(Shard shard, bool corrected, BitVec& out, const Progress& progress) const {
+  // quadruple (i, j, k, l) = (w1, w2, w3, w4), S_abc = sign det(w_a, w_b, w_c) with indices in the quadruple:
+  // FC ⇔ σ·S_013 < 0, τ·S_023 < 0, σ·S_123 < 0, with σ = −1 if S_012 < 0 else 1 and τ = −1 if S_012 > 0 else 1
+  // (the flips of half_space); the corrected reading also needs S_012 ≠ 0 (exact/naive_exactly.cpp)
+  BitWriter bits(out);
+  const std::uint32_t n = n_;
+  for_each_anchor(n, false, progress, [&](std::uint32_t i, std::uint32_t j) {
+    const std::int8_t* rij = row(i, j);
+    for (std::uint32_t k = j + 1; k < n; ++k) {
+      const int s012 = rij[k];
+      const int sigma = s012 < 0 ? -1 : 1, tau = s012 > 0 ? -1 : 1;
+      const bool open = !(corrected && s012 == 0);
+      const std::int8_t* rik = k + 1 < n ? row(i, k) : nullptr;
+      const std::int8_t* rjk = k + 1 < n ? row(j, k) : nullptr;
+      for (std::uint32_t l = k + 1; l < n; ++l)
+        bits.push(open & (sigma * rij[l] < 0) & (tau * rik[l] < 0) & (sigma * rjk[l] < 0));
+    }
+  }, shard);
 }
 
+std::shared_ptr<const LexSignTable> lex_sign_table(const std::vector<PlanarWrenchExpr>& w) {
+  return cached_for<LexSignTable>(w);
+}
+
+namespace {
+std::atomic<int> g_route{0};
+}  // namespace
+
+bool lex_table_fits(std::uint64_t n) {
+  const int r = g_route.load();
+  if (r != 0) return r == 1;
+  return binom(n, 3) <= memory_limit() / 4;
+}
+
+void force_sign_route(int route) { g_route.store(route); }
+
 void planar_fc_exact_shard(const std::vector<PlanarWrenchExpr>& w, Shard shard, BitVec& out, const Progress& progress) {
-  lex_sign_table(w)->run_shard(shard, out, progress);
+  if (lex_table_fits(w.size())) lex_sign_table(w)->run_shard(shard, out, progress);
+  else pencils_of(w)->run_shard(shard, out, progress);
+}
+
+void naive_exact_shard(const std::vector<PlanarWrenchExpr>& w, bool corrected, Shard shard, BitVec& out,
+                       const Progress& progress) {
+  if (lex_table_fits(w.size())) lex_sign_table(w)->run_shard_naive(shard, corrected, out, progress);
+  else pencils_of(w)->run_shard_naive(shard, corrected, out, progress);
 }
 
 bool planar_fc_exact(const ContactSet& cs, const Quad& q) {

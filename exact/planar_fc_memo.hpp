@@ -86,6 +86,14 @@ class SignTable {
   }
   // Every quadruple in colex order, one bit each.
   void run_all(BitVec& out, const Progress& progress) const;
+  // Every quadruple decided by the thesis' naive algorithm on these exact signs (see LexSignTable::run_shard_naive).
+  void run_all_naive(bool corrected, BitVec& out, const Progress& progress) const;
+
+ private:
+  template <class Decide>
+  void run_all_by(BitVec& out, const Progress& progress, Decide decide) const;
+
+ public:
 
  private:
   struct Triple {
@@ -115,6 +123,9 @@ class LexSignTable {
   }
   // The quadruples of one shard (shard.count > 1), lexicographic, one bit each.
   void run_shard(Shard shard, BitVec& out, const Progress& progress) const;
+  // The same shard decided by the thesis' naive algorithm (algo/naive_algorithm.hpp) on these exact signs: its
+  // exact evaluation, for the attribution of the naive variants' faults (exact/naive_exactly.cpp derives it).
+  void run_shard_naive(Shard shard, bool corrected, BitVec& out, const Progress& progress) const;
 
  private:
   std::uint32_t n_;
@@ -122,11 +133,20 @@ class LexSignTable {
   std::vector<std::int8_t> s_;
 };
 
+// The route of the shard runs below: the lexicographic sign table when its C(n,3) bytes take at most a quarter of
+// --max-memory (support/memory.hpp; two tables then fit in half of it), else the O(n²) pencils of exact/pencils.hpp
+// (docs/sharding.md §Count mode). force_sign_route: 0 automatic, 1 the table, 2 the pencils (tests).
+bool lex_table_fits(std::uint64_t n);
+void force_sign_route(int route);
+
 // The lexicographic sign table of these wrenches, kept for the next calls with the same wrenches (the shards of one
 // compare share it; the two most recent tables are kept, safe across threads).
 std::shared_ptr<const LexSignTable> lex_sign_table(const std::vector<PlanarWrenchExpr>& w);
-// One shard of planar_fc_exact_all.
+// One shard of planar_fc_exact_all (by the route above).
 void planar_fc_exact_shard(const std::vector<PlanarWrenchExpr>& w, Shard shard, BitVec& out, const Progress& progress);
+// One shard decided by the thesis' naive algorithm on the exact signs of w (the same route).
+void naive_exact_shard(const std::vector<PlanarWrenchExpr>& w, bool corrected, Shard shard, BitVec& out,
+                       const Progress& progress);
 
 bool planar_fc_exact(const ContactSet& cs, const Quad& q);
 // The exact decision on four given wrenches.

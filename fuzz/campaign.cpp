@@ -77,6 +77,12 @@ void add_tally(ClassTally& tally, const CompareResult& r, const ContactSet& set,
       if (m.method->info.contract != Contract::Necessary) mt.false_positive += m.false_positive;
       if (m.method->info.contract != Contract::Sufficient) mt.false_negative += m.false_negative;
       mt.hull_failed += m.failed;
+      if (m.attributed) {
+        mt.attributed = true;
+        auto add = [](std::uint64_t* t, const Attribution& a) { t[0] += a.input, t[1] += a.rounding, t[2] += a.algorithmic; };
+        if (m.method->info.contract != Contract::Necessary) add(mt.fp_attr, m.fp_attr);
+        if (m.method->info.contract != Contract::Sufficient) add(mt.fn_attr, m.fn_attr);
+      }
       mt.boundary_faults += m.boundary_faults;
       mt.boundary_grasps += m.boundary_grasps;
       for (std::size_t e = 0; e < m.examples.size() && mt.reproducers.size() < opt.reproducers; ++e) {
@@ -348,6 +354,19 @@ void class_json(Json& j, const ClassTally& c, int dim) {
     if (me && me->info.boundary != Boundary::Undeclared) {
       j.field("boundary_grasps", m.boundary_grasps);
       j.field("boundary_faults", m.boundary_faults);
+    }
+    if (m.attributed) {
+      j.key("attribution");
+      j.begin_object();
+      for (const auto& [key, t] : {std::pair{"false_positive", m.fp_attr}, std::pair{"false_negative", m.fn_attr}}) {
+        j.key(key);
+        j.begin_object();
+        j.field("input", t[0]);
+        j.field("rounding", t[1]);
+        j.field(me && !me->persists_label.empty() ? me->persists_label : std::string("algorithmic"), t[2]);
+        j.end_object();
+      }
+      j.end_object();
     }
     j.key("reproducers");
     j.begin_array();

@@ -57,6 +57,10 @@ struct MethodTally {
   std::uint64_t boundary_faults = 0, boundary_grasps = 0;  // methods with a declared boundary convention
   std::uint64_t faults() const { return false_positive + false_negative; }
   std::vector<Reproducer> reproducers;
+  // the faults' attribution (docs/faults.md §Attribution: input / rounding / algorithmic), for the methods the
+  // comparison attributes (float methods; the spatial campaign leaves the filters out)
+  bool attributed = false;
+  std::uint64_t fp_attr[3] = {0, 0, 0}, fn_attr[3] = {0, 0, 0};
 };
 
 struct ClassTally {

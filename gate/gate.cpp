@@ -5,12 +5,17 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 #include "fuzz/campaign.hpp"
 #include "fuzz/generators.hpp"
 #include "fuzz/generators3d.hpp"
 #include "harness/compare.hpp"
+#include "harness/compare_partial.hpp"
 #include "harness/embedded_corpus.hpp"
 #include "harness/external.hpp"
 #include "harness/registry.hpp"
@@ -105,8 +110,7 @@ Reproducer reproducer(const ContactSet& four, const std::string& kind, const std
   return r;
 }
 
-void corpus_cases(const GateConfig& c, const GateOptions& o, const std::vector<const Method*>& ms, const Object& ob,
-                  GateResult& res) {
+CompareOptions corpus_options(const GateConfig& c, const GateOptions& o, const Object& ob) {
   const ContactSet& cs = ob.cs;
   CompareOptions co;
   co.sample = cs.dim == 3 ? c.sample_3d : c.sample;
@@ -117,10 +121,34 @@ void corpus_cases(const GateConfig& c, const GateOptions& o, const std::vector<c
   co.max_examples = o.max_reproducers;
   co.per_contact = o.pictures;
   co.geometry = ob.has_geometry ? &ob.geometry : nullptr;
-  const CompareResult r = compare(cs, names_of(ms), co);
-  if (r.checked && !r.ok())
-    for (const auto& b : r.check.bugs) res.bugs.push_back(ob.name + ": " + b);
-  for (const auto& b : r.spatial_check.bugs) res.bugs.push_back(ob.name + ": " + b);
+  return co;
+}
+
+// The object's comparison and the exact-path disagreements it found.
+struct ObjectCompare {
+  CompareResult r;
+  std::vector<std::string> bugs;
+};
+
+// The planar kernel checker's disagreements (in the compare's own or merged check), then the spatial ones.
+ObjectCompare with_bugs(CompareResult r, const std::string& name, const std::vector<std::string>& spatial) {
+  ObjectCompare oc{std::move(r), {}};
+  if (oc.r.checked && !oc.r.check.ok())
+    for (const auto& b : oc.r.check.bugs) oc.bugs.push_back(name + ": " + b);
+  for (const auto& b : spatial) oc.bugs.push_back(name + ": " + b);
+  return oc;
+}
+
+ObjectCompare object_compare(const CompareOptions& co, const std::vector<const Method*>& ms, const Object& ob) {
+  CompareResult r = compare(ob.cs, names_of(ms), co);
+  const std::vector<std::string> spatial = r.spatial_check.bugs;
+  return with_bugs(std::move(r), ob.name, spatial);
+}
+
+void corpus_cases(const GateOptions& o, const Object& ob, const ObjectCompare& oc, GateResult& res) {
+  const ContactSet& cs = ob.cs;
+  const CompareResult& r = oc.r;
+  res.bugs.insert(res.bugs.end(), oc.bugs.begin(), oc.bugs.end());
   if (o.pictures) res.objects.push_back({ob.name, cs.file, cs.dim, cs.mu, cs.contacts});
   for (const auto& mr : r.methods) {
     const Method& m = *mr.method;
@@ -297,6 +325,100 @@ std::string shrink_command(const GateConfig& c, const std::string& name) {
   return "fcv shrink FILE --method " + name;
 }
 
+// The config's methods, by domain (external ones registered here, before any partial result is read).
+struct GateMethods {
+  std::vector<const Method*> planar, spatial;
+};
+
+GateMethods methods_of(const GateConfig& c) {
+  GateMethods g;
+  for (const auto& e : c.methods) {
+    const Method& m = method_of(c, e);
+    (m.spatial() ? g.spatial : g.planar).push_back(&m);
+  }
+  return g;
+}
+
+// Every corpus object the gate judges, with its domain's methods.
+template <class F>
+void each_object(const GateConfig& c, const GateMethods& g, F&& f) {
+  for (const auto& ob : objects_of(c)) {
+    const bool is3 = ob.cs.dim == 3;
+    const auto& ms = is3 ? g.spatial : g.planar;
+    if (ms.empty() || (!is3 && ob.cs.mu != 0)) continue;
+    f(ob, ms);
+  }
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot read");
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string text_digest(const std::string& text) {  // FNV-1a, 64 bits, hex
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char ch : text) h = (h ^ ch) * 0x100000001b3ULL;
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+constexpr const char* kPartialFormat = "fcv-gate-partial";
+
+// The objects' comparisons merged from the shards' partial results (docs/gate.md §Shards), checked: one config,
+// every shard once.
+std::map<std::string, ObjectCompare> merged_compares(const GateConfig& c, const std::vector<std::string>& paths) {
+  using nlohmann::json;
+  struct Parts {
+    std::vector<PartialResult> parts;
+    std::vector<std::string> where, spatial_bugs;  // (a spatial check runs on a sampled object: one shard)
+  };
+  std::map<std::string, Parts> by_object;
+  const std::string digest = text_digest(file_text(c.file));
+  std::vector<std::string> shard_file;
+  for (const auto& path : paths) {
+    json j;
+    try {
+      j = json::parse(file_text(path));
+      if (!j.is_object() || j.value("format", "") != kPartialFormat || j.at("version") != 1)
+        throw InputError(path, 0, "not a partial result of fcv gate (format " + std::string(kPartialFormat) + ", version 1)");
+      if (j.at("config") != digest)
+        throw InputError(path, 0, "a partial result of another config: its digest differs from " + c.file + "'s");
+      const std::uint32_t k = j.at("shard").at("k"), count = j.at("shard").at("count");
+      if (shard_file.empty()) shard_file.resize(count);
+      if (count != shard_file.size() || k >= count)
+        throw InputError(path, 0, "shard " + std::to_string(k) + "/" + std::to_string(count) + " does not fit " +
+                                      paths[0] + "'s " + std::to_string(shard_file.size()) + " shards");
+      if (!shard_file[k].empty())
+        throw InputError(path, 0, "shard " + std::to_string(k) + "/" + std::to_string(count) + " is also in " + shard_file[k]);
+      shard_file[k] = path;
+      for (const auto& ob : j.at("objects")) {
+        Parts& p = by_object[ob.at("name").get<std::string>()];
+        p.parts.push_back(partial_from_text(ob.at("compare").dump(), path));
+        p.where.push_back(path);
+        for (const auto& b : ob.at("spatial_bugs")) p.spatial_bugs.push_back(b.get<std::string>());
+      }
+    } catch (const json::exception& e) {
+      throw InputError(path, 0, std::string("not a partial result of fcv gate (") + e.what() + ")");
+    } catch (const std::invalid_argument& e) {
+      throw InputError(path, 0, e.what());
+    }
+  }
+  for (std::size_t k = 0; k < shard_file.size(); ++k)
+    if (shard_file[k].empty())
+      throw InputError(paths[0], 0, "shard " + std::to_string(k) + "/" + std::to_string(shard_file.size()) + " is missing");
+  std::map<std::string, ObjectCompare> out;
+  for (auto& [name, p] : by_object) {
+    try {
+      out[name] = with_bugs(merge_partial_results(p.parts, p.where), name, p.spatial_bugs);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(paths[0], 0, name + ": " + e.what());
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 int GateResult::status() const { return bugs.empty() && failures() == 0 ? 0 : 1; }
@@ -305,23 +427,48 @@ std::size_t GateResult::failures() const {
   return static_cast<std::size_t>(std::count_if(cases.begin(), cases.end(), [](const Case& k) { return k.failed(); }));
 }
 
+std::string run_gate_shard(const GateConfig& c, const GateOptions& o) {
+  using nlohmann::json;
+  const GateMethods g = methods_of(c);
+  json objects = json::array();
+  each_object(c, g, [&](const Object& ob, const std::vector<const Method*>& ms) {
+    CompareOptions co = corpus_options(c, o, ob);
+    co.per_contact = true;  // the merge keeps them when it draws the pictures
+    const bool whole = co.sample == 0;
+    if (!whole && o.shard.k != 0) return;  // a sampled object is shard 0's
+    if (whole) co.shard = o.shard;  // (the planar kernel checker runs on each shard)
+    if (o.progress)
+      std::fprintf(stderr, "fcv gate: %s (shard %u/%u%s)\n", ob.name.c_str(), o.shard.k, o.shard.count,
+                   whole ? "" : ", its sample");
+    CompareResult r = compare(ob.cs, names_of(ms), co);
+    if (!whole) r.shard = Shard{0, 1};
+    objects.push_back({{"name", ob.name}, {"spatial_bugs", r.spatial_check.bugs},
+                       {"compare", json::parse(partial_json(r, ob.cs, co.max_examples))}});
+  });
+  const json doc = {{"format", kPartialFormat}, {"version", 1}, {"config", text_digest(file_text(c.file))},
+                    {"shard", {{"k", o.shard.k}, {"count", o.shard.count}}}, {"objects", objects}};
+  return doc.dump() + "\n";
+}
+
 GateResult run_gate(const GateConfig& c, const GateOptions& o) {
   const Stopwatch sw;
   GateResult res;
   res.name = c.name;
   res.config = c.file;
-  std::vector<const Method*> planar, spatial;
-  for (const auto& e : c.methods) {
-    const Method& m = method_of(c, e);
-    (m.spatial() ? spatial : planar).push_back(&m);
-  }
-  for (const auto& ob : objects_of(c)) {
-    const bool is3 = ob.cs.dim == 3;
-    const auto& ms = is3 ? spatial : planar;
-    if (ms.empty() || (!is3 && ob.cs.mu != 0)) continue;
+  const GateMethods g = methods_of(c);
+  const auto& planar = g.planar;
+  const auto& spatial = g.spatial;
+  std::map<std::string, ObjectCompare> merged;
+  if (!o.merge.empty()) merged = merged_compares(c, o.merge);
+  each_object(c, g, [&](const Object& ob, const std::vector<const Method*>& ms) {
     if (o.progress) std::fprintf(stderr, "fcv gate: %s\n", ob.name.c_str());
-    corpus_cases(c, o, ms, ob, res);
-  }
+    if (o.merge.empty()) return corpus_cases(o, ob, object_compare(corpus_options(c, o, ob), ms, ob), res);
+    const auto it = merged.find(ob.name);
+    if (it == merged.end()) throw InputError(o.merge[0], 0, "no result for the config's object " + ob.name);
+    if (!o.pictures)
+      for (auto& mr : it->second.r.methods) mr.fp_per_contact.clear(), mr.fn_per_contact.clear();
+    corpus_cases(o, ob, it->second, res);
+  });
   if (c.fuzz) {
     if (!c.classes.empty())
       for (const auto& name : c.classes)

@@ -54,6 +54,8 @@ struct GateOptions {
   std::size_t max_reproducers = 3;
   bool progress = true;
   bool pictures = false;          // keep what the pictures need (points, per-contact counts)
+  Shard shard{};                  // run_gate_shard: this shard of every all-quadruple object (docs/gate.md §Shards)
+  std::vector<std::string> merge; // run_gate: the corpus objects' comparisons from these shards' partial results
 };
 
 struct PictureObject {
@@ -75,6 +77,10 @@ struct GateResult {
 };
 
 GateResult run_gate(const GateConfig& c, const GateOptions& o);
+// One shard of the gate's corpus comparisons (o.shard, count ≥ 1), as the text of its partial result: every object
+// whose sample is 0 (all C(n,4) quadruples) cut into the shard, the sampled objects whole in shard 0; no fuzzing
+// and no judging, which the merge (o.merge) does. docs/gate.md §Shards.
+std::string run_gate_shard(const GateConfig& c, const GateOptions& o);
 
 // Outputs (gate/outputs.cpp).
 std::string gate_summary(const GateResult& r);              // one screen

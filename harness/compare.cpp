@@ -691,8 +691,10 @@ CompareResult compare_one(const ContactSet& cs, const std::vector<std::string>& 
     OracleCheckOptions co = opt.check;
     co.progress = opt.progress;
     // without a sample, the judge `exact` answered through its sign table (its whole-set run)
-    r.check = check_planar_oracles(cs, qs.list, oracle.fc, r.oracle->name(), co,
-                                   qs.all() && r.oracle == &judge_of(r.domain));
+    r.check = qs.sharded() ? check_planar_oracles_shard(cs, qs, oracle.fc, r.oracle->name(), co,
+                                                        r.oracle == &judge_of(r.domain))
+                           : check_planar_oracles(cs, qs.list, oracle.fc, r.oracle->name(), co,
+                                                  qs.all() && r.oracle == &judge_of(r.domain));
     r.checked = true;
     notes.note("oracle check");
   }
@@ -804,22 +806,25 @@ CompareResult compare_chunked(const ContactSet& cs, const std::vector<std::strin
   if (opt.keep_verdicts || opt.keep_oracle)
     throw std::invalid_argument("per-grasp outputs (--verdicts) keep every quadruple's verdict; they do not fit "
                                 "--max-memory " + size_text(memory_limit()) + " here, or this run is sharded");
-  if (opt.check_oracles)
-    throw std::invalid_argument("--check-oracles runs on an unsharded compare that fits --max-memory (its paths "
-                                "compare whole verdict vectors)");
+  // the kernel checker runs on each chunk (harness/oracle_check.hpp check_planar_oracles_shard): two more vectors,
+  // and the chunks one after another (its per-quadruple paths use the cores themselves)
+  if (opt.check_oracles) vectors += 2, side_by_side = false;
   const auto n = static_cast<std::uint32_t>(cs.size());
   const unsigned workers = side_by_side ? std::max(1u, threads()) : 1u;
   const ShardSpan span = shard_span(n, opt.shard);
-  // the lexicographic sign tables the chunks share: the judge `exact`'s, and the float-wrench references' (the cache
-  // of exact/planar_fc_memo keeps two)
+  // the lexicographic sign tables the chunks share (the cache of exact/planar_fc_memo keeps two): the judge
+  // `exact`'s, the float-wrench references', the naive variants' exact evaluation (an exactly_shard that is not an
+  // enumeration); none when the table would not fit and the O(n²) pencils serve instead (§Count mode)
   unsigned tables = 0;
-  for (const auto& n : names) {
-    const Method* m = find_method(n);
+  for (const auto& name : names) {
+    const Method* m = find_method(name);
     tables += m && m->rounded_wrenches ? 1 : 0;
     tables += m && m->decide_shard && m->info.tier != Tier::Float ? 1 : 0;
+    tables += m && m->exactly_shard && !m->enumerate ? 1 : 0;
   }
   const Method* oracle = find_method(opt.oracle.empty() ? judge_of(Domain::PlanarFrictionless).name() : opt.oracle);
   tables += oracle && oracle->decide_shard ? 1 : 0;
+  if (!ex::lex_table_fits(n)) tables = 0;
   const std::uint64_t per = chunk_quads(cs, vectors, std::min(tables, 2u), workers, opt);
   std::uint64_t S = (span.count + per - 1) / std::max<std::uint64_t>(per, 1);
   if (span.count >= (std::uint64_t{workers} << 24)) S = std::max<std::uint64_t>(S, workers);  // worth the cores
@@ -872,6 +877,7 @@ void merge_compare(CompareResult& a, const CompareResult& b, std::size_t max_exa
   for (std::size_t i = 0; i < a.methods.size(); ++i) merge_method(a.methods[i], b.methods[i], max_examples);
   a.boundary_grasps += b.boundary_grasps;
   a.boundary_computed = a.boundary_computed || b.boundary_computed;
+  if (a.checked && b.checked) merge_check(a.check, b.check, OracleCheckOptions{}.max_bugs);
   GeometryReference &g = a.geometry;
   const GeometryReference& h = b.geometry;
   g.fc += h.fc, g.boundary += h.boundary, g.undecided += h.undecided;
@@ -883,6 +889,9 @@ void merge_compare(CompareResult& a, const CompareResult& b, std::size_t max_exa
 CompareResult compare(const ContactSet& cs, const std::vector<std::string>& names, const CompareOptions& opt) {
   const bool bulk_planar = cs.dim != 3 && !opt.quads && !opt.sample;
   if (!bulk_planar) {
+    if (cs.dim == 3 && opt.check_oracles && !opt.shard.all())
+      throw std::invalid_argument("the spatial kernel checker runs on unsharded compares (its sample of the oracle's "
+                                  "FC grasps is the whole set's)");
     CompareResult r = compare_one(cs, names, opt);
     r.shard = opt.shard;
     if (!opt.shard.all()) r.stages.clear();

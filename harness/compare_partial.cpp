@@ -181,13 +181,32 @@ std::string contacts_digest(const ContactSet& cs) {
   return b;
 }
 
+// The planar kernel checker's tallies (harness/oracle_check.hpp; a sharded run checks each shard).
+static json check_of(const CompareResult& r) {
+  const OracleCheck& c = r.check;
+  json paths = json::array();
+  for (const auto& p : c.paths) paths.push_back({p.name, p.decided, p.disagreements});
+  return {{"checked", r.checked}, {"queries", c.queries}, {"reference_decided", c.reference_decided},
+          {"disagreements", c.disagreements}, {"paths", paths}, {"bugs", c.bugs}, {"notes", c.notes}};
+}
+
+static void check_from(const json& j, CompareResult& r) {
+  r.checked = j.at("checked");
+  OracleCheck& c = r.check;
+  c.queries = j.at("queries"), c.reference_decided = j.at("reference_decided");
+  c.disagreements = j.at("disagreements");
+  for (const auto& p : j.at("paths")) c.paths.push_back({p.at(0), p.at(1), p.at(2)});
+  c.bugs = j.at("bugs").get<std::vector<std::string>>();
+  c.notes = j.at("notes").get<std::vector<std::string>>();
+}
+
 std::string partial_json(const CompareResult& r, const ContactSet& cs, std::size_t max_examples) {
   json methods = json::array();
   for (const auto& m : r.methods) methods.push_back(result_of(m));
   const GeometryReference& g = r.geometry;
   json doc = {
       {"format", kFormat},
-      {"version", 1},
+      {"version", 2},
       {"input", {{"file", r.file}, {"object", r.object}, {"dim", r.dim}, {"n", r.n}, {"mu", r.mu},
                  {"digest", contacts_digest(cs)}}},
       {"shard", {{"k", r.shard.k}, {"count", r.shard.count}}},
@@ -199,6 +218,7 @@ std::string partial_json(const CompareResult& r, const ContactSet& cs, std::size
       {"certificate_stages", r.certificate_stages},
       {"methods", methods},
       {"boundary", {r.boundary_computed, r.boundary_grasps}},
+      {"check", check_of(r)},
       {"geometry",
        {{"present", g.present}, {"file", g.file}, {"object", g.object},
         {"counts", {g.fc, g.boundary, g.undecided, g.input_false_positive, g.input_false_negative}},
@@ -209,12 +229,17 @@ std::string partial_json(const CompareResult& r, const ContactSet& cs, std::size
 PartialResult read_partial(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument(path + ": cannot read");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return partial_from_text(text, path);
+}
+
+PartialResult partial_from_text(const std::string& text, const std::string& path) {
   PartialResult p;
   try {
-    const json j = json::parse(in);
+    const json j = json::parse(text);
     if (!j.is_object() || j.value("format", "") != kFormat)
       throw std::invalid_argument("not a partial result of fcv compare (format " + std::string(kFormat) + ")");
-    if (j.at("version") != 1) throw std::invalid_argument("partial result version " + j.at("version").dump());
+    if (j.at("version") != 2) throw std::invalid_argument("partial result version " + j.at("version").dump() + " (this fcv reads version 2)");
     CompareResult& r = p.result;
     const json& in_ = j.at("input");
     r.file = in_.at("file"), r.object = in_.at("object"), r.dim = in_.at("dim"), r.n = in_.at("n");
@@ -232,6 +257,7 @@ PartialResult read_partial(const std::string& path) {
     r.certificate_stages = j.at("certificate_stages").get<std::map<std::string, std::uint64_t>>();
     for (const auto& m : j.at("methods")) r.methods.push_back(result_from(m));
     r.boundary_computed = j.at("boundary").at(0), r.boundary_grasps = j.at("boundary").at(1);
+    check_from(j.at("check"), r);
     const json& g = j.at("geometry");
     GeometryReference& gr = r.geometry;
     gr.present = g.at("present"), gr.file = g.at("file"), gr.object = g.at("object");
@@ -251,6 +277,11 @@ CompareResult merge_partials(const std::vector<std::string>& paths) {
   if (paths.empty()) throw std::invalid_argument("merge: no partial results");
   std::vector<PartialResult> parts;
   for (const auto& p : paths) parts.push_back(read_partial(p));
+  return merge_partial_results(parts, paths);
+}
+
+CompareResult merge_partial_results(const std::vector<PartialResult>& parts, const std::vector<std::string>& paths) {
+  if (parts.empty()) throw std::invalid_argument("merge: no partial results");
   const PartialResult& first = parts[0];
   const std::uint32_t N = first.result.shard.count;
   std::vector<int> at(N, -1);

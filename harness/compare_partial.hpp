@@ -25,8 +25,12 @@ std::string partial_json(const CompareResult& r, const ContactSet& cs, std::size
 // Reads one partial result; a method fcv does not know (an external method of the shard's run) is registered from
 // its recorded description, as a method that cannot be run. Throws std::invalid_argument "PATH: what is wrong".
 PartialResult read_partial(const std::string& path);
+// The same from the text of one (where: the name in messages; `fcv gate` keeps one per object in its partials).
+PartialResult partial_from_text(const std::string& text, const std::string& where);
 // The N partial results of one run (any order on input), checked (one input, one set of methods, every shard
 // once) and merged in shard order. Throws std::invalid_argument.
 CompareResult merge_partials(const std::vector<std::string>& paths);
+// The same on partial results already read (paths[i]: where parts[i] came from, for the messages).
+CompareResult merge_partial_results(const std::vector<PartialResult>& parts, const std::vector<std::string>& paths);
 
 }  // namespace fcv

@@ -55,6 +55,19 @@ OracleCheck check_planar_oracles(const ContactSet& cs, const std::vector<Quad>* 
                                  const std::string& judge_name, const OracleCheckOptions& opt = {},
                                  bool judge_is_sign_table = false);
 
+struct Queries;
+// The same check on the queries of one shard (qs.sharded(): lexicographic positions qs.start + t): the batch paths
+// run on the shard (exact's lexicographic table or its pencils, findints-exact's enumeration of the shard), and the
+// per-quadruple paths on the whole set's evenly spread subset where it falls in the shard, with the whole set's
+// slow marks; so the checks of the N shards of a set, merged, decide what one check of the whole set in
+// lexicographic order would (the subset is spread over lexicographic positions here, over the colex order in
+// check_planar_oracles: the same counts, other quadruples).
+OracleCheck check_planar_oracles_shard(const ContactSet& cs, const Queries& qs, const BitVec& judge,
+                                       const std::string& judge_name, const OracleCheckOptions& opt = {},
+                                       bool judge_is_sign_table = false);
+// Adds b (the next shard's check) to a: counts, the paths' tallies, bugs up to max_bugs, notes once each.
+void merge_check(OracleCheck& a, const OracleCheck& b, std::size_t max_bugs);
+
 void oracle_check_json(Json& j, const OracleCheck& c);
 
 // Spatial: exact against exact where the contracts allow it — `nsc-filter-corrected` evaluated exactly (a necessary

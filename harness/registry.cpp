@@ -34,6 +34,14 @@ Method exactly(Method m, OneQuad one, WholeSetRun all = nullptr, Enumerate shard
   return m;
 }
 
+// A naive variant and its exact evaluation: per quadruple (Mpzf), whole set and per shard (the exact sign tables).
+Method naive(Method m, bool corrected = false) {
+  m = exactly(std::move(m), corrected ? ex::naive_corrected_exactly : ex::naive_exactly,
+              corrected ? ex::naive_corrected_exactly_all : ex::naive_exactly_all);
+  m.exactly_shard = corrected ? ex::naive_corrected_exactly_shard : ex::naive_exactly_shard;
+  return m;
+}
+
 void faithful_stream(const ContactSet& cs, const QuadSink& sink, const Progress& p, Shard shard) {
   ex::findints_exact_enumerate(cs, true, sink, p, shard);
 }
@@ -83,10 +91,10 @@ void add_ponce(std::deque<Method>& r) {
 std::deque<Method> build() {
   using flt::NscVariant;
   return {
-      exactly(flt::make_naive(), ex::naive_exactly),
-      exactly(flt::make_naive_fma(), ex::naive_exactly),
-      exactly(flt::make_naive_corrected(), ex::naive_corrected_exactly),
-      exactly(flt::make_naive_ld(), ex::naive_exactly),
+      naive(flt::make_naive()),
+      naive(flt::make_naive_fma()),
+      naive(flt::make_naive_corrected(), true),
+      naive(flt::make_naive_ld()),
       exactly(flt::make_findints(), ex::findints_faithful_exactly, ex::findints_faithful_exact_all, faithful_stream),
       exactly(flt::make_findints_corrected(), ex::findints_exact_decide, ex::findints_exact_all,
               ex::findints_exact_stream),
@@ -113,11 +121,11 @@ std::deque<Method> build() {
       flt::make_nsc_filter_exact(NscVariant::Corrected),
       make_socp_float(),
       // the precision sweep (tag "sweep": not in the default campaigns)
-      exactly(flt::make_naive_mpfr(64), ex::naive_exactly),
-      exactly(flt::make_naive_mpfr(96), ex::naive_exactly),
-      exactly(flt::make_naive_mpfr(128), ex::naive_exactly),
-      exactly(flt::make_naive_mpfr(192), ex::naive_exactly),
-      exactly(flt::make_naive_mpfr(256), ex::naive_exactly),
+      naive(flt::make_naive_mpfr(64)),
+      naive(flt::make_naive_mpfr(96)),
+      naive(flt::make_naive_mpfr(128)),
+      naive(flt::make_naive_mpfr(192)),
+      naive(flt::make_naive_mpfr(256)),
       nsc(flt::make_nsc_filter_mpfr(-64), NscVariant::Faithful),
       nsc(flt::make_nsc_filter_mpfr(-113), NscVariant::Faithful),
       nsc(flt::make_nsc_filter_mpfr(-128), NscVariant::Faithful),

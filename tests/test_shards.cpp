@@ -19,6 +19,7 @@
 #include "harness/compare_partial.hpp"
 #include "harness/compare_render.hpp"
 #include "harness/embedded_corpus.hpp"
+#include "harness/oracle_check.hpp"
 #include "harness/queries.hpp"
 #include "harness/registry.hpp"
 #include "model/quad.hpp"
@@ -158,10 +159,57 @@ TEST(Shards, ShardRunsEqualTheWholeSetRuns) {
       EXPECT_TRUE(v == shard_of(wn, n, sh)) << cs.object << " naive, shard " << k;
       EXPECT_TRUE(f == shard_of(wf, n, sh)) << cs.object << " findints-exact, shard " << k;
       EXPECT_TRUE(ff == shard_of(wff, n, sh)) << cs.object << " findints evaluated exactly, shard " << k;
+      ex::force_sign_route(2);  // the O(n²) pencils instead of the sign table (docs/sharding.md §Count mode)
+      BitVec p(c);
+      exact.decide_shard(cs, sh, p, {});
+      ex::force_sign_route(0);
+      EXPECT_TRUE(p == shard_of(we, n, sh)) << cs.object << " exact through the pencils, shard " << k;
       // and the shard's FC count is not trivially zero on the whole object
       if (k == 0) EXPECT_GT(we.count(), 0u) << cs.object;
     }
   }
+}
+
+// The naive variants' exact evaluation from the sign tables (whole set and shards) is their Mpzf evaluation, on
+// every quadruple of every fifth contact of each corpus object (flat cones, equal normals and the circle's
+// near-degenerate triples included). naive's differs from the exact judge (its flat-cone gap) and naive-corrected's
+// from naive's, so both rules are exercised.
+TEST(Shards, NaiveEvaluatedExactlyFromTheSignTables) {
+  const Method& naive = *find_method("naive");
+  const Method& corrected = *find_method("naive-corrected");
+  std::uint64_t naive_vs_judge = 0, corrected_vs_naive = 0;
+  for (const auto& full : embedded_objects()) {
+    ContactSet cs = full;
+    cs.contacts.clear();
+    for (std::size_t i = 0; i < full.size(); i += 5) cs.contacts.push_back(full.contacts[i]);
+    const auto n = static_cast<std::uint32_t>(cs.size());
+    BitVec judge(quad_count(n));
+    find_method("exact")->decide_all(cs, judge, {});
+    std::vector<BitVec> all;
+    for (const Method* m : {&naive, &corrected}) {
+      ASSERT_TRUE(m->exactly && m->exactly_all && m->exactly_shard) << m->name();
+      all.emplace_back(quad_count(n));
+      m->exactly_all(cs, all.back(), {});
+      std::uint64_t r = 0;  // colex rank
+      for (std::uint32_t l = 3; l < n; ++l)
+        for (std::uint32_t k = 2; k < l; ++k)
+          for (std::uint32_t j = 1; j < k; ++j)
+            for (std::uint32_t i = 0; i < j; ++i, ++r)
+              ASSERT_EQ(all.back().get(r), m->exactly(cs, Quad{i, j, k, l})) << m->name() << " " << cs.object << " " << r;
+      for (std::uint32_t k = 0; k < 3; ++k) {
+        const Shard sh{k, 3};
+        BitVec part(shard_span(n, sh).count);
+        m->exactly_shard(cs, sh, part, {});
+        EXPECT_TRUE(part == shard_of(all.back(), n, sh)) << m->name() << " " << cs.object << " shard " << k;
+      }
+    }
+    for (std::uint64_t r = 0; r < quad_count(n); ++r) {
+      naive_vs_judge += all[0].get(r) != judge.get(r);
+      corrected_vs_naive += all[1].get(r) != all[0].get(r);
+    }
+  }
+  EXPECT_GT(naive_vs_judge, 0u) << "naive's algorithmic faults";
+  EXPECT_GT(corrected_vs_naive, 0u) << "the flat cones naive-corrected rejects";
 }
 
 // The comparison of every corpus object, merged from 1, 2, 7 and 64 shards through their partial-result files and
@@ -202,6 +250,101 @@ TEST(Shards, MergedShardsEqualTheUnshardedCompare) {
   }
   EXPECT_GT(faults, 0u) << "a comparison without faults would merge trivially";
   std::filesystem::remove_all(dir);
+}
+
+// Count mode: the chunked compare through the pencils (the route when the C(n,3) table would not fit) is the
+// chunked compare through the sign table, byte for byte: the judge `exact`, the float-wrench references (the
+// attribution's input class) and the naive variants' exact evaluation (their algorithmic class) all change route.
+TEST(Shards, PencilRouteIsTheSignTableRoute) {
+  std::uint64_t input_faults = 0, algorithmic = 0;
+  for (const auto& cs : embedded_objects()) {
+    if (cs.object != "hexagon" && cs.object != "circle" && cs.object != "rectangle-tilted") continue;
+    const std::vector<std::string> methods{"findints", "naive", "naive-corrected"};
+    CompareOptions o;
+    o.progress = false;
+    o.chunk_quads = 4000037;  // about 16 chunks
+    ex::force_sign_route(1);
+    const CompareResult table = compare(cs, methods, o);
+    ex::force_sign_route(2);
+    const CompareResult pencils = compare(cs, methods, o);
+    ex::force_sign_route(0);
+    EXPECT_EQ(json_of(pencils), json_of(table)) << cs.object;
+    for (const auto& m : table.methods)
+      input_faults += m.fp_attr.input + m.fn_attr.input, algorithmic += m.fp_attr.algorithmic + m.fn_attr.algorithmic;
+  }
+  EXPECT_GT(input_faults, 0u) << "the float-wrench references were exercised";
+  EXPECT_GT(algorithmic, 0u) << "naive's exact evaluation was exercised";
+}
+
+// The kernel checker on shards: each shard checks its part (its batch paths on the shard, the whole set's spread
+// subset where it falls in the shard), and the merged check of 1 and 7 shards (through partial files) and of a
+// chunked run is the unsharded check: the same paths, decided counts and notes, byte for byte in the JSON.
+TEST(Shards, CheckedShardsMergeToTheCheckedWholeSet) {
+  const auto dir = std::filesystem::temp_directory_path() / ("fcv_test_check_shards_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const auto& cs : embedded_objects()) {
+    if (cs.object != "hexagon" && cs.object != "circle") continue;
+    for (const char* oracle : {"exact", "findints-exact"}) {
+      if (cs.object == "circle" && std::string(oracle) == "exact") continue;  // (time: each path once is enough)
+      CompareOptions o;
+      o.oracle = oracle;
+      o.progress = false;
+      o.check_oracles = true;
+      o.check.reference_budget = 3001;
+      o.check.per_quad_budget = 97;
+      const std::vector<std::string> methods{"findints", "naive"};
+      const CompareResult whole = compare(cs, methods, o);
+      ASSERT_TRUE(whole.checked && whole.check.ok());
+      ASSERT_EQ(whole.check.reference_decided, 3001u);
+      const std::string want = json_of(whole);
+      ASSERT_NE(want.find("\"paths\""), std::string::npos);
+      for (std::uint32_t N : {1u, 7u}) {
+        std::vector<std::string> paths;
+        for (std::uint32_t k = 0; k < N; ++k) {
+          CompareOptions s = o;
+          s.shard = Shard{k, N};
+          const auto p = dir / (cs.object + oracle + std::to_string(k) + "of" + std::to_string(N));
+          std::ofstream(p) << partial_json(compare(cs, methods, s), cs, s.max_examples);
+          paths.push_back(p.string());
+        }
+        EXPECT_EQ(json_of(merge_partials(paths)), want) << cs.object << " " << oracle << ", " << N << " shards";
+      }
+      CompareOptions c = o;
+      c.chunk_quads = 9000011;
+      EXPECT_EQ(json_of(compare(cs, methods, c)), want) << cs.object << " " << oracle << ", in chunks";
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// The shard checker can fail: one flipped verdict of a shard's judge is caught, with its quadruple.
+TEST(Shards, ShardCheckerReportsAFlippedJudge) {
+  const ContactSet cs = embedded_objects().at(0);
+  const auto n = static_cast<std::uint32_t>(cs.size());
+  const LexRanker lex(n);
+  const Queries qs = shard_queries(n, Shard{1, 3}, lex);
+  BitVec judge(qs.count);
+  find_method("exact")->decide_shard(cs, qs.shard, judge, {});
+  OracleCheckOptions co;
+  co.reference_budget = 2000;
+  co.per_quad_budget = 50;
+  EXPECT_TRUE(check_planar_oracles_shard(cs, qs, judge, "exact", co).ok());
+  const std::uint64_t t = qs.count / 2 + 17;
+  judge.set(t, !judge.get(t));
+  const OracleCheck c = check_planar_oracles_shard(cs, qs, judge, "flipped", co);
+  EXPECT_EQ(c.disagreements, 1u);
+  ASSERT_EQ(c.bugs.size(), 1u);
+  const Quad f = qs.at(t);
+  EXPECT_NE(c.bugs[0].find("quadruple " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " +
+                           std::to_string(f[2]) + " " + std::to_string(f[3])),
+            std::string::npos)
+      << c.bugs[0];
+  // (off the reference's subset, the judge is the base: the two batch paths disagree with it)
+  ASSERT_GE(c.paths.size(), 3u);
+  EXPECT_EQ(c.paths[1].name, "exact (sign table)");
+  EXPECT_EQ(c.paths[1].disagreements, 1u);
+  EXPECT_EQ(c.paths[2].name, "findints-exact (pencils)");
+  EXPECT_EQ(c.paths[2].disagreements, 1u);
 }
 
 TEST(Shards, MergeRefusesMissingDuplicateAndForeignShards) {

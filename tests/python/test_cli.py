@@ -273,6 +273,20 @@ def test_fuzz_json_contract_and_determinism(fcv, tmp_path):
     assert {'naive', 'naive-fma', 'findints', 'qd', 'qhull-graspit', 'scipy-hull'} <= methods
     total = {m: sum(x['faults'] for c in da['classes'] for x in c['methods'] if x['name'] == m) for m in methods}
     assert total['naive'] > 0 and total['qhull-simox'] > 0
+    # per class, each attributed method's faults split into input / rounding / algorithmic
+    kinds = {}
+    for c in da['classes']:
+        for m in c['methods']:
+            if m['name'] in ('naive', 'findints', 'qd'):
+                assert 'attribution' in m, (c['name'], m['name'])
+            if 'attribution' in m:
+                a = m['attribution']
+                assert sum(a['false_positive'].values()) == m['false_positive'], (c['name'], m['name'])
+                assert sum(a['false_negative'].values()) == m['false_negative'], (c['name'], m['name'])
+                for side in a.values():
+                    for k, v in side.items():
+                        kinds[k] = kinds.get(k, 0) + v
+    assert kinds['rounding'] > 0 and kinds['algorithmic'] > 0  # naive's flat cones
 
 
 def test_shrink_writes_a_minimal_regression(fcv, tmp_path):

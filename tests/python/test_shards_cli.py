@@ -1,7 +1,7 @@
 """Shards of a compare (docs/sharding.md): `compare --shard K/N --partial` and `fcv merge` give the unsharded JSON
-byte for byte (--no-timing) for 1, 2 and 7 shards in any order, planar and spatial (64 shards of every corpus
-object: tests/test_shards.cpp); a compare over
---max-memory runs in chunks with the same JSON; every refusal is one line with exit 2."""
+byte for byte (--no-timing) for 1, 2 and 7 shards in any order, planar (with the kernel checker too) and spatial
+(64 shards of every corpus object: tests/test_shards.cpp); a compare over --max-memory runs in chunks with the same
+JSON; every refusal is one line with exit 2."""
 import json
 import random
 
@@ -19,11 +19,11 @@ def compare(fcv, f, methods, *extra, oracle=None):
     return r
 
 
-def shards_merged(fcv, tmp_path, f, methods, n, oracle=None, tag=''):
+def shards_merged(fcv, tmp_path, f, methods, n, oracle=None, tag='', extra=()):
     parts = []
     for k in range(n):
         p = tmp_path / ('%s%d-of-%d.json' % (tag, k, n))
-        compare(fcv, f, methods, '--shard', '%d/%d' % (k, n), '--partial', p, oracle=oracle)
+        compare(fcv, f, methods, '--shard', '%d/%d' % (k, n), '--partial', p, *extra, oracle=oracle)
         parts.append(str(p))
     random.Random(n).shuffle(parts)  # any order
     out = tmp_path / ('%smerged-%d.json' % (tag, n))
@@ -76,6 +76,21 @@ def test_spatial_shards_merge(fcv, tmp_path):
     assert shards_merged(fcv, tmp_path, f, methods, 3, tag='s') == whole.read_bytes()
 
 
+def test_checked_shards_merge(fcv, tmp_path):
+    # the kernel checker on each shard (every path on the 4845 quadruples of 20 hexagon contacts), merged: the
+    # unsharded check's JSON block, byte for byte with the rest
+    lines = HEX.read_text().splitlines()
+    at = next(i for i, l in enumerate(lines) if l.startswith('count '))
+    f = tmp_path / 'hexagon-20.contacts'
+    f.write_text('\n'.join(lines[:at] + ['count 20'] + lines[at + 1:][::10]) + '\n')
+    whole = tmp_path / 'checked.json'
+    compare(fcv, f, 'findints,naive', '--check-oracles', '--json', whole, '--no-timing')
+    doc = json.loads(whole.read_text())
+    assert doc['oracle_check']['queries'] == 4845 and doc['oracle_check']['disagreements'] == 0
+    assert shards_merged(fcv, tmp_path, f, 'findints,naive', 2, tag='c', extra=['--check-oracles']) == \
+        whole.read_bytes()
+
+
 def test_shard_and_merge_refusals(fcv, tmp_path):
     def fails(*args, want):
         r = run(fcv, *args)
@@ -84,7 +99,8 @@ def test_shard_and_merge_refusals(fcv, tmp_path):
     fails('compare', HEX, '--methods', 'findints', '--shard', '0/2', '--verdicts', tmp_path / 'v',
           want='does not take --verdicts')
     fails('compare', HEX, '--methods', 'findints', '--shard', '0/2', '--sample', '10', want='does not take --sample')
-    fails('compare', HEX, '--methods', 'findints', '--shard', '0/2', '--check-oracles', want='--check-oracles')
+    fails('compare', subset3d(tmp_path, 8), '--methods', 'nsc-filter', '--shard', '0/2', '--check-oracles',
+          want='on spatial contacts')
     fails('compare', HEX, '--methods', 'findints', '--verdicts', tmp_path / 'v', '--max-memory', '12M',
           want='per-grasp outputs')
     p = {}

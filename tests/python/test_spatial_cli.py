@@ -205,6 +205,10 @@ def test_fuzz_spatial_campaign(fcv, tmp_path):
         assert c['sets'] == 3 and 0 <= c['undecided'] <= c['queries']
         for m in c['methods']:
             assert m['faults'] == m['false_positive'] + m['false_negative']
+            if 'attribution' in m:  # the non-filter float methods: every fault attributed once
+                a = m['attribution']
+                assert sum(a['false_positive'].values()) == m['false_positive'], (c['name'], m['name'])
+                assert sum(a['false_negative'].values()) == m['false_negative'], (c['name'], m['name'])
             for rep in m['reproducers']:
                 assert len(rep['contacts']) == 4 and all(len(k) == 6 for k in rep['contacts'])
                 assert 'mu' in rep
