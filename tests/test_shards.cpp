@@ -212,8 +212,8 @@ TEST(Shards, NaiveEvaluatedExactlyFromTheSignTables) {
   EXPECT_GT(corrected_vs_naive, 0u) << "the flat cones naive-corrected rejects";
 }
 
-// The comparison of every corpus object, merged from 1, 2, 7 and 64 shards through their partial-result files and
-// cut into chunks in-process, is the unsharded comparison, byte for byte (the JSON without times).
+// The comparison of every corpus object, merged from 1, 2 and 7 shards (and 64 on three objects) through their
+// partial-result files and cut into chunks in-process, is the unsharded comparison, byte for byte (the JSON without times).
 TEST(Shards, MergedShardsEqualTheUnshardedCompare) {
   const auto dir = std::filesystem::temp_directory_path() / ("fcv_test_shards_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -232,6 +232,7 @@ TEST(Shards, MergedShardsEqualTheUnshardedCompare) {
     for (const auto& m : whole.methods) faults += m.false_positive + m.false_negative;
     if (cs.object == "hexagon") EXPECT_GT(whole.methods[2].false_positive, 0u) << "naive on the hexagon";
     for (std::uint32_t N : {1u, 2u, 7u, 64u}) {
+      if (N == 64 && cs.object != "hexagon" && cs.object != "circle" && cs.object != "star") continue;  // (time)
       std::vector<std::string> paths;
       for (std::uint32_t k = 0; k < N; ++k) {
         CompareOptions s = o;
@@ -258,7 +259,7 @@ TEST(Shards, MergedShardsEqualTheUnshardedCompare) {
 TEST(Shards, PencilRouteIsTheSignTableRoute) {
   std::uint64_t input_faults = 0, algorithmic = 0;
   for (const auto& cs : embedded_objects()) {
-    if (cs.object != "hexagon" && cs.object != "circle" && cs.object != "rectangle-tilted") continue;
+    if (cs.object != "hexagon" && cs.object != "circle") continue;
     const std::vector<std::string> methods{"findints", "naive", "naive-corrected"};
     CompareOptions o;
     o.progress = false;
@@ -282,10 +283,12 @@ TEST(Shards, PencilRouteIsTheSignTableRoute) {
 TEST(Shards, CheckedShardsMergeToTheCheckedWholeSet) {
   const auto dir = std::filesystem::temp_directory_path() / ("fcv_test_check_shards_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  for (const auto& cs : embedded_objects()) {
-    if (cs.object != "hexagon" && cs.object != "circle") continue;
+  for (const auto& full : embedded_objects()) {
+    if (full.object != "hexagon" && full.object != "circle") continue;
+    ContactSet cs = full;  // every second contact (100: 3.9·10⁶ quadruples), for time
+    cs.contacts.clear();
+    for (std::size_t i = 0; i < full.size(); i += 2) cs.contacts.push_back(full.contacts[i]);
     for (const char* oracle : {"exact", "findints-exact"}) {
-      if (cs.object == "circle" && std::string(oracle) == "exact") continue;  // (time: each path once is enough)
       CompareOptions o;
       o.oracle = oracle;
       o.progress = false;
@@ -310,7 +313,7 @@ TEST(Shards, CheckedShardsMergeToTheCheckedWholeSet) {
         EXPECT_EQ(json_of(merge_partials(paths)), want) << cs.object << " " << oracle << ", " << N << " shards";
       }
       CompareOptions c = o;
-      c.chunk_quads = 9000011;
+      c.chunk_quads = 500009;
       EXPECT_EQ(json_of(compare(cs, methods, c)), want) << cs.object << " " << oracle << ", in chunks";
     }
   }

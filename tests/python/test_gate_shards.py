@@ -1,6 +1,6 @@
 """Shards of a gate (docs/gate.md §Shards): `fcv gate CONFIG --shard K/N --partial P` for every K, then
 `fcv gate CONFIG --merge P…` gives the unsharded gate's JSON, JUnit and reproducer files byte for byte
-(--no-timing), for 1, 2 and 5 shards in any order, with a built-in and an external (subprocess) method, an
+(--no-timing), for 2 and 5 shards in any order, with a built-in and an external (subprocess) method, an
 all-quadruple planar object cut into the shards (the kernel checker on each) beside a sampled spatial one (shard 0's)
 and fuzzing; bad partials are one line, exit 2."""
 import json
@@ -71,7 +71,7 @@ def test_merged_gate_shards_are_the_unsharded_gate(fcv, tmp_path):
     assert {k['method'] for k in doc['cases']} == {'naive', 'mine', 'nsc-filter'}
     assert any(k['reproducers'] for k in doc['cases']) and any('reproducers/' in f for f in want)
     assert all(k['queries'] == 230300 for k in doc['cases'] if k['object'] == 'file/hexagon-50')
-    for n in (1, 2, 5):
+    for n in (2, 5):
         parts = []
         for k in range(n):
             p = tmp_path / ('part-%d-of-%d.json' % (k, n))

@@ -1,7 +1,7 @@
 """Shards of a compare (docs/sharding.md): `compare --shard K/N --partial` and `fcv merge` give the unsharded JSON
 byte for byte (--no-timing) for 1, 2 and 7 shards in any order, planar (with the kernel checker too) and spatial
-(64 shards of every corpus object: tests/test_shards.cpp); a compare over --max-memory runs in chunks with the same
-JSON; every refusal is one line with exit 2."""
+(7 shards of every corpus object and 64 of three: tests/test_shards.cpp); a compare over --max-memory runs in
+chunks with the same JSON; every refusal is one line with exit 2."""
 import json
 import random
 
@@ -40,7 +40,7 @@ def test_merged_shards_are_the_unsharded_compare(fcv, tmp_path):
     doc = json.loads(whole.read_text())
     assert sum(m['false_positive'] for m in doc['methods']) > 0  # faults to merge, examples to choose
     assert 'stages' not in doc
-    # (64 shards of every corpus object, in-process: tests/test_shards.cpp)
+    # (7 shards of every corpus object and 64 of three, in-process: tests/test_shards.cpp)
     for n in (1, 2, 7):
         assert shards_merged(fcv, tmp_path, HEX, methods, n, oracle='findints-exact') == whole.read_bytes(), n
 
