@@ -14,10 +14,12 @@
 
 namespace fcv {
 
-// The largest range search FINDINTS answers by comparing every point with the box (two masks of 64); above it,
-// fcv::RangeTree2D. Measured on the n = 200 corpus: 64 → 128 made the float findints 5–20 % faster; the bound
-// O(lg² m + K) per query is unchanged (a leaf of at most 128 points costs O(1) comparisons of 8 lanes).
-inline constexpr std::uint32_t kBoxLeaf = 128;
+// The largest range search FINDINTS answers by comparing every point with the box (masks of 64 points); above it,
+// fcv::RangeTree2D. Measured on the n = 200 corpus: 64 → 128 made the float findints 5–20 % faster. Measured on
+// shards of the n = 1000 and n = 2000 corpus objects (one thread, same run): 128 → 1024 made the float findints
+// 1.2–2.6× faster and findints-exact 1.1–1.6× (2048 gains nothing more). The bound O(lg² m + K) per query is
+// unchanged: a leaf of at most 1024 points costs a constant number (≤ 128) of 8-lane comparisons.
+inline constexpr std::uint32_t kBoxLeaf = 1024;
 std::uint32_t box_leaf();            // kBoxLeaf, unless set_box_leaf changed it
 void set_box_leaf(std::uint32_t m);  // tests: 0 sends every search to the range tree (at most kBoxLeaf)
 

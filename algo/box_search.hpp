@@ -3,7 +3,7 @@
 // as doubles). Shared infrastructure with no arithmetic of its own, only strict comparisons.
 //
 // A search reports every point x of a "tree" bucket inside the open box of each query point of another bucket,
-// as the quadruples (a, b, min(p, x), max(p, x)) of the anchor (a, b). Up to box_leaf() (128) points the tree is a
+// as the quadruples (a, b, min(p, x), max(p, x)) of the anchor (a, b). Up to box_leaf() (1024) points the tree is a
 // leaf, compared whole with each box (fcv::box_masks, 64 points per mask; written by emit_pairs); above that it is
 // fcv::RangeTree2D, O(lg² m + K) per query, with the same comparisons as predicates.
 #pragma once

@@ -33,10 +33,10 @@
 // bits of every path against the plain code):
 //  * the dual points and angles of an anchor are computed first, 8 or 4 points at a time with AVX-512 or AVX2
 //    (algo/findints_kernel.inc: the same operations in the same order in every lane), then put in their buckets;
-//  * a range search over at most fcv::kBoxLeaf (128) points is a leaf: every point is compared with the query's
+//  * a range search over at most fcv::kBoxLeaf (1024) points is a leaf: every point is compared with the query's
 //    open box, 8 or 4 per instruction, giving one 64-bit mask per query and 64 points (algo/box_masks.hpp);
-//    larger searches use fcv::RangeTree2D. The bound O(lg² m + K) per query holds either way. At n = 200 nearly
-//    every search is a leaf; the trees serve larger inputs (the n = 400 benchmark, and a test with leaves off);
+//    larger searches use fcv::RangeTree2D. The bound O(lg² m + K) per query holds either way. Up to n ≈ 2000
+//    nearly every search is a leaf; the trees serve larger inputs (and a test with leaves off);
 //  * into a bit vector the anchors run in colexicographic order (j outer, i inner; the same pairs, the same
 //    FINDINTS calls) and a search's answer is written by fcv::ColexBitSink::pairs: the writes of one j then stay
 //    in a part of the vector that fits the processor's cache. Streams keep the lexicographic order they promise.

@@ -20,7 +20,10 @@ struct ReportArgs {
   unsigned sweep_sample = 2000;
   unsigned ponce_sample = 200, ponce_m_max = 0;
   bool full = false, no_pictures = false;
+  std::string shard, partial;
+  std::vector<std::string> merge;
   CLI::Option* table1_opt = nullptr;
+  CLI::Option* out_opt = nullptr;
   ExternalArgs external;
 };
 
@@ -88,11 +91,24 @@ int run_report(const ReportArgs& a, const Common& common) {
   ro.pictures = !a.no_pictures;
   ro.external = register_external_args(a.external);
   if (ro.table1_n < 4) throw UsageError("--table1-n needs at least 4 contacts");
+  ro.shard = parse_shard(a.shard);
+  ro.sharded = !a.shard.empty();
+  ro.partial = a.partial;
+  ro.merge = a.merge;
+  if (a.shard.empty() != a.partial.empty()) throw UsageError("--shard K/N and --partial FILE go together");
+  if (!a.shard.empty() && !a.merge.empty()) throw UsageError("--merge takes every shard's partial result, not --shard");
+  if (!a.shard.empty() && a.out_opt->count())
+    throw UsageError("a shard writes its partial result (--partial), not the report (--out): merge the shards with --merge");
   std::vector<ContactSet> objects, objects3d;
   std::vector<ExactVariant> exact2d, exact3d;
   exact_variants(a, exact2d, exact3d);
   corpus_objects(a, objects, objects3d);
   if (!a.corpus.empty()) ro.corpus_label = a.corpus;
+  if (ro.sharded) {
+    run_report(objects, objects3d, ro, exact2d, exact3d);
+    std::fprintf(stderr, "fcv: wrote %s (shard %u/%u of the report)\n", ro.partial.c_str(), ro.shard.k, ro.shard.count);
+    return 0;
+  }
   std::filesystem::create_directories(ro.out_dir);
   run_report(objects, objects3d, ro, exact2d, exact3d);
   std::fprintf(stderr, "fcv: wrote %s/report.md and %s/report.json%s\n", ro.out_dir.c_str(), ro.out_dir.c_str(),
@@ -107,7 +123,7 @@ void add_report(CLI::App& app, Commands& c) {
   ReportArgs* a = &args;
   CLI::App* s = app.add_subcommand("report", "the default campaign: the papers' tables, references, fuzzing");
   s->add_option("--corpus", a->corpus, "objects from this directory instead of the embedded corpus");
-  s->add_option("--out", a->out, "write report.md and report.json here")->capture_default_str();
+  a->out_opt = s->add_option("--out", a->out, "write report.md and report.json here")->capture_default_str();
   s->add_option("--exact-corpus", a->exact_corpus, "exact-geometry variants with unit/ twins from this directory");
   s->add_option("--sample", a->sample, "quadruples per object for the per-quadruple exact paths (--check-oracles)")
       ->capture_default_str();
@@ -127,6 +143,11 @@ void add_report(CLI::App& app, Commands& c) {
   s->add_option("--ponce-m-max", a->ponce_m_max, "seed 004: Fig. 10 / Table 1 on the tetrahedron for m = 3 … this, and "
                 "on polyhedron-18 for m = 3 … min(6, this) (0: none)")->capture_default_str();
   s->add_flag("--no-pictures", a->no_pictures, "no plots.json, pictures or report.html");
+  s->add_option("--shard", a->shard, "K/N: run the all-quadruple compares on shard K of N only, into --partial "
+                "(docs/sharding.md §Report shards)");
+  s->add_option("--partial", a->partial, "with --shard: the shard's partial result");
+  s->add_option("--merge", a->merge, "the report from these partial results, one per shard (any order)")
+      ->expected(1, -1);
   add_external(s, a->external);
   Common& common = c.common_for("report");
   add_common(s, common, true);

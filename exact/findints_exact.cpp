@@ -255,6 +255,15 @@ void findints_exact_enumerate(const ContactSet& cs, bool faithful, const QuadSin
   lease.engine->run(s, progress, false, shard);
 }
 
+void findints_exact_shard(const ContactSet& cs, bool faithful, Shard shard, BitVec& out, const Progress& progress) {
+  std::fill(out.words().begin(), out.words().end(), 0);
+  const auto n = static_cast<std::uint32_t>(cs.size());
+  ShardBitSink s(out, n, shard_span(n, shard).start);
+  if (shard.all()) return Engine(cs, faithful).run(s, progress, false, shard);
+  const EnginePool::Lease lease{engine_pool(), engine_pool().take(cs, faithful)};
+  lease.engine->run(s, progress, false, shard);
+}
+
 void findints_exact_stream(const ContactSet& cs, const QuadSink& sink, const Progress& progress, Shard shard) {
   findints_exact_enumerate(cs, false, sink, progress, shard);
 }
@@ -289,6 +298,9 @@ Method make_findints_exact() {
                             {"planar-exact", "enumerator", "report", "family:findints"}},
                            findints_exact_decide, findints_exact_all);
   m.enumerate = findints_exact_stream;
+  m.decide_shard = [](const ContactSet& cs, Shard shard, BitVec& out, const Progress& p) {
+    findints_exact_shard(cs, false, shard, out, p);
+  };
   return m;
 }
 }  // namespace fcv::ex

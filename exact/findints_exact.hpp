@@ -32,6 +32,8 @@ void findints_exact_enumerate(const ContactSet& cs, bool faithful, const QuadSin
                               Shard shard = {});
 void findints_exact_all(const ContactSet& cs, BitVec& out, const Progress& progress);            // corrected
 void findints_faithful_exact_all(const ContactSet& cs, BitVec& out, const Progress& progress);   // faithful
+// One shard into its bit vector (lexicographic positions within the shard), written without a call per quadruple.
+void findints_exact_shard(const ContactSet& cs, bool faithful, Shard shard, BitVec& out, const Progress& progress);
 void findints_exact_stream(const ContactSet& cs, const QuadSink& sink, const Progress& progress, Shard shard);  // corrected
 bool findints_exact_decide(const ContactSet& cs, const Quad& q);
 

@@ -94,7 +94,10 @@ Pencils::Pencils(const std::vector<PlanarWrenchExpr>& w_) : n_(static_cast<std::
     }
 }
 
-void Pencils::run_shard(Shard shard, BitVec& out, const Progress& progress) const {
+// The quadruples of one shard in lexicographic order, decided by decide(S_012, S_013, S_023, S_123)
+// (exact/planar_fc_memo.hpp SpanRule, NaiveRule): S_ijk, S_ijl and S_ikl from the pencil of i, S_jkl from j's.
+template <class Decide>
+void Pencils::run_shard_by(Shard shard, BitVec& out, const Progress& progress, Decide decide) const {
   BitWriter bits(out);
   const std::uint32_t n = n_;
   for_each_anchor(n, false, progress, [&](std::uint32_t i, std::uint32_t j) {
@@ -109,24 +112,18 @@ void Pencils::run_shard(Shard shard, BitVec& out, const Progress& progress) cons
         const int s_jkl = hj[k] * hj[l] * sg(pj[l], pj[k]);
         const int s_ikl = hi[k] * hi[l] * sg(pi[l], pi[k]);
         const int s_ijl = hi[j] * hi[l] * sg(pi[l], pi[j]);
-        bits.push(fc_from_signs(s_jkl, s_ikl, s_ijl, s_ijk));
+        bits.push(decide(s_ijk, s_ijl, s_ikl, s_jkl));
       }
     }
   }, shard);
 }
 
+void Pencils::run_shard(Shard shard, BitVec& out, const Progress& progress) const {
+  run_shard_by(shard, out, progress, SpanRule{});
+}
+
 void Pencils::run_shard_naive(Shard shard, bool corrected, BitVec& out, const Progress& progress) const {
-  // the rule of LexSignTable::run_shard_naive (exact/naive_exactly.cpp derives it), on the pencils' signs
-  BitWriter bits(out);
-  const std::uint32_t n = n_;
-  for_each_anchor(n, false, progress, [&](std::uint32_t i, std::uint32_t j) {
-    for (std::uint32_t k = j + 1; k < n; ++k) {
-      const int s012 = sign(i, j, k), sigma = s012 < 0 ? -1 : 1, tau = s012 > 0 ? -1 : 1;
-      const bool open = !(corrected && s012 == 0);
-      for (std::uint32_t l = k + 1; l < n; ++l)
-        bits.push(open & (sigma * sign(i, j, l) < 0) & (tau * sign(i, k, l) < 0) & (sigma * sign(j, k, l) < 0));
-    }
-  }, shard);
+  run_shard_by(shard, out, progress, NaiveRule{corrected});
 }
 
 std::shared_ptr<const Pencils> pencils_of(const std::vector<PlanarWrenchExpr>& w) { return cached_for<Pencils>(w); }

@@ -46,6 +46,8 @@ class Pencils {
   static std::uint64_t bytes(std::uint64_t n) { return 5 * n * n + 4 * n; }
 
  private:
+  template <class Decide>
+  void run_shard_by(Shard shard, BitVec& out, const Progress& progress, Decide decide) const;
   std::uint32_t n_;
   std::vector<std::uint32_t> pos_;     // pos_[c·n + x]: rank of x's line in the pencil of c
   std::vector<std::int8_t> h_;         // h_[c·n + x]: the representative's sign, 0 when w_x ∥ w_c

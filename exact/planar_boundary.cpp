@@ -57,29 +57,50 @@ bool planar_in_hull(const ContactSet& cs, const Quad& q) {
   return in_hull(s123, s023, s013, s012, t123, t023, t013, t012);
 }
 
+namespace {
+
+// The judge's signs of every triple and, for the triples with det 0, whether their hull holds the origin (colex
+// layout: triple (i, j, k), i < j < k, at C(k,3) + C(j,2) + i).
+struct HullTables {
+  std::vector<PlanarWrenchExpr> w;
+  SignTable t;
+  std::vector<std::uint64_t> c2, c3;
+  std::vector<std::uint8_t> contains;
+  explicit HullTables(const ContactSet& cs) : w(exact_wrench_exprs(cs)), t(w) {
+    const auto n = static_cast<std::uint32_t>(cs.size());
+    c2.resize(n + 1), c3.resize(n + 1);
+    for (std::uint32_t i = 0; i <= n; ++i) c2[i] = binom(i, 2), c3[i] = binom(i, 3);
+    contains.assign(binom(n, 3), 0);
+    for (std::uint32_t k = 2; k < n; ++k)
+      for (std::uint32_t j = 1; j < k; ++j)
+        for (std::uint32_t i = 0; i < j; ++i)
+          if (t.sign(i, j, k) == 0) contains[c3[k] + c2[j] + i] = triple_contains_origin(w[i], w[j], w[k]);
+  }
+  bool holds(std::uint32_t i, std::uint32_t j, std::uint32_t k) const { return contains[c3[k] + c2[j] + i]; }
+  bool in_hull_of(std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) const {
+    return in_hull(t.sign(j, k, l), t.sign(i, k, l), t.sign(i, j, l), t.sign(i, j, k), holds(j, k, l), holds(i, k, l),
+                   holds(i, j, l), holds(i, j, k));
+  }
+};
+
+}  // namespace
+
 void planar_in_hull_all(const ContactSet& cs, BitVec& out, const Progress& progress) {
-  const auto w = exact_wrench_exprs(cs);
-  const SignTable t(w);
+  const HullTables h(cs);
   const auto n = static_cast<std::uint32_t>(cs.size());
-  std::vector<std::uint64_t> c2(n + 1), c3(n + 1);
-  for (std::uint32_t i = 0; i <= n; ++i) c2[i] = binom(i, 2), c3[i] = binom(i, 3);
-  std::vector<std::uint8_t> contains(binom(n, 3), 0);  // triples with det 0 whose hull holds the origin
-  for (std::uint32_t k = 2; k < n; ++k)
-    for (std::uint32_t j = 1; j < k; ++j)
-      for (std::uint32_t i = 0; i < j; ++i)
-        if (t.sign(i, j, k) == 0) contains[c3[k] + c2[j] + i] = triple_contains_origin(w[i], w[j], w[k]);
   BitWriter bits(out);
   for (std::uint32_t l = 3; l < n; ++l) {
     for (std::uint32_t k = 2; k < l; ++k)
-      for (std::uint32_t j = 1; j < k; ++j) {
-        const int s_jkl = t.sign(j, k, l);
-        const bool t_jkl = contains[c3[l] + c2[k] + j];
-        for (std::uint32_t i = 0; i < j; ++i)
-          bits.push(in_hull(s_jkl, t.sign(i, k, l), t.sign(i, j, l), t.sign(i, j, k), t_jkl,
-                            contains[c3[l] + c2[k] + i], contains[c3[l] + c2[j] + i], contains[c3[k] + c2[j] + i]));
-      }
+      for (std::uint32_t j = 1; j < k; ++j)
+        for (std::uint32_t i = 0; i < j; ++i) bits.push(h.in_hull_of(i, j, k, l));
     progress(quad_count(l + 1), quad_count(n));
   }
+}
+
+void planar_in_hull_shard(const ContactSet& cs, Shard shard, BitVec& out, const Progress& progress) {
+  const HullTables h(cs);
+  for_each_quad_lex(static_cast<std::uint32_t>(cs.size()), shard, out, progress,
+                    [&](std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) { return h.in_hull_of(i, j, k, l); });
 }
 
 }  // namespace fcv::ex

@@ -28,5 +28,8 @@ namespace fcv::ex {
 bool planar_in_hull(const ContactSet& cs, const Quad& q);
 // The same for every quadruple, colex order, one bit each.
 void planar_in_hull_all(const ContactSet& cs, BitVec& out, const Progress& progress);
+// The same for the quadruples of one shard (shard.count > 1), lexicographic, one bit each (the whole set's colex
+// tables, read in the shard's order).
+void planar_in_hull_shard(const ContactSet& cs, Shard shard, BitVec& out, const Progress& progress);
 
 }  // namespace fcv::ex

@@ -236,17 +236,10 @@ void SignTable::run_all_by(BitVec& out, const Progress& progress, Decide decide)
   }
 }
 
-void SignTable::run_all(BitVec& out, const Progress& progress) const {
-  run_all_by(out, progress, [](int s012, int s013, int s023, int s123) {
-    return (s023 == -s123) & (s013 == s123) & (s012 == -s123);  // fc_from_signs with s123 ≠ 0
-  });
-}
+void SignTable::run_all(BitVec& out, const Progress& progress) const { run_all_by(out, progress, SpanRule{}); }
 
 void SignTable::run_all_naive(bool corrected, BitVec& out, const Progress& progress) const {
-  run_all_by(out, progress, [corrected](int s012, int s013, int s023, int s123) {
-    const int sigma = s012 < 0 ? -1 : 1, tau = s012 > 0 ? -1 : 1;
-    return !(corrected && s012 == 0) & (sigma * s013 < 0) & (tau * s023 < 0) & (sigma * s123 < 0);
-  });
+  run_all_by(out, progress, NaiveRule{corrected});
 }
 
 LexSignTable::LexSignTable(const std::vector<PlanarWrenchExpr>& w) : n_(static_cast<std::uint32_t>(w.size())) {
@@ -283,41 +276,29 @@ LexSignTable::LexSignTable(const std::vector<PlanarWrenchExpr>& w) : n_(static_c
   }, 1);
 }
 
-void LexSignTable::run_shard(Shard shard, BitVec& out, const Progress& progress) const {
-  BitWriter bits(out);
-  const std::uint32_t n = n_;
-  for_each_anchor(n, false, progress, [&](std::uint32_t i, std::uint32_t j) {
-    const std::int8_t* rij = row(i, j);
-    for (std::uint32_t k = j + 1; k < n; ++k) {
-      const int s_ijk = rij[k];
-      const std::int8_t* rik = k + 1 < n ? row(i, k) : nullptr;
-      const std::int8_t* rjk = k + 1 < n ? row(j, k) : nullptr;
-      for (std::uint32_t l = k + 1; l < n; ++l) {
-        const int s_jkl = rjk[l];
-        bits.push((s_jkl != 0) & (rik[l] == -s_jkl) & (rij[l] == s_jkl) & (s_ijk == -s_jkl));
-      }
-    }
-  }, shard);
-}
-
-void LexSignTable::run_shard_naive(Shard shard, bool corrected, BitVec& out, const Progress& progress) const {
-  // quadruple (i, j, k, l) = (w1, w2, w3, w4), S_abc = sign det(w_a, w_b, w_c) with indices in the quadruple:
-  // FC ⇔ σ·S_013 < 0, τ·S_023 < 0, σ·S_123 < 0, with σ = −1 if S_012 < 0 else 1 and τ = −1 if S_012 > 0 else 1
-  // (the flips of half_space); the corrected reading also needs S_012 ≠ 0 (exact/naive_exactly.cpp)
+// The quadruples of one shard in lexicographic order, decided by decide(S_012, S_013, S_023, S_123): for an anchor
+// (i, j) and each k, the rows (i, j), (i, k) and (j, k) give the signs of every l > k in sequence.
+template <class Decide>
+void LexSignTable::run_shard_by(Shard shard, BitVec& out, const Progress& progress, Decide decide) const {
   BitWriter bits(out);
   const std::uint32_t n = n_;
   for_each_anchor(n, false, progress, [&](std::uint32_t i, std::uint32_t j) {
     const std::int8_t* rij = row(i, j);
     for (std::uint32_t k = j + 1; k < n; ++k) {
       const int s012 = rij[k];
-      const int sigma = s012 < 0 ? -1 : 1, tau = s012 > 0 ? -1 : 1;
-      const bool open = !(corrected && s012 == 0);
       const std::int8_t* rik = k + 1 < n ? row(i, k) : nullptr;
       const std::int8_t* rjk = k + 1 < n ? row(j, k) : nullptr;
-      for (std::uint32_t l = k + 1; l < n; ++l)
-        bits.push(open & (sigma * rij[l] < 0) & (tau * rik[l] < 0) & (sigma * rjk[l] < 0));
+      for (std::uint32_t l = k + 1; l < n; ++l) bits.push(decide(s012, rij[l], rik[l], rjk[l]));
     }
   }, shard);
+}
+
+void LexSignTable::run_shard(Shard shard, BitVec& out, const Progress& progress) const {
+  run_shard_by(shard, out, progress, SpanRule{});
+}
+
+void LexSignTable::run_shard_naive(Shard shard, bool corrected, BitVec& out, const Progress& progress) const {
+  run_shard_by(shard, out, progress, NaiveRule{corrected});
 }
 
 std::shared_ptr<const LexSignTable> lex_sign_table(const std::vector<PlanarWrenchExpr>& w) {
@@ -360,6 +341,27 @@ void planar_fc_exact_all(const std::vector<PlanarWrenchExpr>& w, BitVec& out, co
   SignTable t(w);
   t.run_all(out, progress);
   if (stats) *stats = t.stats();
+}
+
+SignStats orientation_signs_once(const std::vector<PlanarWrenchExpr>& w) {
+  const auto n = static_cast<std::uint32_t>(w.size());
+  const Orientations orient(w);
+  SignStats stats;
+  std::vector<std::uint32_t> uncertain;
+  for (std::uint32_t k = 2; k < n; ++k)
+    for (std::uint32_t j = 1; j < k; ++j) {  // the table's (k, j) order; one cross product per pair
+      uncertain.clear();
+      {
+        CGAL::Protect_FPU_rounding<true> guard;
+        const Orientations::Cross c = orient.cross(j, k);
+        for (std::uint32_t i = 0; i < j; ++i)
+          if (orient.filtered_sign(c, i) == 2) uncertain.push_back(i);
+      }
+      stage_add(&StageTally::interval, j - uncertain.size());
+      for (std::uint32_t i : uncertain) orient.exact_sign(i, j, k, stats);
+      stats.signs += j;
+    }
+  return stats;
 }
 
 void planar_fc_exact_all(const ContactSet& cs, BitVec& out, const Progress& progress, SignStats* stats) {

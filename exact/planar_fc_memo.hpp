@@ -51,6 +51,24 @@ inline bool fc_from_signs(int s123, int s023, int s013, int s012) {
   return s123 != 0 && s023 == -s123 && s013 == s123 && s012 == -s123;
 }
 
+// The two decisions of a quadruple from its four orientation signs S_012, S_013, S_023, S_123 (indices are positions
+// in the quadruple), shared by every layout of the signs (SignTable, LexSignTable, exact/pencils.hpp): positive
+// span, and the thesis' naive algorithm evaluated on exact signs (exact/naive_exactly.cpp derives it: σ = −1 if
+// S_012 < 0 else 1, τ = −1 if S_012 > 0 else 1; FC ⇔ σS_013 < 0, τS_023 < 0 and σS_123 < 0, and the corrected
+// reading also needs S_012 ≠ 0). Both are false when S_123 = 0.
+struct SpanRule {
+  bool operator()(int s012, int s013, int s023, int s123) const {
+    return (s123 != 0) & (s023 == -s123) & (s013 == s123) & (s012 == -s123);
+  }
+};
+struct NaiveRule {
+  bool corrected = false;
+  bool operator()(int s012, int s013, int s023, int s123) const {
+    const int sigma = s012 < 0 ? -1 : 1, tau = s012 > 0 ? -1 : 1;
+    return !(corrected && s012 == 0) & (sigma * s013 < 0) & (tau * s023 < 0) & (sigma * s123 < 0);
+  }
+};
+
 // The orientation predicate sign det(w_i, w_j, w_k) in its stages, for callers that lay the signs out
 // themselves (SignTable; findints-exact's per-apex blocks): torques about the least-squares centre, enclosed;
 // cross(j, k) and filtered_sign(c, i) are the interval filter (the caller holds CGAL::Protect_FPU_rounding<true>),
@@ -128,6 +146,8 @@ class LexSignTable {
   void run_shard_naive(Shard shard, bool corrected, BitVec& out, const Progress& progress) const;
 
  private:
+  template <class Decide>
+  void run_shard_by(Shard shard, BitVec& out, const Progress& progress, Decide decide) const;
   std::uint32_t n_;
   std::vector<std::uint64_t> c2_, c3_;
   std::vector<std::int8_t> s_;
@@ -147,6 +167,11 @@ void planar_fc_exact_shard(const std::vector<PlanarWrenchExpr>& w, Shard shard, 
 // One shard decided by the thesis' naive algorithm on the exact signs of w (the same route).
 void naive_exact_shard(const std::vector<PlanarWrenchExpr>& w, bool corrected, Shard shard, BitVec& out,
                        const Progress& progress);
+
+// Every orientation sign of the whole set computed once, in the sign table's stages and order, and discarded: the
+// stage tallies of `exact`'s table without its C(n,3) bytes (the report's tier statistics, which no shard or chunk
+// of a run can give: docs/sharding.md §Report shards).
+SignStats orientation_signs_once(const std::vector<PlanarWrenchExpr>& w);
 
 bool planar_fc_exact(const ContactSet& cs, const Quad& q);
 // The exact decision on four given wrenches.

@@ -13,6 +13,9 @@ namespace fcv::ex {
 // §2.5 Lemma 1 on the planar wrenches, one reading, exactly (exact/ponce_lemma1_exactly.cpp).
 bool ponce_lemma1_exactly(const std::string& reading, const ContactSet& cs, const Quad& q);
 Method make_ponce_lemma1_exact(const std::string& reading);
+// The same readings on the four contact normals of a solid (doubles as rationals).
+bool ponce_lemma1_normals_exactly(const std::string& reading, const ContactSet& cs, const Quad& q);
+Method make_ponce_lemma1_normals_exact(const std::string& reading);
 
 // §2.6 Def. 6 (exact/ponce_theta_span_exactly.cpp): pyramids (GMP-exact dyadic determinants), round cones
 // (interval filter, then CORE::Expr in an isolated child; Failed when CORE ends its process).

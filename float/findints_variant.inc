@@ -18,6 +18,15 @@ void enumerate(const fcv::ContactSet& cs, const fcv::QuadSink& sink, const fcv::
   algorithm1<double, kCorrected>(cs, s, progress, false, shard);
 }
 
+// One shard into its bit vector (lexicographic positions within the shard): the stream's anchors and calls, the
+// answers written by fcv::ShardBitSink without a call through fcv::QuadSink per quadruple.
+void run_shard(const fcv::ContactSet& cs, fcv::Shard shard, fcv::BitVec& out, const fcv::Progress& progress) {
+  std::fill(out.words().begin(), out.words().end(), 0);
+  const auto n = static_cast<std::uint32_t>(cs.size());
+  fcv::ShardBitSink s(out, n, fcv::shard_span(n, shard).start);
+  algorithm1<double, kCorrected>(cs, s, progress, false, shard);
+}
+
 bool decide(const fcv::ContactSet& cs, const fcv::Quad& q) {
   fcv::ContactSet four;
   for (auto i : q) four.contacts.push_back(cs.contacts[i]);
@@ -45,5 +54,6 @@ fcv::Method make_variant(const char* name, const char* source) {
                                      decide, run_all);
   m.rounded_wrenches = float_wrenches;
   m.enumerate = enumerate;
+  m.decide_shard = run_shard;
   return m;
 }

@@ -10,6 +10,7 @@ namespace fcv::flt {
 
 // float/ponce_lemma1.cpp: §2.5 Lemma 1 on the planar wrenches; reading "cofactors", "combination" or "trihedron".
 Method make_ponce_lemma1(const std::string& reading);
+Method make_ponce_lemma1_normals(const std::string& reading);  // on the four contact normals of a solid
 // float/ponce_theta_span.cpp: §2.6 Def. 6 on the normals, pyramids (literal reading) or round cones (fcv's procedure).
 Method make_ponce_theta_span_pyramid(const ponce::PyramidSpec& spec);
 Method make_ponce_theta_span_round();

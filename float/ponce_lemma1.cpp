@@ -1,8 +1,10 @@
 // float/ponce_lemma1.cpp — methods `ponce-lemma1-cofactors`, `ponce-lemma1-combination`, `ponce-lemma1-trihedron`:
 // seed 004 §2.5 Lemma 1 in its three statements (algo/ponce_lemma1.hpp, docs/ponce.md §Lemma 1), faithful in IEEE
 // double, applied to the four planar wrenches of a frictionless planar quadruple (four vectors of R³; they
-// positively span R³ exactly when the grasp is force closure). Contract: decides FC. Scalar: double,
-// -ffp-contract=off. Their exact evaluation is exact/ponce_lemma1_exactly.cpp.
+// positively span R³ exactly when the grasp is force closure). Contract: decides FC. And
+// `ponce-lemma1-{cofactors,combination,trihedron}-normals`: the same readings on the four contact normals of a solid.
+// Contract: decides the property "the normals positively span R³". Scalar: double, -ffp-contract=off. Their exact
+// evaluation is exact/ponce_lemma1_exactly.cpp.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -21,6 +23,15 @@ L1Reading reading_of(const std::string& r) {
   throw std::invalid_argument("ponce-lemma1: unknown reading '" + r + "'");
 }
 
+// A contact's normal as a vector of R³ (3D contacts: Lemma 1 on the four normals, docs/ponce.md §Lemma 1).
+L1Vec<double> normal_of(const fcv::Contact& c) { return L1Vec<double>{{c.n[0], c.n[1], c.n[2]}}; }
+
+std::string sentence_of(const std::string& reading) {
+  return reading == "cofactors"     ? "statement (2), cofactor signs"
+         : reading == "combination" ? "Prop. 2's proof, -u1 as a positive combination"
+                                    : "statement (3), -u_i inside the trihedron";
+}
+
 bool decide_one(L1Reading r, const fcv::ContactSet& cs, const fcv::Quad& q) {
   const L1Vec<double> u[4] = {l1_planar_wrench<double>(cs.contacts[q[0]]), l1_planar_wrench<double>(cs.contacts[q[1]]),
                               l1_planar_wrench<double>(cs.contacts[q[2]]), l1_planar_wrench<double>(cs.contacts[q[3]])};
@@ -32,9 +43,7 @@ namespace fcv::flt {
 
 Method make_ponce_lemma1(const std::string& reading) {
   const L1Reading r = reading_of(reading);
-  const std::string sentence = reading == "cofactors"     ? "statement (2), cofactor signs"
-                               : reading == "combination" ? "Prop. 2's proof, -u1 as a positive combination"
-                                                          : "statement (3), -u_i inside the trihedron";
+  const std::string sentence = sentence_of(reading);
   Method m = planar_method(
       {"ponce-lemma1-" + reading, Tier::Float, Contract::DecidesFC, Domain::PlanarFrictionless,
        "seed 004 §2.5 Lemma 1, " + sentence + ", on the planar wrenches, double", {"planar-float", "ponce", "lemma1"}},
@@ -57,6 +66,24 @@ Method make_ponce_lemma1(const std::string& reading) {
     }
     return out;
   };
+  return m;
+}
+
+// The same three readings on the four contact normals of a solid (3D): "the forces positively span R³". That is
+// Lemma 1 applied where §2.5 applies it to a frictionless spatial grasp's forces; it is a property of its own
+// (not force closure), judged by the oracle `lp-normals`.
+Method make_ponce_lemma1_normals(const std::string& reading) {
+  const L1Reading r = reading_of(reading);
+  Method m;
+  m.info = {"ponce-lemma1-" + reading + "-normals", Tier::Float, Contract::DecidesFC, Domain::SpatialFrictional,
+            "seed 004 §2.5 Lemma 1, " + sentence_of(reading) + ", on the four contact normals, double",
+            {"ponce", "lemma1"}};
+  m.info.property = "positive-span:normals";
+  m.decide = batch_of_verdicts([r](const ContactSet& cs, const Quad& q) {
+    const L1Vec<double> u[4] = {normal_of(cs.contacts[q[0]]), normal_of(cs.contacts[q[1]]),
+                                normal_of(cs.contacts[q[2]]), normal_of(cs.contacts[q[3]])};
+    return lemma1(r, u) ? Verdict::FC : Verdict::NotFC;
+  });
   return m;
 }
 

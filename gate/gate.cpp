@@ -16,11 +16,13 @@
 #include "fuzz/generators3d.hpp"
 #include "harness/compare.hpp"
 #include "harness/compare_partial.hpp"
+#include "harness/shard_documents.hpp"
 #include "harness/embedded_corpus.hpp"
 #include "harness/external.hpp"
 #include "harness/registry.hpp"
 #include "model/contacts_io.hpp"
 #include "support/clock.hpp"
+#include "support/fnv.hpp"
 
 namespace fcv::gate {
 
@@ -356,65 +358,26 @@ std::string file_text(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-std::string text_digest(const std::string& text) {  // FNV-1a, 64 bits, hex
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char ch : text) h = (h ^ ch) * 0x100000001b3ULL;
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
+std::string text_digest(const std::string& text) {
+  Fnv1a f;
+  f.mix(text);
+  return f.hex();
 }
 
-constexpr const char* kPartialFormat = "fcv-gate-partial";
+// The gate's shard documents (harness/shard_documents.hpp): one item per object, keyed by its name.
+ShardDocumentKind partial_kind(const GateConfig& c) {
+  return {"fcv-gate-partial", "fcv gate", "objects", "name", text_digest(file_text(c.file)), "another config", "the config's text"};
+}
 
 // The objects' comparisons merged from the shards' partial results (docs/gate.md §Shards), checked: one config,
 // every shard once.
 std::map<std::string, ObjectCompare> merged_compares(const GateConfig& c, const std::vector<std::string>& paths) {
-  using nlohmann::json;
-  struct Parts {
-    std::vector<PartialResult> parts;
-    std::vector<std::string> where, spatial_bugs;  // (a spatial check runs on a sampled object: one shard)
-  };
-  std::map<std::string, Parts> by_object;
-  const std::string digest = text_digest(file_text(c.file));
-  std::vector<std::string> shard_file;
-  for (const auto& path : paths) {
-    json j;
-    try {
-      j = json::parse(file_text(path));
-      if (!j.is_object() || j.value("format", "") != kPartialFormat || j.at("version") != 1)
-        throw InputError(path, 0, "not a partial result of fcv gate (format " + std::string(kPartialFormat) + ", version 1)");
-      if (j.at("config") != digest)
-        throw InputError(path, 0, "a partial result of another config: its digest differs from " + c.file + "'s");
-      const std::uint32_t k = j.at("shard").at("k"), count = j.at("shard").at("count");
-      if (shard_file.empty()) shard_file.resize(count);
-      if (count != shard_file.size() || k >= count)
-        throw InputError(path, 0, "shard " + std::to_string(k) + "/" + std::to_string(count) + " does not fit " +
-                                      paths[0] + "'s " + std::to_string(shard_file.size()) + " shards");
-      if (!shard_file[k].empty())
-        throw InputError(path, 0, "shard " + std::to_string(k) + "/" + std::to_string(count) + " is also in " + shard_file[k]);
-      shard_file[k] = path;
-      for (const auto& ob : j.at("objects")) {
-        Parts& p = by_object[ob.at("name").get<std::string>()];
-        p.parts.push_back(partial_from_text(ob.at("compare").dump(), path));
-        p.where.push_back(path);
-        for (const auto& b : ob.at("spatial_bugs")) p.spatial_bugs.push_back(b.get<std::string>());
-      }
-    } catch (const json::exception& e) {
-      throw InputError(path, 0, std::string("not a partial result of fcv gate (") + e.what() + ")");
-    } catch (const std::invalid_argument& e) {
-      throw InputError(path, 0, e.what());
-    }
-  }
-  for (std::size_t k = 0; k < shard_file.size(); ++k)
-    if (shard_file[k].empty())
-      throw InputError(paths[0], 0, "shard " + std::to_string(k) + "/" + std::to_string(shard_file.size()) + " is missing");
   std::map<std::string, ObjectCompare> out;
-  for (auto& [name, p] : by_object) {
-    try {
-      out[name] = with_bugs(merge_partial_results(p.parts, p.where), name, p.spatial_bugs);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(paths[0], 0, name + ": " + e.what());
-    }
+  for (const auto& [name, s] : read_shard_documents(partial_kind(c), paths)) {
+    std::vector<std::string> spatial_bugs;  // (a spatial check runs on a sampled object: one shard)
+    for (const auto& item : s.items)
+      for (const auto& b : item.at("spatial_bugs")) spatial_bugs.push_back(b.get<std::string>());
+    out[name] = with_bugs(merge_items(s, name), name, spatial_bugs);
   }
   return out;
 }
@@ -443,11 +406,9 @@ std::string run_gate_shard(const GateConfig& c, const GateOptions& o) {
     CompareResult r = compare(ob.cs, names_of(ms), co);
     if (!whole) r.shard = Shard{0, 1};
     objects.push_back({{"name", ob.name}, {"spatial_bugs", r.spatial_check.bugs},
-                       {"compare", json::parse(partial_json(r, ob.cs, co.max_examples))}});
+                       {"compare", partial_doc(r, ob.cs, co.max_examples)}});
   });
-  const json doc = {{"format", kPartialFormat}, {"version", 1}, {"config", text_digest(file_text(c.file))},
-                    {"shard", {{"k", o.shard.k}, {"count", o.shard.count}}}, {"objects", objects}};
-  return doc.dump() + "\n";
+  return shard_document(partial_kind(c), o.shard, objects);
 }
 
 GateResult run_gate(const GateConfig& c, const GateOptions& o) {

@@ -420,7 +420,10 @@ Truth geometry_reference(const ContactSet& cs, const Queries& qs, const Verdicts
   if (r.domain == Domain::SpatialFrictional) {
     for (std::uint64_t i = 0; i < qs.count; ++i) t.boundary.set(i, !t.v.fc.get(i) && !t.v.other.get(i) && t.v.stages[i] == "marginal");
   } else {
-    if (!qs.all()) {
+    if (qs.sharded()) {
+      ProgressPrinter pp("boundary grasps of the exact geometry", opt.progress);
+      ex::planar_in_hull_shard(g, qs.shard, t.boundary, pp.hook());
+    } else if (!qs.all()) {
       for (std::uint64_t i = 0; i < qs.count; ++i) t.boundary.set(i, ex::planar_in_hull(g, qs.at(i)));
     } else {
       ProgressPrinter pp("boundary grasps of the exact geometry", opt.progress);

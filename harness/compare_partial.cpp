@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/registry.hpp"
+#include "support/fnv.hpp"
 
 namespace fcv {
 
@@ -165,20 +166,14 @@ MethodResult result_from(const json& j) {
 }  // namespace
 
 std::string contacts_digest(const ContactSet& cs) {
-  std::uint64_t h = 1469598103934665603ULL;
-  auto mix = [&](const void* p, std::size_t k) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < k; ++i) h = (h ^ b[i]) * 1099511628211ULL;
-  };
-  mix(&cs.dim, sizeof cs.dim);
-  mix(&cs.mu, sizeof cs.mu);
+  Fnv1a f;
+  f.mix(&cs.dim, sizeof cs.dim);
+  f.mix(&cs.mu, sizeof cs.mu);
   for (const auto& c : cs.contacts) {
-    mix(c.p.data(), sizeof(double) * static_cast<std::size_t>(cs.dim));
-    mix(c.n.data(), sizeof(double) * static_cast<std::size_t>(cs.dim));
+    f.mix(c.p.data(), sizeof(double) * static_cast<std::size_t>(cs.dim));
+    f.mix(c.n.data(), sizeof(double) * static_cast<std::size_t>(cs.dim));
   }
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
+  return f.hex();
 }
 
 // The planar kernel checker's tallies (harness/oracle_check.hpp; a sharded run checks each shard).
@@ -200,7 +195,7 @@ static void check_from(const json& j, CompareResult& r) {
   c.notes = j.at("notes").get<std::vector<std::string>>();
 }
 
-std::string partial_json(const CompareResult& r, const ContactSet& cs, std::size_t max_examples) {
+nlohmann::json partial_doc(const CompareResult& r, const ContactSet& cs, std::size_t max_examples) {
   json methods = json::array();
   for (const auto& m : r.methods) methods.push_back(result_of(m));
   const GeometryReference& g = r.geometry;
@@ -223,7 +218,11 @@ std::string partial_json(const CompareResult& r, const ContactSet& cs, std::size
        {{"present", g.present}, {"file", g.file}, {"object", g.object},
         {"counts", {g.fc, g.boundary, g.undecided, g.input_false_positive, g.input_false_negative}},
         {"seconds", g.seconds}}}};
-  return doc.dump() + "\n";
+  return doc;
+}
+
+std::string partial_json(const CompareResult& r, const ContactSet& cs, std::size_t max_examples) {
+  return partial_doc(r, cs, max_examples).dump() + "\n";
 }
 
 PartialResult read_partial(const std::string& path) {
@@ -234,9 +233,18 @@ PartialResult read_partial(const std::string& path) {
 }
 
 PartialResult partial_from_text(const std::string& text, const std::string& path) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(path + ": not a partial result (" + std::string(e.what()) + ")");
+  }
+  return partial_from_json(j, path);
+}
+
+PartialResult partial_from_json(const nlohmann::json& j, const std::string& path) {
   PartialResult p;
   try {
-    const json j = json::parse(text);
     if (!j.is_object() || j.value("format", "") != kFormat)
       throw std::invalid_argument("not a partial result of fcv compare (format " + std::string(kFormat) + ")");
     if (j.at("version") != 2) throw std::invalid_argument("partial result version " + j.at("version").dump() + " (this fcv reads version 2)");

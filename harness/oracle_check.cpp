@@ -232,7 +232,9 @@ OracleCheck check_planar_oracles_shard(const ContactSet& cs, const Queries& qs, 
     batch("exact (sign table)", [](const ContactSet& c, Shard sh, BitVec& o, const Progress& p) {
       ex::planar_fc_exact_shard(exact_wrench_exprs(c), sh, o, p);
     });
-  batch("findints-exact (pencils)", shard_run_of(ex::findints_exact_stream));
+  batch("findints-exact (pencils)", [](const ContactSet& c, Shard s, BitVec& out, const Progress& p) {
+    ex::findints_exact_shard(c, false, s, out, p);
+  });
   if (!ex::lex_table_fits(cs.size()))
     r.notes.push_back("exact's signs came from the pencils (the sign table exceeds its share of --max-memory): the two "
                       "batch paths share that code here");

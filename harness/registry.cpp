@@ -27,11 +27,17 @@ namespace fcv {
 namespace {
 
 // A method joined to its exact evaluation: one quadruple, and (enumerators) a whole-set run and its shards.
-Method exactly(Method m, OneQuad one, WholeSetRun all = nullptr, Enumerate shards = nullptr) {
+Method exactly(Method m, OneQuad one, WholeSetRun all = nullptr, ShardRun shards = nullptr) {
   m.exactly = std::move(one);
   m.exactly_all = std::move(all);
-  if (shards) m.exactly_shard = shard_run_of(std::move(shards));
+  m.exactly_shard = std::move(shards);
   return m;
+}
+
+// FINDINTS' exact evaluation on a shard: the faithful or the corrected reading.
+template <bool Faithful>
+void findints_shard(const ContactSet& cs, Shard shard, BitVec& out, const Progress& p) {
+  ex::findints_exact_shard(cs, Faithful, shard, out, p);
 }
 
 // A naive variant and its exact evaluation: per quadruple (Mpzf), whole set and per shard (the exact sign tables).
@@ -40,10 +46,6 @@ Method naive(Method m, bool corrected = false) {
               corrected ? ex::naive_corrected_exactly_all : ex::naive_exactly_all);
   m.exactly_shard = corrected ? ex::naive_corrected_exactly_shard : ex::naive_exactly_shard;
   return m;
-}
-
-void faithful_stream(const ContactSet& cs, const QuadSink& sink, const Progress& p, Shard shard) {
-  ex::findints_exact_enumerate(cs, true, sink, p, shard);
 }
 
 // seed 000's filter, joined to its exact evaluation and that evaluation's explanation.
@@ -64,6 +66,13 @@ void add_ponce(std::deque<Method>& r) {
                         [reading](const ContactSet& cs, const Quad& q) { return ex::ponce_lemma1_exactly(reading, cs, q); }));
   }
   for (const char* rd : {"cofactors", "combination", "trihedron"}) r.push_back(ex::make_ponce_lemma1_exact(rd));
+  for (const char* rd : {"cofactors", "combination", "trihedron"}) {  // on a solid's four normals
+    const std::string reading = rd;
+    r.push_back(exactly(flt::make_ponce_lemma1_normals(reading), [reading](const ContactSet& cs, const Quad& q) {
+      return ex::ponce_lemma1_normals_exactly(reading, cs, q);
+    }));
+  }
+  for (const char* rd : {"cofactors", "combination", "trihedron"}) r.push_back(ex::make_ponce_lemma1_normals_exact(rd));
   const PyramidSpec ins{4, false, false}, circ{4, true, false};
   for (const PyramidSpec& s : {ins, circ}) {
     r.push_back(exactly(flt::make_ponce_theta_span_pyramid(s), [s](const ContactSet& cs, const Quad& q) {
@@ -95,9 +104,10 @@ std::deque<Method> build() {
       naive(flt::make_naive_fma()),
       naive(flt::make_naive_corrected(), true),
       naive(flt::make_naive_ld()),
-      exactly(flt::make_findints(), ex::findints_faithful_exactly, ex::findints_faithful_exact_all, faithful_stream),
+      exactly(flt::make_findints(), ex::findints_faithful_exactly, ex::findints_faithful_exact_all,
+              findints_shard<true>),
       exactly(flt::make_findints_corrected(), ex::findints_exact_decide, ex::findints_exact_all,
-              ex::findints_exact_stream),
+              findints_shard<false>),
       ex::make_findints_exact(),
       exactly(flt::make_qd(), ex::qd_exactly),
       flt::make_qhull_graspit(),
@@ -108,6 +118,7 @@ std::deque<Method> build() {
       ex::make_exact_gmp(),
       orc::make_quickhull(),
       orc::make_lp(),
+      orc::make_lp_normals(),
       orc::make_complete(),
       make_linearized(4),
       make_linearized(8),

@@ -282,6 +282,10 @@ class LexRanker {
   std::uint64_t operator()(std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) const {
     return anchor(i, j) + c2_[n_ - 1 - j] - c2_[n_ - k] + (l - k - 1);
   }
+  // The two parts of that sum for a sink that ranks many pairs of one anchor: pos = pairs_base(i, j) − tail(k) +
+  // (l − k − 1), tail(k) = C(n − k, 2).
+  std::uint64_t pairs_base(std::uint32_t i, std::uint32_t j) const { return anchor(i, j) + c2_[n_ - 1 - j]; }
+  std::uint64_t tail(std::uint32_t k) const { return c2_[n_ - k]; }
   // The quadruple at lexicographic position p < C(n, 4): a binary search per index.
   Quad unrank(std::uint64_t p) const {
     Quad q{};
@@ -338,12 +342,23 @@ inline ShardSpan shard_span(std::uint32_t n, Shard shard) {
 class ShardBitSink {
  public:
   ShardBitSink(BitVec& out, std::uint32_t n, std::uint64_t start) : out_(out), rank_(n), start_(start) {}
-  void operator()(const Quad& q) {
-    const std::uint64_t r = rank_(q[0], q[1], q[2], q[3]) - start_;
-    out_.words()[r >> 6] |= std::uint64_t{1} << (r & 63);
+  void operator()(const Quad& q) { (*this)(q[0], q[1], q[2], q[3]); }
+  void operator()(std::uint32_t i, std::uint32_t j, std::uint32_t k, std::uint32_t l) {
+    set(rank_(i, j, k, l) - start_);
+  }
+  // A range search's answer (emit_pairs): the quadruples (a, b, min(x, p), max(x, p)) for the points x = t[bit] of
+  // mask, ranked from the anchor's base without a call per quadruple.
+  void pairs(std::uint32_t a, std::uint32_t b, std::uint32_t p, const std::uint32_t* t, std::uint32_t,
+             std::uint64_t mask) {
+    const std::uint64_t base = rank_.pairs_base(a, b) - start_, below = base - rank_.tail(p) - p - 1;
+    for (; mask; mask &= mask - 1) {
+      const std::uint32_t x = t[std::countr_zero(mask)];
+      set(x < p ? base - rank_.tail(x) + (p - x - 1) : below + x);
+    }
   }
 
  private:
+  void set(std::uint64_t r) { out_.words()[r >> 6] |= std::uint64_t{1} << (r & 63); }
   BitVec& out_;
   LexRanker rank_;
   std::uint64_t start_;

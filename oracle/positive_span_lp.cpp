@@ -73,4 +73,21 @@ Method make_lp() {
                         "exact LP positive span (CGAL QP solver over Gmpq)", {"planar-oracle"}},
                        lp_planar_fc, lp_planar_fc_all);
 }
+bool lp_normals_span(const ContactSet& cs, const Quad& q) {
+  std::vector<std::vector<mpq_class>> v;
+  for (auto i : q) v.push_back({exact_q(cs.contacts[i].n[0]), exact_q(cs.contacts[i].n[1]), exact_q(cs.contacts[i].n[2])});
+  return positively_spans(v, 3);
+}
+
+Method make_lp_normals() {
+  Method m;
+  m.info = {"lp-normals", Tier::Oracle, Contract::DecidesFC, Domain::SpatialFrictional,
+            "exact LP positive span of the four contact normals (CGAL QP solver over Gmpq): seed 004 Lemma 1's "
+            "property on a solid",
+            {"spatial-oracle", "lemma1"}};
+  m.info.property = "positive-span:normals";
+  m.decide = batch_of_verdicts(
+      [](const ContactSet& cs, const Quad& q) { return lp_normals_span(cs, q) ? Verdict::FC : Verdict::NotFC; });
+  return m;
+}
 }  // namespace fcv::orc

@@ -27,4 +27,8 @@ void lp_planar_fc_all(const ContactSet& cs, BitVec& out, const Progress& progres
 
 Method make_lp();  // the method `lp` (planar)
 
+// 3D: the four contact normals of a solid positively span R³ (the property of seed 004's Lemma 1 on the normals).
+bool lp_normals_span(const ContactSet& cs, const Quad& q);
+Method make_lp_normals();  // the method `lp-normals`
+
 }  // namespace fcv::orc

@@ -33,7 +33,9 @@ bool usable(const Method& m, const char* where) {
   return false;
 }
 
-ReportMethods choose_methods() {
+// planar_only: the judge and the planar runs (a shard's part: the peers' availability is not asked, which starts
+// their Python interpreter).
+ReportMethods choose_methods(bool planar_only) {
   ReportMethods c;
   c.judge = with_tag(planar, "judge");
   c.planar.push_back(c.judge);
@@ -47,6 +49,7 @@ ReportMethods choose_methods() {
       if (planar(m) && m.info.has_tag("report") && m.info.has_tag(f)) c.planar.push_back(&m);
   for (const auto& m : registry())  // report methods of no thesis family: after the thesis' columns
     if (planar(m) && m.info.has_tag("report") && !family_of(m) && &m != c.judge) c.planar.push_back(&m);
+  if (planar_only) return c;
   for (const auto& m : registry())  // re-run on the peers' sample for scale: the thesis' per-quadruple tests
     if (planar(m) && m.info.tier == Tier::Float && m.info.has_tag("thesis") && !m.enumerate) c.peers.push_back(&m);
   for (const auto& m : registry())
@@ -86,8 +89,14 @@ void planar_runs(const std::vector<ContactSet>& objects, ReportResult& r) {
     const ContactSet& cs = objects[oi];
     if (opt.progress) std::fprintf(stderr, "fcv report: %s (%zu contacts)\n", cs.object.c_str(), cs.size());
     const CompareOptions co = checked_options(opt);
-    ObjectRun run{compare(cs, names_of(r.methods.planar), co), {}, {}};
+    const std::string key = "planar " + std::to_string(oi) + " " + cs.object;
+    ObjectRun run{all_quadruples(r, key, cs, names_of(r.methods.planar), co), {}, {}, {}};
     throw_if_bug(run.cmp, cs.object);
+    if (opt.sharded) {  // a shard runs the all-quadruple compares only (report/shards.cpp)
+      r.runs.push_back(std::move(run));
+      continue;
+    }
+    run.tiers = tier_rows(cs, opt.oracle_sample);
     if (opt.peer_sample) {
       CompareOptions po = co;
       po.sample = opt.peer_sample;
@@ -107,18 +116,21 @@ std::string base_name(const std::string& object) {  // circle-exact -> circle
 }
 
 void exact_geometry_runs(const std::vector<ExactVariant>& exact2d, ReportResult& r) {
-  for (const auto& v : exact2d) {
+  for (std::size_t i = 0; i < exact2d.size(); ++i) {
+    const ExactVariant& v = exact2d[i];
+    const std::string index = " " + std::to_string(i) + " " + v.exact.object;
     ExactRun x;
     x.name = base_name(v.exact.object);
     if (r.opt.progress)
       std::fprintf(stderr, "fcv report: %s (exact geometry and its unit-normal twin)\n", v.exact.object.c_str());
     CompareOptions co = checked_options(r.opt);  // the exact paths on exactly degenerate data
     co.geometry = &v.exact;
-    x.exact = compare(v.exact, names_of(r.methods.planar), co);
+    x.exact = all_quadruples(r, "exact geometry" + index, v.exact, names_of(r.methods.planar), co);
     throw_if_bug(x.exact, v.exact.object);
     x.check = agreement(x.exact);
     co.check_oracles = false;
-    x.unit = compare(v.unit, names_of(r.methods.planar), co);
+    x.unit = all_quadruples(r, "unit twin" + index, v.unit, names_of(r.methods.planar), co);
+    if (!r.opt.sharded) x.tiers = tier_rows(v.exact, r.opt.oracle_sample);
     for (const auto& run : r.runs)
       if (run.cmp.object == x.name && run.cmp.n == x.exact.n) x.rounded = &run;  // other points, same count
     r.xruns.push_back(std::move(x));
@@ -203,12 +215,15 @@ ReportResult compute_report(const std::vector<ContactSet>& objects, const std::v
                             const std::vector<ExactVariant>& exact3d) {
   ReportResult r;
   r.opt = opt;
-  r.methods = choose_methods();
+  r.methods = choose_methods(true);
+  if (!opt.merge.empty()) read_merged(r, objects, exact2d);  // (before the peers' availability: a bad file fails fast)
+  if (!opt.sharded) r.methods = choose_methods(false);
   r.objects = objects.size();
   r.objects3d = objects3d.size();
   r.runs.reserve(objects.size());  // ExactRun points into it
   planar_runs(objects, r);
   exact_geometry_runs(exact2d, r);
+  if (opt.sharded) return r;  // a shard's part ends here (report/shards.cpp)
   fuzz_runs(objects3d, r);
   if (!objects3d.empty()) compute_spatial(objects3d, exact3d, r);
   external_runs(objects, objects3d, r);

@@ -76,6 +76,11 @@ void ponce_runs(const std::vector<ContactSet>& objects, const std::vector<Contac
     for (const auto& cs : objects3d) {
       if (r.opt.progress) std::fprintf(stderr, "fcv report: seed 004 concurrent grasps on %s\n", cs.object.c_str());
       r.ponce.concurrent.push_back(compare(cs, kConcurrent, sample_options(r)));
+      CompareOptions lo = sample_options(r);
+      lo.oracle = "lp-normals";
+      r.ponce.lemma1_normals.push_back(compare(cs, {"ponce-lemma1-cofactors-normals", "ponce-lemma1-combination-normals",
+                                                    "ponce-lemma1-trihedron-normals",
+                                                    "ponce-lemma1-cofactors-normals-exact"}, lo));
       for (const char* rd : {"inscribed-4", "circumscribed-4", "round"}) {
         CompareOptions o = sample_options(r);
         o.oracle = std::string("ponce-thetaspan-") + rd + "-oracle";
@@ -129,28 +134,36 @@ const RegionRow* region_of(const PatternResult& p, const std::string& name) {
   return nullptr;
 }
 
+// Lemma 1's three readings and the exact cofactors, one row per object (faults with attribution).
+std::string lemma1_table(const std::vector<CompareResult>& runs, const char* what) {
+  if (runs.empty()) return "";
+  std::string s = std::string("\n### Lemma 1, three readings\n\n") + what +
+                  " (faults with attribution: rounding / algorithmic).\n\n| object | grasps | FC | cofactors | "
+                  "combination | trihedron | cofactors-exact |\n|---|---:|---:|---|---|---|---:|\n";
+  char b[512];
+  for (const auto& c : runs) {
+    std::snprintf(b, sizeof b, "| %s | %llu | %llu |", c.object.c_str(), (unsigned long long)c.queries, (unsigned long long)c.oracle_fc);
+    s += b;
+    for (const auto& m : c.methods) {
+      if (m.method->info.tier == Tier::Float)
+        std::snprintf(b, sizeof b, " %llu (%llu / %llu) |", (unsigned long long)m.faults(),
+                      (unsigned long long)(m.fp_attr.rounding + m.fn_attr.rounding),
+                      (unsigned long long)(m.fp_attr.algorithmic + m.fn_attr.algorithmic));
+      else
+        std::snprintf(b, sizeof b, " %llu |", (unsigned long long)m.faults());
+      s += b;
+    }
+    s += "\n";
+  }
+  return s;
+}
+
 std::string point_tables(const ReportResult& r) {
   std::string s;
   char b[512];
-  if (!r.ponce.lemma1.empty()) {
-    s += "\n### Lemma 1, three readings\n\nOn the planar wrenches of a fixed-seed sample of every object, judged by `exact` "
-         "(faults with attribution: rounding / algorithmic).\n\n| object | grasps | FC | cofactors | combination | trihedron | "
-         "cofactors-exact |\n|---|---:|---:|---|---|---|---:|\n";
-    for (const auto& c : r.ponce.lemma1) {
-      std::snprintf(b, sizeof b, "| %s | %llu | %llu |", c.object.c_str(), (unsigned long long)c.queries, (unsigned long long)c.oracle_fc);
-      s += b;
-      for (const auto& m : c.methods) {
-        if (m.method->info.tier == Tier::Float)
-          std::snprintf(b, sizeof b, " %llu (%llu / %llu) |", (unsigned long long)m.faults(),
-                        (unsigned long long)(m.fp_attr.rounding + m.fn_attr.rounding),
-                        (unsigned long long)(m.fp_attr.algorithmic + m.fn_attr.algorithmic));
-        else
-          std::snprintf(b, sizeof b, " %llu |", (unsigned long long)m.faults());
-        s += b;
-      }
-      s += "\n";
-    }
-  }
+  s += lemma1_table(r.ponce.lemma1, "On the planar wrenches of a fixed-seed sample of every object, judged by `exact`");
+  s += lemma1_table(r.ponce.lemma1_normals, "On the four contact normals of a fixed-seed sample of grasps of every solid "
+                                            "(\"the normals positively span R³\"), judged by `lp-normals`");
   if (!r.ponce.concurrent.empty()) {
     s += "\n### Concurrent grasps and Proposition 1 against `complete`\n\nSufficient conditions: a claim of FC where "
          "`complete` certifies not FC is a soundness violation (attribution: rounding / algorithmic, the same "
@@ -339,7 +352,8 @@ void ponce_json(Json& j, const ReportResult& r) {
   j.key("ponce");
   j.begin_object();
   for (const auto& [k, v] : {std::pair<const char*, const std::vector<CompareResult>*>{"lemma1", &r.ponce.lemma1},
-                             {"concurrent", &r.ponce.concurrent}, {"theta_span", &r.ponce.theta}}) {
+                             {"lemma1_normals", &r.ponce.lemma1_normals}, {"concurrent", &r.ponce.concurrent},
+                             {"theta_span", &r.ponce.theta}}) {
     j.key(k);
     j.begin_array();
     for (const auto& c : *v) compare_json(j, c, r.opt.timing);

@@ -161,15 +161,13 @@ std::string oracle_check_section(const ReportResult& r) {
   for (const auto& x : r.xruns)
     if (x.exact.checked) row(x.exact.object, x.check);
   md += prose("tiers");
-  auto stage_rows = [&](const CompareResult& cmp) {
-    for (const auto& [name, c] : cmp.stages) {
-      if (name.rfind("exact on the float wrenches", 0) == 0) continue;
-      md += "| " + cmp.object + " | " + name + " | " + num(c.interval) + " | " + num(c.error_free) + " | " +
+  auto stage_rows = [&](const std::string& object, const TierRows& rows) {
+    for (const auto& [name, c] : rows)
+      md += "| " + object + " | " + name + " | " + num(c.interval) + " | " + num(c.error_free) + " | " +
             num(c.mpzf) + " | " + num(c.gmp) + " |\n";
-    }
   };
-  for (const auto& run : r.runs) stage_rows(run.cmp);
-  for (const auto& x : r.xruns) stage_rows(x.exact);
+  for (const auto& run : r.runs) stage_rows(run.cmp.object, run.tiers);
+  for (const auto& x : r.xruns) stage_rows(x.exact.object, x.tiers);
   return md;
 }
 

@@ -14,6 +14,12 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
                        const ReportOptions& opt, const std::vector<ExactVariant>& exact2d,
                        const std::vector<ExactVariant>& exact3d) {
   const report::ReportResult r = report::compute_report(objects, objects3d, opt, exact2d, exact3d);
+  if (opt.sharded) {  // one shard: its partial result instead of the report (docs/sharding.md §Report shards)
+    std::ofstream f(opt.partial, std::ios::binary);
+    f << report::report_partial_json(r, objects, exact2d);
+    if (!f) throw std::runtime_error("cannot write " + opt.partial);
+    return {};
+  }
   const std::string md = report::render_markdown(r) + report::extras_markdown(r) + report::ponce_markdown(r), json = report::render_json(r);
   auto write = [&](const std::string& name, const std::string& text) {
     const std::string path = opt.out_dir + "/" + name;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "harness/embedded_corpus.hpp"
+#include "model/quad.hpp"
 #include "model/contacts.hpp"
 
 namespace fcv {
@@ -28,9 +29,14 @@ struct ReportOptions {
   unsigned ponce_sample = 200;     // seed 004: grasps per object for Lemma 1, the concurrent tests, Def. 6 (0: none)
   unsigned ponce_m_max = 0;        // seed 004: fcv regions on the tetrahedron for m = 3 … this, and on polyhedron-18
                                    // for m = 3 … min(5, this) (0 or < 3: none; polyhedron-18 at m = 5 takes minutes)
+  bool sharded = false;            // --shard given
+  Shard shard;                     // --shard K/N: only the all-quadruple compares, on shard K (docs/sharding.md)
+  std::string partial;             // with shard: the partial result's file (instead of the report)
+  std::vector<std::string> merge;  // --merge: the report from every shard's partial result
 };
 
-// Writes OUT/report.md and OUT/report.json; returns the report.md text. objects: planar frictionless sets (the
+// Writes OUT/report.md and OUT/report.json; returns the report.md text (with opt.shard: writes opt.partial only and
+// returns ""). objects: planar frictionless sets (the
 // thesis' tables); objects3d: spatial frictional sets (the 3D sections; none when empty); exact2d: exact-geometry
 // variants (docs/exact-geometry.md) with their unit-normal twins, for the third reference (none when empty);
 // exact3d: the same for the solids (with objects3d only).

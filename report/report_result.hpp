@@ -3,8 +3,11 @@
 // report.json, and nothing in them runs a method.
 #pragma once
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "fuzz/campaign.hpp"
 #include "harness/compare.hpp"
@@ -20,11 +23,16 @@ struct CheckAgreement {
 };
 CheckAgreement agreement(const CompareResult& cmp);
 
+// The tier statistics of one object (report/tiers.cpp): (row, which stage decided how many signs).
+using TierRows = std::vector<std::pair<std::string, StageCounts>>;
+TierRows tier_rows(const ContactSet& cs, std::uint64_t sample);
+
 // One planar corpus object: every report method on all its quadruples; the hull peers on a sample.
 struct ObjectRun {
   CompareResult cmp;
   CompareResult peers;
   CheckAgreement check;
+  TierRows tiers;
   const MethodResult* m(const Method* method) const;
 };
 
@@ -34,6 +42,7 @@ struct ExactRun {
   std::string name;  // the corpus object's name
   CompareResult exact, unit;
   CheckAgreement check;  // on the exact file
+  TierRows tiers;        // of the exact file
   const ObjectRun* rounded = nullptr;
 };
 
@@ -71,13 +80,22 @@ struct ReportMethods {
 // The seed-004 section (report/ponce.cpp).
 struct PonceRuns {
   std::vector<CompareResult> lemma1;      // planar objects: Lemma 1's readings vs exact
+  std::vector<CompareResult> lemma1_normals;  // solids: the readings on the contact normals vs lp-normals
   std::vector<CompareResult> concurrent;  // solids: concurrent tests and Prop. 1 vs complete
   std::vector<CompareResult> theta;       // solids × readings: Def. 6 vs its oracle
   std::vector<RegionsResult> regions;     // the tetrahedron, m = 3 … ponce_m_max; polyhedron-18, m = 3 … min(5, it)
 };
 
+// `report --shard` / `--merge` (report/shards.cpp, docs/sharding.md §Report shards): the all-quadruple compares of
+// the report, by key, as written by a shard or merged from the shards' partial results.
+struct ShardedCompares {
+  std::vector<std::pair<std::string, nlohmann::json>> written;  // --shard: (key, the compare's partial result)
+  std::map<std::string, CompareResult> merged;               // --merge
+};
+
 struct ReportResult {
   ReportOptions opt;
+  ShardedCompares shards;
   ReportMethods methods;
   std::size_t objects = 0, objects3d = 0;
   std::vector<ObjectRun> runs;
@@ -108,6 +126,17 @@ void ponce_json(Json& j, const ReportResult& r);
 void extras_json(Json& j, const ReportResult& r);
 // report/plots.cpp: the report's pictures' data (written by plots_json, report/plots.hpp)
 Plots report_plots(const ReportResult& r, const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d);
+
+// report/shards.cpp. One all-quadruple compare of the report, named by key: run whole, run on --shard (its partial
+// result kept in r.shards.written), or taken from the merged partial results (--merge).
+CompareResult all_quadruples(ReportResult& r, const std::string& key, const ContactSet& cs,
+                             const std::vector<std::string>& methods, CompareOptions co);
+// --merge: reads and checks the partial results of every shard (one set of inputs, every shard once) and merges
+// each compare; a defect is an InputError naming the file.
+void read_merged(ReportResult& r, const std::vector<ContactSet>& objects, const std::vector<ExactVariant>& exact2d);
+// --shard: the partial result of this shard (docs/formats.md §Gate and report partial results).
+std::string report_partial_json(const ReportResult& r, const std::vector<ContactSet>& objects,
+                                const std::vector<ExactVariant>& exact2d);
 
 // report/compute.cpp
 ReportResult compute_report(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d,

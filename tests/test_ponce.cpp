@@ -119,6 +119,45 @@ TEST(PonceLemma1, FloatReadingsAgreeExactlyOffDegenerateInput) {
   }
 }
 
+// Lemma 1 on a solid's four contact normals: the three exact readings equal the independent exact LP (`lp-normals`,
+// oracle/positive_span_lp.cpp) on sampled grasps of every 3D corpus object and on hand-built cases with a known
+// answer, and both answers occur.
+TEST(PonceLemma1, NormalReadingsEqualTheLpOracle) {
+  auto check = [](const ContactSet& cs, const std::vector<Quad>& qs, std::size_t& spans) {
+    const auto truth = run("lp-normals", cs, qs);
+    for (auto v : truth) spans += v == Verdict::FC;
+    for (const char* r : {"cofactors", "combination", "trihedron"}) {
+      const auto e = run(std::string("ponce-lemma1-") + r + "-normals-exact", cs, qs);
+      ASSERT_EQ(e.size(), truth.size());
+      for (std::size_t i = 0; i < qs.size(); ++i) ASSERT_EQ(e[i], truth[i]) << cs.object << " " << r << " grasp " << i;
+    }
+  };
+  std::size_t spans = 0, total = 0;
+  for (const char* obj : {"tetrahedron", "cube", "polyhedron-18", "sphere", "cylinder", "l-prism"}) {
+    const ContactSet cs = corpus3d(obj);
+    const auto qs = sample_quads(cs.size(), 300, 17);
+    check(cs, qs, spans);
+    total += qs.size();
+  }
+  EXPECT_GT(spans, 0u);
+  EXPECT_LT(spans, total);
+  // the regular tetrahedron's inward face normals span; with one normal replaced by a second copy of another, or
+  // by a combination of two others (three coplanar), they do not
+  const ContactSet t = tetra_centres(0.0);
+  std::size_t s = 0;
+  check(t, {Quad{0, 1, 2, 3}}, s);
+  EXPECT_EQ(s, 1u);
+  ContactSet flat = t;
+  flat.contacts[3].n = {t.contacts[0].n[0] + t.contacts[1].n[0], t.contacts[0].n[1] + t.contacts[1].n[1],
+                        t.contacts[0].n[2] + t.contacts[1].n[2]};
+  ContactSet twice = t;
+  twice.contacts[3].n = t.contacts[2].n;
+  s = 0;
+  check(flat, {Quad{0, 1, 2, 3}}, s);
+  check(twice, {Quad{0, 1, 2, 3}}, s);
+  EXPECT_EQ(s, 0u);
+}
+
 TEST(PonceThetaSpan, TetrahedronCentresSpanForSmallFrictionOnly) {
   const std::vector<Quad> q0 = {{0, 1, 2, 3}};
   for (const char* r : {"inscribed-4", "circumscribed-4", "round"})
