@@ -1,6 +1,7 @@
 // report/compute.cpp — the planar part of `fcv report`, computed (see report_result.hpp): the methods chosen by tag,
 // every corpus object through the one comparison with the kernel checker on, the hull peers on a sample, the
 // exact-geometry variants and their twins, the fuzzing campaigns and the regressions' verdicts.
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -78,6 +79,9 @@ CompareOptions checked_options(const ReportOptions& opt) {
   return co;
 }
 
+// The tier statistics' exact-gmp sample: the checker's, at most 2000 quadruples (a fixed cost per object).
+std::uint64_t tier_sample(const ReportOptions& opt) { return std::min<std::uint64_t>(opt.oracle_sample, 2000); }
+
 void throw_if_bug(const CompareResult& cmp, const std::string& object) {
   if (cmp.checked && !cmp.check.ok())
     throw std::runtime_error("BUG: exact paths disagree on " + object + ": " + cmp.check.bugs.at(0));
@@ -96,7 +100,7 @@ void planar_runs(const std::vector<ContactSet>& objects, ReportResult& r) {
       r.runs.push_back(std::move(run));
       continue;
     }
-    run.tiers = tier_rows(cs, opt.oracle_sample);
+    run.tiers = tier_rows(cs, tier_sample(opt));
     if (opt.peer_sample) {
       CompareOptions po = co;
       po.sample = opt.peer_sample;
@@ -130,7 +134,7 @@ void exact_geometry_runs(const std::vector<ExactVariant>& exact2d, ReportResult&
     x.check = agreement(x.exact);
     co.check_oracles = false;
     x.unit = all_quadruples(r, "unit twin" + index, v.unit, names_of(r.methods.planar), co);
-    if (!r.opt.sharded) x.tiers = tier_rows(v.exact, r.opt.oracle_sample);
+    if (!r.opt.sharded) x.tiers = tier_rows(v.exact, tier_sample(r.opt));
     for (const auto& run : r.runs)
       if (run.cmp.object == x.name && run.cmp.n == x.exact.n) x.rounded = &run;  // other points, same count
     r.xruns.push_back(std::move(x));

@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
 #include "fuzz/campaign.hpp"
 #include "harness/compare.hpp"
@@ -89,7 +88,7 @@ struct PonceRuns {
 // `report --shard` / `--merge` (report/shards.cpp, docs/sharding.md §Report shards): the all-quadruple compares of
 // the report, by key, as written by a shard or merged from the shards' partial results.
 struct ShardedCompares {
-  std::vector<std::pair<std::string, nlohmann::json>> written;  // --shard: (key, the compare's partial result)
+  std::vector<std::pair<std::string, std::string>> written;  // --shard: (key, the compare's partial result, JSON)
   std::map<std::string, CompareResult> merged;               // --merge
 };
 

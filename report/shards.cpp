@@ -55,7 +55,7 @@ CompareResult all_quadruples(ReportResult& r, const std::string& key, const Cont
   if (!r.opt.sharded) return compare(cs, methods, co);
   co.shard = r.opt.shard;
   CompareResult res = compare(cs, methods, co);
-  r.shards.written.emplace_back(key, partial_doc(res, cs, co.max_examples));
+  r.shards.written.emplace_back(key, partial_json(res, cs, co.max_examples));
   return res;
 }
 
@@ -71,7 +71,8 @@ void read_merged(ReportResult& r, const std::vector<ContactSet>& objects, const 
 std::string report_partial_json(const ReportResult& r, const std::vector<ContactSet>& objects,
                                 const std::vector<ExactVariant>& exact2d) {
   nlohmann::json items = nlohmann::json::array();
-  for (const auto& [key, doc] : r.shards.written) items.push_back({{"key", key}, {"compare", doc}});
+  for (const auto& [key, text] : r.shards.written)
+    items.push_back({{"key", key}, {"compare", nlohmann::json::parse(text)}});
   return shard_document(partial_kind(r, objects, exact2d), r.opt.shard, items);
 }
 

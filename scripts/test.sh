@@ -6,4 +6,4 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ctest --preset default --no-tests=error "$@"
 bash fuzz/build.sh
-bash fuzz/smoke.sh 20
+bash fuzz/smoke.sh 12

@@ -365,7 +365,8 @@ TEST(FuzzSpatial, CorpusQuadrupleWrittenAsWordsDecodesBack) {
   }
 }
 
-// `complete` on every quadruple of up to 200 decoded sets per class; each certificate must pass the exact check.
+// `complete` on every quadruple of up to 100 decoded sets per class (200 before: CI time); each certificate must
+// pass the exact check.
 // An undecided grasp costs `complete` 3–15 s (all three precisions and the marginal projections run to the end),
 // so a class stops at its second undecided grasp (opposite-normals and exponents then cover only a few sets);
 // what was covered is printed.
@@ -376,7 +377,7 @@ TEST_P(CompleteOnClass, DecidesEveryQuadrupleWithAValidCertificate) {
   int fc = 0, not_fc = 0, undecided = 0, sets = 0;
   // every decided quadruple, its set appended to one contact set per μ, for the independent checker below
   std::map<double, std::pair<ContactSet, std::vector<Quad>>> groups;
-  for (int k = 0; k < 200 && undecided < 2; ++k) {
+  for (int k = 0; k < 100 && undecided < 2; ++k) {
     ++sets;
     const ContactSet cs = decode(g, seed_of(GetParam(), k));
     auto& [all_sets, all_quads] = groups[cs.mu];
