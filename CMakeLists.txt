@@ -69,7 +69,8 @@ target_link_libraries(fcv_exact PUBLIC fcv_algo CGAL::CGAL ${MPFR_LIB} ${GLPK_LI
 
 # oracle/: independent ground truth (model/, support/ and CGAL only).
 add_library(fcv_oracle STATIC oracle/quickhull.cpp oracle/positive_span_lp.cpp oracle/complete.cpp
-            oracle/theta_span_oracle.cpp oracle/projection_cdd.cpp oracle/projection_ppl.cpp)
+            oracle/complete_linalg.cpp oracle/complete_barrier_53.cpp oracle/complete_barrier_113.cpp
+            oracle/complete_barrier_256.cpp oracle/theta_span_oracle.cpp oracle/projection_cdd.cpp oracle/projection_ppl.cpp)
 find_library(CDDGMP_LIB cddgmp REQUIRED)
 find_library(PPL_LIB ppl REQUIRED)
 target_link_libraries(fcv_oracle PUBLIC fcv_model CGAL::CGAL Eigen3::Eigen ${MPFR_LIB} ${CDDGMP_LIB} ${PPL_LIB})

@@ -17,8 +17,8 @@ namespace fcv::flt {
 
 namespace {
 namespace bmp = boost::multiprecision;
-using Mp113 = bmp::number<bmp::mpfr_float_backend<113>, bmp::et_off>;  // 113 decimal digits: 377 bits
-using Mp256 = bmp::number<bmp::mpfr_float_backend<256>, bmp::et_off>;  // 256 decimal digits: 852 bits
+using Mp113 = bmp::number<bmp::mpfr_float_backend<113, bmp::allocate_stack>, bmp::et_off>;  // 113 decimal digits: 377 bits
+using Mp256 = bmp::number<bmp::mpfr_float_backend<256, bmp::allocate_stack>, bmp::et_off>;  // 256 decimal digits: 852 bits
 }  // namespace
 
 NscOutcome nsc_filter_mpfr(const ContactSet& cs, const Quad& q, NscVariant v, int bits, int* ties) {

@@ -7,12 +7,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 : "${CXX:=clang++}"
-: "${CXXFLAGS:=-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link}"
+: "${CXXFLAGS:=-O1 -fno-omit-frame-pointer -gline-tables-only -fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link}"
 : "${LIB_FUZZING_ENGINE:=-fsanitize=fuzzer}"
 : "${OUT:=$PWD/build-fuzz/out}"
 # fcv's addition to any CXXFLAGS: library templates get no coverage instrumentation (fuzz/coverage_ignorelist.txt)
 CXXFLAGS="$CXXFLAGS -fsanitize-coverage-ignorelist=$PWD/fuzz/coverage_ignorelist.txt"
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# The build type only adds NDEBUG (as the release build has): optimisation and debug information come from CXXFLAGS.
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-DNDEBUG \
   -DCMAKE_CXX_COMPILER="$CXX" -DCMAKE_CXX_FLAGS="$CXXFLAGS" -DCMAKE_EXE_LINKER_FLAGS="$CXXFLAGS" \
   -DBUILD_TESTING=OFF -DFCV_FUZZ_TARGETS=ON -DFCV_FUZZ_ENGINE="$LIB_FUZZING_ENGINE" >/dev/null
 cmake --build build-fuzz --target fuzz_contacts_parser fuzz_planar_differential fuzz_planar_batch fuzz_spatial_differential

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "fuzz/generators.hpp"
+#include "fuzz/generators3d.hpp"
 #include "harness/external.hpp"
 #include "model/contacts_io.hpp"
 
@@ -260,6 +262,13 @@ GateConfig read_gate_config(const std::string& path) {
     w.keys(o, "/fuzz", {"enabled", "classes", "count", "seed"});
     if (o.contains("enabled")) c.fuzz = w.boolean(o["enabled"], "/fuzz/enabled");
     if (o.contains("classes")) c.classes = w.strings(o["classes"], "/fuzz/classes");
+    for (std::size_t i = 0; i < c.classes.size(); ++i) {  // checked here, before any run
+      bool known = false;
+      for (const auto* all : {&fuzz::generator_classes(), &fuzz::spatial_generator_classes()})
+        for (const auto& g : *all) known = known || g.name == c.classes[i];
+      if (!known)
+        t.fail("/fuzz/classes/" + std::to_string(i), "no class '" + c.classes[i] + "' (docs/corpus.md §Fuzz classes)");
+    }
     if (o.contains("count")) c.fuzz_count = w.count(o["count"], "/fuzz/count");
     if (o.contains("seed")) c.fuzz_seed = w.count(o["seed"], "/fuzz/seed");
     if (c.fuzz && c.fuzz_count == 0) t.fail("/fuzz/count", "must be > 0 (or enabled = false)");

@@ -431,10 +431,6 @@ GateResult run_gate(const GateConfig& c, const GateOptions& o) {
     corpus_cases(o, ob, it->second, res);
   });
   if (c.fuzz) {
-    if (!c.classes.empty())
-      for (const auto& name : c.classes)
-        if (classes_for(GateConfig{.classes = {name}}, 2).empty() && classes_for(GateConfig{.classes = {name}}, 3).empty())
-          throw InputError(c.file, 0, "fuzz.classes: no class '" + name + "' (docs/corpus.md §Fuzz classes)");
     if (!planar.empty()) fuzz_cases(c, o, planar, 2, res);
     if (!spatial.empty()) fuzz_cases(c, o, spatial, 3, res);
   }

@@ -22,7 +22,9 @@
 //      give v = (−b × p_1, b), b along the line, with u_i = 0 exactly. At μ = 0, an exact left null vector of the
 //      wrenches, or for six independent wrenches v = −W⁻ᵀ1.
 //   2. a primal–dual barrier method on  max t  s.t.  G f = 0, Σ n_i·f_i = 1, f_i − t n_i ∈ K_i  (its dual:
-//      min σ s.t. G_iᵀ v + σ n_i ∈ K_i*), run in double, then MPFR at 113 and 256 bits. A primal point with t > 0
+//      min σ s.t. G_iᵀ v + σ n_i ∈ K_i*), run in double, then MPFR labelled 113 and 256 (Boost's mpfr_float_backend<N> counts N in decimal
+//      digits: 377 and 852 bits; at exactly 114 and 257 bits the fuzz class exponents gives its second undecided
+//      grasp in its 3rd set instead of its 69th). A primal point with t > 0
 //      is projected exactly onto G f = 0 (f − Gᵀ(GGᵀ)⁻¹G f over Q) and checked; a dual point with σ < 0 gives the
 //      direction −ν_G, checked as it is (its coordinates, rounded, are rationals).
 //   3. marginal grasps (no strict certificate exists; common on polyhedra: two contacts that cannot resist a moment
@@ -57,7 +59,7 @@ struct Certificate {
 class CompleteOracle {
  public:
   explicit CompleteOracle(const ContactSet& cs);  // throws std::invalid_argument unless dim 3 and mu ≥ 0 finite
-  // max_bits: the last barrier precision tried (53, 113 or 256; each with its marginal projection). A lower cap only
+  // max_bits: the last barrier precision tried, by its label (53, 113 or 256; each with its marginal projection). A lower cap only
   // leaves more grasps undecided (the fuzz target caps at 53: the MPFR stages cost seconds under the sanitizers).
   Certificate decide(const std::vector<std::uint32_t>& idx, int max_bits = 256) const;
   Verdict verdict(const Quad& q) const { return decide({q[0], q[1], q[2], q[3]}).verdict; }

@@ -17,8 +17,8 @@
 namespace fcv {
 
 namespace {
-using Mp256 = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<256>,
-                                            boost::multiprecision::et_off>;
+namespace bmp = boost::multiprecision;
+using Mp256 = bmp::number<bmp::mpfr_float_backend<256, bmp::allocate_stack>, bmp::et_off>;  // 852 bits, limbs on the stack
 
 mpq_class q_of(double x) { return exact_q(x); }
 mpq_class q_of(const Mp256& x) {
@@ -28,9 +28,9 @@ mpq_class q_of(const Mp256& x) {
 }
 
 // The peer: edges and torques in double, the double wrenches taken as exact rationals, decided by the exact LP.
-// The reference (high precision): edges at 256 bits, converted to rationals, torques p × e computed exactly — so
-// every edge wrench is exactly a force on the line through its contact (only the edge directions carry a 2^-256
-// rounding). What persists there is the linearization itself. Not FC / FC, or Failed when a double edge
+// The reference (high precision): edges at 852 bits (mpfr_float_backend<256> counts decimal digits), converted to
+// rationals, torques p × e computed exactly — so every edge wrench is exactly a force on the line through its
+// contact (only the edge directions carry a 2^-852 rounding). What persists there is the linearization itself. Not FC / FC, or Failed when a double edge
 // is not finite (|n|² overflowing, or underflowing to 0, in the normalisation of a normal of magnitude beyond
 // 2^±511): the peer fails ("not FC", counted apart) rather than handing NaN to GMP (mpq_set_d raises SIGFPE).
 template <class T>

@@ -8,7 +8,12 @@ Driven by fcv's harness: reads a contacts file and a quadruple list, computes th
 
 usage: peer_scipy_hull.py CONTACTS QUADS OUT
 """
+import os
 import sys
+
+# Every problem here is tiny: BLAS worker threads would only spin beside fcv's own threads (a user's setting wins).
+for _var in ('OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS', 'MKL_NUM_THREADS'):
+    os.environ.setdefault(_var, '1')
 
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError

@@ -56,9 +56,14 @@ Prints nothing on success; on bad input or any other error prints one message on
 """
 import math
 import re
-import sys
 import time
 import warnings
+import os
+import sys
+
+# Every problem here is tiny: BLAS worker threads would only spin beside fcv's own threads (a user's setting wins).
+for _var in ('OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS', 'MKL_NUM_THREADS'):
+    os.environ.setdefault(_var, '1')
 
 import cvxpy as cp
 import numpy as np

@@ -290,7 +290,7 @@ def small_config(plugin, **over):
     ('[[method]]\nname = "m"\nplugin = "${FCV_TEST_UNSET_VARIABLE}"\n', '.toml', 'FCV_TEST_UNSET_VARIABLE is not set'),
     ('{"method": [{"name": "naive", "builtin": "naive"}],\n "fuzz": {"count": -1}}', '.json', 'fuzz.count: must be a whole number'),
     ('{"method": [{"name": "naive", "builtin": "naive"}],\n "corpus": {"sample": }}', '.json', ':2: JSON'),
-    ('[[method]]\nname = "naive"\nbuiltin = "naive"\n[fuzz]\nclasses = ["no-such-class"]\n', '.toml', "no class 'no-such-class'"),
+    ('[[method]]\nname = "naive"\nbuiltin = "naive"\n[fuzz]\nclasses = ["no-such-class"]\n', '.toml', ":5: fuzz.classes.0: no class 'no-such-class'"),
     ('[[method]]\nname = "naive"\nbuiltin = "naive"\n[corpus]\nobjects = ["teapot"]\n', '.toml', "no object 'teapot'"),
     ('[[method]]\nname = "naive"\nbuiltin = "naive"\n[thresholds]\nfault_ratio = 2\n', '.toml', 'thresholds.fault_ratio: is a ratio'),
 ], ids=['toml-syntax', 'unknown-key', 'no-method', 'builtin', 'contract', 'env', 'json-type', 'json-syntax',
