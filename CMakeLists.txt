@@ -92,7 +92,8 @@ target_link_libraries(fcv_peers PUBLIC fcv_float fcv_exact fcv_oracle ${QHULL_R_
 # include/: the installed headers of external methods (fcv/predicate.h, fcv/client.hpp)
 target_include_directories(fcv_peers PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(fcv_peers PRIVATE FCV_DEFAULT_PYTHON="${FCV_PYTHON}"
-                           FCV_DEFAULT_SCRIPTS="${CMAKE_SOURCE_DIR}/scripts")
+                           FCV_DEFAULT_SCRIPTS="${CMAKE_SOURCE_DIR}/scripts"
+                           FCV_DEFAULT_PYTHON_PACKAGE="${CMAKE_SOURCE_DIR}/python")
 
 # The embedded corpus: corpus/2d, corpus/2d-exact and 3d-exact (with unit/), corpus/regressions and corpus/3d compiled into the binary, so `fcv report` runs
 # anywhere.
@@ -131,7 +132,8 @@ find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(fcv_harness PUBLIC fcv_peers nlohmann_json::nlohmann_json)
 
 # fuzz/: degeneracy generators, the fcv fuzz campaign, the shrinker (libFuzzer targets: fuzz/build.sh).
-add_library(fcv_fuzzlib STATIC fuzz/generators.cpp fuzz/generators3d.cpp fuzz/campaign.cpp fuzz/shrink.cpp)
+add_library(fcv_fuzzlib STATIC fuzz/generators.cpp fuzz/generators3d.cpp fuzz/campaign.cpp fuzz/fuzz_partial.cpp
+            fuzz/shrink.cpp)
 target_link_libraries(fcv_fuzzlib PUBLIC fcv_harness)
 
 # report/: the default campaign, computed into a result and rendered (above fuzz/: it includes a fuzzing section).
@@ -166,7 +168,7 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 add_library(fcv_gate STATIC gate/config.cpp gate/gate.cpp gate/outputs.cpp)
 target_link_libraries(fcv_gate PUBLIC fcv_report nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
 
-add_executable(fcv cli/fcv.cpp cli/cmd_compare.cpp cli/cmd_enumerate.cpp cli/cmd_report.cpp cli/cmd_fuzz.cpp
+add_executable(fcv cli/fcv.cpp cli/cmd_compare.cpp cli/cmd_enumerate.cpp cli/cmd_report.cpp cli/cmd_fuzz.cpp cli/cmd_campaign.cpp
                cli/cmd_gate.cpp cli/cmd_import.cpp cli/cmd_regions.cpp)
 target_link_libraries(fcv PRIVATE fcv_gate CLI11::CLI11)
 

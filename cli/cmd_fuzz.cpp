@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "fuzz/campaign.hpp"
+#include "fuzz/fuzz_partial.hpp"
 #include "fuzz/generators.hpp"
 #include "fuzz/shrink.hpp"
 #include "harness/compare.hpp"
@@ -20,7 +21,8 @@ struct FuzzArgs {
   std::uint64_t seconds = 0, count = 0, seed = 1, whole_max = 40, whole_oracle_quads = 256;
   std::uint64_t whole_sets = 0;
   CLI::Option* whole_opt = nullptr;
-  std::string methods, json, reproducers;
+  std::string methods, json, reproducers, shard, partial;
+  std::vector<std::string> merge;
   ExternalArgs external;
 };
 
@@ -68,11 +70,29 @@ void write_reproducers(const fuzz::FuzzResult& r, const std::string& dir) {
     }
 }
 
+void check_shard_args(const FuzzArgs& a, const fuzz::FuzzOptions& fo) {
+  if (a.shard.empty() != a.partial.empty()) throw UsageError("--shard K/N and --partial FILE go together");
+  if (!a.shard.empty() && !a.merge.empty()) throw UsageError("--merge takes every shard's partial result, not --shard");
+  if ((!a.shard.empty() || !a.merge.empty()) && fo.seconds > 0)
+    throw UsageError("a campaign with --seconds has no shards (its units depend on the clock): give --count");
+  if (!a.shard.empty() && (!a.json.empty() || !a.reproducers.empty()))
+    throw UsageError("a shard writes its partial result (--partial), not --json or --reproducers: merge the shards "
+                     "with --merge");
+}
+
 int run_fuzz_cmd(const FuzzArgs& a, const Common& common) {
   const fuzz::FuzzOptions fo = fuzz_options(a, common);
+  check_shard_args(a, fo);
   fuzz::FuzzResult r;
   try {
-    r = fuzz::run_fuzz(fo);
+    if (!a.shard.empty()) {
+      const Shard sh = parse_shard(a.shard);
+      write_text(a.partial, fuzz::fuzz_partial_document(fo, sh, fuzz::run_fuzz_units(fo, sh)));
+      if (!common.quiet)
+        std::fprintf(stderr, "fcv: wrote %s (shard %u/%u of the campaign)\n", a.partial.c_str(), sh.k, sh.count);
+      return 0;
+    }
+    r = a.merge.empty() ? fuzz::run_fuzz(fo) : fuzz::merge_fuzz_units(fo, fuzz::read_fuzz_partials(fo, a.merge));
   } catch (const fuzz::FuzzBug& e) {
     std::fprintf(stderr, "fcv: BUG: %s\n", e.what());
     return 1;
@@ -124,6 +144,11 @@ void add_fuzz(CLI::App& app, Commands& c) {
       ->capture_default_str();
   s->add_option("--json", a->json, "write the fuzz JSON (docs/cli.md) to this file");
   s->add_option("--reproducers", a->reproducers, "write the first reproducer of each method and class here");
+  s->add_option("--shard", a->shard, "K/N: run only shard K of N of the campaign's units, into --partial "
+                "(docs/sharding.md §Fuzz shards)");
+  s->add_option("--partial", a->partial, "with --shard: the shard's partial result");
+  s->add_option("--merge", a->merge, "the campaign from these partial results, one per shard (any order)")
+      ->expected(1, -1);
   Common& common = c.common_for("fuzz");
   add_common(s, common, true);
   c.runners["fuzz"] = [a, &common] { return run_fuzz_cmd(*a, common); };

@@ -171,11 +171,11 @@ void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t b
     // the inner approximation against the oracle, on every eighth grasp certified not FC (strictly)
     std::size_t seen = 0;
     for (std::size_t i = 0; i < sq.second.size(); ++i) {
-      // strict certificates only: on a marginal grasp the 256-bit edges may stick out of the cones by 1e-77
+      // strict certificates only: on a marginal grasp the 852-bit edges may stick out of the cones by 1e-256
       if (st[i] != Verdict::NotFC || r.oracle_stages[i] == "marginal" || seen++ % 8 != 0) continue;
       const Quad& q = sq.second[i];
       if (linearized_fc(cs, {q[0], q[1], q[2], q[3]}, 8, true))
-        throw FuzzBug("the inscribed 8-edge pyramid (256 bits, exact LP) says FC where complete certifies not FC, "
+        throw FuzzBug("the inscribed 8-edge pyramid (852 bits, exact LP) says FC where complete certifies not FC, "
                       "class " + tally.name + ":\n" + format_contacts(four(q)));
     }
   }
@@ -194,7 +194,7 @@ std::vector<std::string> whole_set_methods(const std::vector<std::string>& metho
 namespace {
 // One whole set: compare on all its quadruples with every exact path cross-checked; a disagreement is a FuzzBug.
 void whole_set_run(const ContactSet& set, const std::vector<std::string>& methods, const FuzzOptions& opt,
-                   ClassTally& tally, FuzzResult& res) {
+                   ClassTally& tally, std::uint64_t& checked) {
   CompareOptions co;
   co.progress = false;
   co.max_examples = opt.reproducers;
@@ -204,7 +204,7 @@ void whole_set_run(const ContactSet& set, const std::vector<std::string>& method
   if (!r.check.ok())
     throw FuzzBug("exact paths disagree on a whole set of class " + tally.name + " (" + std::to_string(set.size()) +
                   " contacts):\n" + r.check.bugs.at(0) + "the whole set:\n" + format_contacts(set));
-  for (const auto& p : r.check.paths) res.whole_checked_paths += p.decided;
+  for (const auto& p : r.check.paths) checked += p.decided;
   ++tally.sets;
   tally.queries += r.queries;
   tally.fc += r.oracle_fc;
@@ -259,34 +259,34 @@ std::vector<ClassTally> empty_tallies(const std::vector<GeneratorClass>& classes
   return out;
 }
 
-// The whole-set classes (dim 2): whole sets of 5–40 contacts, every exact path cross-checked on all quadruples.
-void whole_sets(const std::vector<std::string>& methods, const FuzzOptions& opt, const Stopwatch& clock,
-                FuzzResult& res) {
-  const auto wm = whole_set_methods(methods);
-  const auto& wc = whole_set_classes();
-  res.whole = empty_tallies(wc, wm);
-  for (std::uint64_t k = 0; k < opt.whole_count; ++k) {
-    for (std::size_t ci = 0; ci < wc.size(); ++ci) {
-      SplitWords words(opt.seed * 0xc2b2ae3d27d4eb4fULL + k * 977 + ci);
-      ContactSet set = wc[ci].make(words);
-      set.file = "whole set " + std::to_string(k) + " of class " + wc[ci].name;
-      whole_set_run(set, wm, opt, res.whole[ci], res);
-    }
-    if (opt.progress)
-      std::fprintf(stderr, "fcv fuzz: whole sets %llu/%llu per class, %.1f s\n", static_cast<unsigned long long>(k + 1),
-                   static_cast<unsigned long long>(opt.whole_count), clock.seconds());
+// Adds one unit's tally to the class's: counts, and the unit's reproducers after those kept so far (up to the cap),
+// so that adding the units in campaign order gives the tally of one process running them in that order.
+void merge_tally(ClassTally& into, const ClassTally& u, std::size_t reproducers) {
+  into.sets += u.sets;
+  into.queries += u.queries;
+  into.fc += u.fc;
+  into.undecided += u.undecided;
+  for (std::size_t k = 0; k < into.methods.size(); ++k) {
+    MethodTally& a = into.methods[k];
+    const MethodTally& b = u.methods.at(k);
+    a.false_positive += b.false_positive;
+    a.false_negative += b.false_negative;
+    a.hull_failed += b.hull_failed;
+    a.boundary_faults += b.boundary_faults;
+    a.boundary_grasps += b.boundary_grasps;
+    a.attributed = a.attributed || b.attributed;
+    for (int t = 0; t < 3; ++t) a.fp_attr[t] += b.fp_attr[t], a.fn_attr[t] += b.fn_attr[t];
+    for (const auto& rep : b.reproducers)
+      if (a.reproducers.size() < reproducers) a.reproducers.push_back(rep);
   }
 }
 
-}  // namespace
+const std::vector<GeneratorClass>& classes_of(int dim) {
+  return dim == 3 ? spatial_generator_classes() : generator_classes();
+}
 
-FuzzResult run_fuzz(const FuzzOptions& opt) {
-  FuzzResult res;
-  res.seed = opt.seed;
-  res.dim = opt.dim;
-  const auto methods = opt.methods.empty() ? default_fuzz_methods(opt.dim) : opt.methods;
-  const auto& classes = opt.dim == 3 ? spatial_generator_classes() : generator_classes();
-  res.classes = empty_tallies(classes, methods);
+std::vector<bool> chosen_classes(const FuzzOptions& opt) {
+  const auto& classes = classes_of(opt.dim);
   std::vector<bool> chosen(classes.size(), opt.classes.empty());
   for (const auto& name : opt.classes) {
     std::size_t ci = 0;
@@ -296,35 +296,158 @@ FuzzResult run_fuzz(const FuzzOptions& opt) {
                                   " (docs/corpus.md §Fuzz classes)");
     chosen[ci] = true;
   }
-  const std::uint64_t per_round = opt.dim == 3 ? 16 : 64;
-  const std::uint64_t target_sets = opt.count ? opt.count : (opt.seconds > 0 ? ~std::uint64_t{0} : 200);
-  const Stopwatch clock;
-  auto out_of_time = [&] { return opt.seconds > 0 && clock.seconds() >= opt.seconds; };
-  for (std::uint64_t round = 0;; ++round) {
-    bool done = true;
-    for (std::size_t ci = 0; ci < classes.size(); ++ci) {
-      ClassTally& tally = res.classes[ci];
-      if (!chosen[ci] || tally.sets >= target_sets) continue;
-      done = false;
-      const std::uint64_t seed = opt.seed * 0x9e3779b97f4a7c15ULL + round * 131 + ci;
-      const std::uint64_t batch = std::min(per_round, target_sets - tally.sets);
-      if (opt.dim == 3) spatial_batch(classes[ci], seed, batch, methods, opt, tally);
-      else planar_batch(classes[ci], seed, batch, methods, opt, tally);
-      if (out_of_time()) break;
-    }
-    if (opt.progress && !done) {
-      std::uint64_t q = 0;
-      for (const auto& c : res.classes) q += c.queries;
-      std::fprintf(stderr, "fcv fuzz: round %llu, %.1f s, %llu quadruples\n", static_cast<unsigned long long>(round + 1),
-                   clock.seconds(), static_cast<unsigned long long>(q));
-    }
-    if (done || out_of_time()) break;
+  return chosen;
+}
+
+std::uint64_t per_round(const FuzzOptions& opt) { return opt.dim == 3 ? 16 : 64; }
+
+// One unit: a batch of sets of one class (its seed from the campaign seed, the round and the class), or one whole
+// set of a whole-set class.
+UnitResult run_unit(const FuzzOptions& opt, const std::vector<std::string>& methods, const FuzzUnit& u) {
+  UnitResult r;
+  r.unit = u;
+  if (!u.whole) {
+    const GeneratorClass& gc = classes_of(opt.dim)[u.cls];
+    r.tally = empty_tallies({gc}, methods).at(0);
+    const std::uint64_t seed = opt.seed * 0x9e3779b97f4a7c15ULL + u.index * 131 + u.cls;
+    if (opt.dim == 3) spatial_batch(gc, seed, u.batch, methods, opt, r.tally);
+    else planar_batch(gc, seed, u.batch, methods, opt, r.tally);
+    return r;
   }
+  const auto& wc = whole_set_classes();
+  r.tally = empty_tallies({wc[u.cls]}, whole_set_methods(methods)).at(0);
+  SplitWords words(opt.seed * 0xc2b2ae3d27d4eb4fULL + u.index * 977 + u.cls);
+  ContactSet set = wc[u.cls].make(words);
+  set.file = "whole set " + std::to_string(u.index) + " of class " + wc[u.cls].name;
+  whole_set_run(set, whole_set_methods(methods), opt, r.tally, r.checked_paths);
+  return r;
+}
+
+FuzzResult empty_result(const FuzzOptions& opt, const std::vector<std::string>& methods) {
+  FuzzResult res;
+  res.seed = opt.seed;
+  res.dim = opt.dim;
+  res.classes = empty_tallies(classes_of(opt.dim), methods);
+  if (opt.dim == 2 && opt.whole_count) res.whole = empty_tallies(whole_set_classes(), whole_set_methods(methods));
+  return res;
+}
+
+void add_unit(FuzzResult& res, const UnitResult& u, const FuzzOptions& opt) {
+  merge_tally(u.unit.whole ? res.whole.at(u.unit.cls) : res.classes.at(u.unit.cls), u.tally, opt.reproducers);
+  res.whole_checked_paths += u.checked_paths;
+}
+
+// Only the chosen classes, in their order.
+void keep_chosen(FuzzResult& res, const FuzzOptions& opt) {
+  const auto chosen = chosen_classes(opt);
   std::vector<ClassTally> kept;
-  for (std::size_t ci = 0; ci < classes.size(); ++ci)
+  for (std::size_t ci = 0; ci < res.classes.size(); ++ci)
     if (chosen[ci]) kept.push_back(std::move(res.classes[ci]));
   res.classes = std::move(kept);
-  if (opt.dim == 2 && opt.whole_count) whole_sets(methods, opt, clock, res);
+}
+
+void unit_progress(const FuzzOptions& opt, const std::vector<FuzzUnit>& units, std::size_t i, std::uint64_t queries,
+                   const Stopwatch& clock) {
+  if (!opt.progress) return;
+  const FuzzUnit& u = units[i];
+  const bool last_of_round = i + 1 == units.size() || units[i + 1].whole != u.whole || units[i + 1].index != u.index;
+  if (!last_of_round) return;
+  if (u.whole)
+    std::fprintf(stderr, "fcv fuzz: whole sets %llu/%llu per class, %.1f s\n",
+                 static_cast<unsigned long long>(u.index + 1), static_cast<unsigned long long>(opt.whole_count),
+                 clock.seconds());
+  else
+    std::fprintf(stderr, "fcv fuzz: round %llu, %.1f s, %llu quadruples\n", static_cast<unsigned long long>(u.index + 1),
+                 clock.seconds(), static_cast<unsigned long long>(queries));
+}
+
+// A campaign with a time budget: rounds until the budget is spent (not sharded: its units depend on the clock).
+FuzzResult run_timed(const FuzzOptions& opt, const std::vector<std::string>& methods) {
+  FuzzResult res = empty_result(opt, methods);
+  const auto chosen = chosen_classes(opt);
+  const std::uint64_t target_sets = opt.count ? opt.count : ~std::uint64_t{0};
+  const Stopwatch clock;
+  auto out_of_time = [&] { return clock.seconds() >= opt.seconds; };
+  std::uint64_t queries = 0;
+  for (std::uint64_t round = 0;; ++round) {
+    bool done = true;
+    for (std::size_t ci = 0; ci < chosen.size(); ++ci) {
+      const ClassTally& tally = res.classes[ci];
+      if (!chosen[ci] || tally.sets >= target_sets) continue;
+      done = false;
+      const FuzzUnit u{false, ci, round, std::min(per_round(opt), target_sets - tally.sets)};
+      const UnitResult r = run_unit(opt, methods, u);
+      queries += r.tally.queries;
+      add_unit(res, r, opt);
+      if (out_of_time()) break;
+    }
+    if (opt.progress && !done)
+      std::fprintf(stderr, "fcv fuzz: round %llu, %.1f s, %llu quadruples\n", static_cast<unsigned long long>(round + 1),
+                   clock.seconds(), static_cast<unsigned long long>(queries));
+    if (done || out_of_time()) break;
+  }
+  keep_chosen(res, opt);
+  std::vector<FuzzUnit> whole;
+  for (const auto& u : fuzz_units(opt))
+    if (u.whole) whole.push_back(u);
+  for (std::size_t i = 0; i < whole.size(); ++i) {
+    add_unit(res, run_unit(opt, methods, whole[i]), opt);
+    unit_progress(opt, whole, i, 0, clock);
+  }
+  res.seconds = clock.seconds();
+  return res;
+}
+
+}  // namespace
+
+std::vector<FuzzUnit> fuzz_units(const FuzzOptions& opt) {
+  std::vector<FuzzUnit> units;
+  const auto chosen = chosen_classes(opt);
+  const std::uint64_t target = opt.count ? opt.count : 200;
+  if (!(opt.seconds > 0))
+    for (std::uint64_t round = 0; round * per_round(opt) < target; ++round)
+      for (std::size_t ci = 0; ci < chosen.size(); ++ci)
+        if (chosen[ci]) units.push_back({false, ci, round, std::min(per_round(opt), target - round * per_round(opt))});
+  if (opt.dim == 2)
+    for (std::uint64_t k = 0; k < opt.whole_count; ++k)
+      for (std::size_t ci = 0; ci < whole_set_classes().size(); ++ci) units.push_back({true, ci, k, 1});
+  return units;
+}
+
+std::vector<UnitResult> run_fuzz_units(const FuzzOptions& opt, Shard shard) {
+  const auto methods = opt.methods.empty() ? default_fuzz_methods(opt.dim) : opt.methods;
+  const auto units = fuzz_units(opt);
+  const std::size_t lo = units.size() * shard.k / shard.count, hi = units.size() * (shard.k + 1) / shard.count;
+  const Stopwatch clock;
+  std::vector<UnitResult> out;
+  std::uint64_t queries = 0;
+  for (std::size_t i = lo; i < hi; ++i) {
+    const Stopwatch unit_clock;
+    out.push_back(run_unit(opt, methods, units[i]));
+    out.back().position = i;
+    out.back().seconds = unit_clock.seconds();
+    queries += out.back().tally.queries;
+    if (shard.count == 1) unit_progress(opt, units, i, queries, clock);
+    else if (opt.progress)
+      std::fprintf(stderr, "fcv fuzz: shard %u/%u, unit %zu/%zu, %.1f s\n", shard.k, shard.count, i + 1 - lo, hi - lo,
+                   clock.seconds());
+  }
+  return out;
+}
+
+FuzzResult merge_fuzz_units(const FuzzOptions& opt, const std::vector<UnitResult>& units) {
+  const auto methods = opt.methods.empty() ? default_fuzz_methods(opt.dim) : opt.methods;
+  FuzzResult res = empty_result(opt, methods);
+  for (const auto& u : units) add_unit(res, u, opt), res.seconds += u.seconds;
+  keep_chosen(res, opt);
+  return res;
+}
+
+FuzzResult run_fuzz(const FuzzOptions& opt) {
+  const auto methods = opt.methods.empty() ? default_fuzz_methods(opt.dim) : opt.methods;
+  if (opt.seconds > 0) return run_timed(opt, methods);
+  const Stopwatch clock;
+  FuzzResult res = merge_fuzz_units(opt, run_fuzz_units(opt, Shard{0, 1}));
   res.seconds = clock.seconds();
   return res;
 }

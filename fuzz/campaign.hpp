@@ -9,8 +9,9 @@
 // exact, a FuzzBug: `nsc-filter-corrected` evaluated exactly (a necessary condition, sound by construction) rejecting
 // a grasp `complete` certifies FC (checked on the corrected double filter's faults, where the exact evaluation
 // attributes them; a grasp the double code passes is not re-evaluated), and, on every eighth grasp certified not FC
-// with a strict certificate, the inscribed 8-edge pyramid at 256 bits decided by the exact LP (an inner
-// approximation) saying FC (not on marginal grasps: there the 256-bit edges can stick out of the cones by 1e-77). A filter's fault is a soundness violation only (FN).
+// with a strict certificate, the inscribed 8-edge pyramid at 852 bits decided by the exact LP (an inner
+// approximation) saying FC (not on marginal grasps: there the 852-bit edges can stick out of the cones by 1e-256).
+// A filter's fault is a soundness violation only (FN).
 // Every certificate `complete` gives is also re-verified by scripts/check_certificates.py (Python, exact rationals,
 // no shared code): a rejection is a FuzzBug. dim 2: every small set is also run alone through the kernel checker
 // (harness/oracle_check.hpp, the batch paths included), and the whole-set classes (FuzzOptions::whole_count) run
@@ -23,6 +24,7 @@
 
 #include "harness/json.hpp"
 #include "model/contacts.hpp"
+#include "model/quad.hpp"
 
 namespace fcv::fuzz {
 
@@ -89,6 +91,28 @@ struct FuzzBug : std::runtime_error {
 
 std::vector<std::string> default_fuzz_methods(int dim = 2);
 FuzzResult run_fuzz(const FuzzOptions& opt);
+
+// Shards of a campaign (docs/sharding.md §Fuzz shards). Its units, in the order one process runs them: round by
+// round, one batch of sets per chosen class (the batch's seed from the campaign's seed, the round and the class),
+// then (dim 2) the whole sets, k by k, one per whole-set class. A campaign with a time budget has no batch units.
+struct FuzzUnit {
+  bool whole = false;
+  std::size_t cls = 0;      // index into the dimension's classes (or the whole-set classes)
+  std::uint64_t index = 0;  // the round, or the whole set's k
+  std::uint64_t batch = 0;  // sets in the unit
+};
+struct UnitResult {
+  FuzzUnit unit;
+  std::size_t position = 0;  // in fuzz_units()
+  ClassTally tally;          // the unit's alone (its reproducers capped at FuzzOptions::reproducers)
+  std::uint64_t checked_paths = 0;
+  double seconds = 0;  // the unit's run time (a merge's `seconds` is their sum)
+};
+std::vector<FuzzUnit> fuzz_units(const FuzzOptions& opt);
+// Shard K of N: the units [K·U/N, (K+1)·U/N) of the U units (a contiguous run of the campaign's order).
+std::vector<UnitResult> run_fuzz_units(const FuzzOptions& opt, Shard shard);
+// The campaign's result from every unit's, in position order: the unsharded run's counts and reproducers.
+FuzzResult merge_fuzz_units(const FuzzOptions& opt, const std::vector<UnitResult>& units);
 void fuzz_json(Json& j, const FuzzResult& r, bool with_timing = true);
 std::string fuzz_table(const FuzzResult& r);
 

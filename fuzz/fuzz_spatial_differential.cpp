@@ -6,7 +6,7 @@
 //   (a) every fc / not-fc certificate of `complete` passes the oracle's exact check, CompleteOracle::valid;
 //   (b) the inscribed 8-edge pyramid at 256 bits decided by the exact LP (linearized_fc(…, 8, true)), an inner
 //       approximation, never says FC where `complete` certifies not FC with a strict certificate (not on marginal
-//       grasps, where the pyramid's edges, rounded at 256 bits, can stick out of the cones by 1e-77: found by this
+//       grasps, where the pyramid's edges, rounded at 852 bits, can stick out of the cones by 1e-256: found by this
 //       target on a mirrored pair of contacts at 2^45).
 // The oracle here is `complete` capped at double precision (decide(idx, 53): the double barrier stage and its marginal
 // projection); a grasp it leaves undecided at that cap is skipped. The MPFR stages are left to `fcv compare` and
@@ -78,9 +78,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (cert.verdict != Verdict::Undecided && !oracle.valid(idx, cert))
     bug("a certificate of complete fails its exact check", cs, q, cert);
   // (b) on strict not-FC certificates only: on a marginal grasp (stage "marginal": u_i = 0 on whole cones) the
-  // 256-bit pyramid's rounded edges may lie 1e-77 outside their cones, enough for the exact LP to find FC
+  // 852-bit pyramid's rounded edges may lie 1e-256 outside their cones, enough for the exact LP to find FC
   if (heavy && cert.verdict == Verdict::NotFC && cert.stage != "marginal" && linearized_fc(cs, idx, 8, true))
-    bug("the inscribed 8-edge pyramid (256 bits, exact LP) says FC where complete certifies not FC", cs, q, cert);
+    bug("the inscribed 8-edge pyramid (852 bits, exact LP) says FC where complete certifies not FC", cs, q, cert);
   if (cert.verdict == Verdict::Undecided) return 0;
   const bool truth = cert.verdict == Verdict::FC;
 

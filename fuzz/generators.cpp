@@ -307,6 +307,7 @@ ContactSet exact_geometry(WordSource& s) {
 }  // namespace
 
 void set_whole_set_max_contacts(int n) { g_whole_max = std::max(5, std::min(40, n)); }
+int whole_set_max_contacts() { return g_whole_max; }
 
 const std::vector<GeneratorClass>& whole_set_classes() {
   static const std::vector<GeneratorClass> g = {

@@ -53,5 +53,6 @@ ContactSet decode_whole(WordSource& src, std::string* class_name = nullptr);
 // The largest whole set the decoders make (5…40, default 40): `fcv fuzz --whole-max-contacts` (long campaigns of
 // many small whole sets). Not thread-safe: set it before decoding.
 void set_whole_set_max_contacts(int n);
+int whole_set_max_contacts();
 
 }  // namespace fcv::fuzz

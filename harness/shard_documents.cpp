@@ -48,7 +48,7 @@ std::map<std::string, ShardItems> read_shard_documents(const ShardDocumentKind& 
       shard_file[k] = path;
       for (const auto& item : j.at(kind.list)) {
         ShardItems& s = by_key[item.at(kind.key).get<std::string>()];
-        s.parts.push_back(partial_from_json(item.at("compare"), path));
+        if (kind.compares) s.parts.push_back(partial_from_json(item.at("compare"), path));
         s.where.push_back(path);
         s.items.push_back(item);
       }

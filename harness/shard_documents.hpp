@@ -23,6 +23,7 @@ struct ShardDocumentKind {
   std::string digest;     // the inputs' digest the documents must carry
   std::string other;      // for messages, when the digest differs: "another config"
   std::string inputs;     // and what the digest covers: "the config's text"
+  bool compares = true;   // each item holds a compare's partial result under "compare" (fuzz units do not)
 };
 
 // One key's partial results, one per shard in shard order, with the files they came from and each item's JSON

@@ -1,12 +1,20 @@
 // peers/python_peer.cpp — see python_peer.hpp.
 #include "peers/python_peer.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
+
+extern char** environ;
 
 namespace fcv {
 
@@ -19,6 +27,8 @@ std::string peer_script(const char* name) {
   const char* s = std::getenv("FCV_SCRIPTS");
   return std::string(s && *s ? s : FCV_DEFAULT_SCRIPTS) + "/" + name;
 }
+
+std::string python_package_dir() { return FCV_DEFAULT_PYTHON_PACKAGE; }
 
 std::string shell_quote(const std::string& s) {
   std::string o = "'";
@@ -51,6 +61,94 @@ int run_peer_script(const char* script, const std::vector<std::string>& args) {
   const int rc = std::system(cmd.c_str());
   if (rc == -1 || !WIFEXITED(rc)) return -1;
   return WEXITSTATUS(rc);
+}
+
+namespace {
+
+struct Server {
+  pid_t pid = -1;
+  int in = -1;          // a socket to its stdin (written with MSG_NOSIGNAL: a dead server is EPIPE, not SIGPIPE)
+  FILE* out = nullptr;  // its stdout
+  ~Server() {
+    if (in >= 0) close(in);  // EOF: the server's loop ends
+    if (out) std::fclose(out);
+    if (pid > 0) waitpid(pid, nullptr, 0);
+  }
+};
+
+std::unique_ptr<Server> start_server(const char* script) {
+  int to[2], from[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, to) != 0) return nullptr;
+  if (pipe2(from, O_CLOEXEC) != 0) {
+    close(to[0]), close(to[1]);
+    return nullptr;
+  }
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, to[1], 0);
+  posix_spawn_file_actions_adddup2(&fa, from[1], 1);
+  std::string py = peer_python(), path = peer_script(script), serve = "--serve";
+  char* argv[] = {py.data(), path.data(), serve.data(), nullptr};
+  auto srv = std::make_unique<Server>();
+  const int rc = posix_spawn(&srv->pid, py.c_str(), &fa, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  close(to[1]), close(from[1]);
+  srv->in = to[0];
+  srv->out = fdopen(from[0], "r");
+  if (rc != 0) {
+    srv->pid = -1;
+    return nullptr;
+  }
+  if (!srv->out) return nullptr;
+  return srv;
+}
+
+// One request: its status, or -1 when the server is gone (it is then dropped, not returned to the pool).
+int request(Server& s, const std::vector<std::string>& args) {
+  std::string line;
+  for (std::size_t i = 0; i < args.size(); ++i) line += (i ? "\t" : "") + args[i];
+  line += '\n';
+  for (std::size_t at = 0; at < line.size();) {
+    const ssize_t k = send(s.in, line.data() + at, line.size() - at, MSG_NOSIGNAL);
+    if (k <= 0) return -1;
+    at += static_cast<std::size_t>(k);
+  }
+  char b[4096];
+  if (!std::fgets(b, sizeof b, s.out)) return -1;
+  return b[0] == '0' && (b[1] == '\n' || b[1] == '\0') ? 0 : 1;
+}
+
+struct Pool {
+  std::mutex m;
+  std::map<std::string, std::vector<std::unique_ptr<Server>>> idle;
+  ~Pool() { idle.clear(); }
+};
+Pool& pool() {
+  static Pool p;
+  return p;
+}
+
+}  // namespace
+
+int run_served_peer_script(const char* script, const std::vector<std::string>& args) {
+  for (const auto& a : args)
+    if (a.find_first_of("\t\n") != std::string::npos) return run_peer_script(script, args);
+  std::unique_ptr<Server> s;
+  {
+    std::lock_guard<std::mutex> lock(pool().m);
+    auto& v = pool().idle[script];
+    if (!v.empty()) s = std::move(v.back()), v.pop_back();
+  }
+  const bool fresh = !s;
+  if (!s) s = start_server(script);
+  if (!s) return run_peer_script(script, args);
+  const int rc = request(*s, args);
+  // a server that dies on its first request (a script without --serve): the call as one process instead; one that
+  // dies later fails this call, and the next starts a fresh one
+  if (rc < 0) return fresh ? run_peer_script(script, args) : -1;
+  std::lock_guard<std::mutex> lock(pool().m);
+  pool().idle[script].push_back(std::move(s));
+  return rc;
 }
 
 PeerTempDir::PeerTempDir(const char* tag) {

@@ -43,7 +43,7 @@ void scipy_hull_status(const ContactSet& cs, const std::vector<Quad>& quads, std
       q.write(line, n);
     }
   }
-  const int rc = run_peer_script(kScript, {cf, qf, of});
+  const int rc = run_served_peer_script(kScript, {cf, qf, of});
   std::ifstream in(of);
   status.clear();
   std::string l;

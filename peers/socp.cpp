@@ -68,7 +68,7 @@ void socp_float_status(const ContactSet& cs, const std::vector<std::vector<std::
     }
     if (!q) throw std::runtime_error("socp-float: cannot write " + qf);
   }
-  const int rc = run_peer_script(kScript, {cf, qf, of});
+  const int rc = run_served_peer_script(kScript, {cf, qf, of});
   if (rc != 0) throw std::runtime_error("socp-float: the peer script failed (exit " + std::to_string(rc) + ")");
   std::ifstream in(of);
   std::string l;

@@ -7,6 +7,7 @@ Driven by fcv's harness: reads a contacts file and a quadruple list, computes th
 (n_x, n_y, p_x n_y − p_y n_x) in numpy float64, and writes one status per quadruple (0 not FC, 1 FC, 2 failed).
 
 usage: peer_scipy_hull.py CONTACTS QUADS OUT
+       peer_scipy_hull.py --serve   (fcv's long-lived form: one request per line on stdin, see serve())
 """
 import os
 import sys
@@ -55,4 +56,7 @@ def main(argv):
 
 
 if __name__ == '__main__':
+    if sys.argv[1:] == ['--serve']:
+        from peer_serve import serve
+        sys.exit(serve('peer_scipy_hull', lambda args: main([sys.argv[0]] + args)))
     sys.exit(main(sys.argv))

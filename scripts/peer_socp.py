@@ -46,6 +46,7 @@ pays for building and canonicalising its problem (its WALL_SECONDS is some milli
 projectors) are computed once for the whole contact set before any grasp is timed.
 
 usage: peer_socp.py CONTACTS QUADS OUT
+       peer_socp.py --serve   (fcv's long-lived form: one request per line on stdin, see serve())
     CONTACTS  an fcv contacts file (docs/formats.md); only `dim 3` is accepted.
     QUADS     one grasp per line: whitespace-separated 0-based contact indices (normally 4; any k ≥ 2).
     OUT       written with one line per grasp: `STATUS WALL_SECONDS SOLVER_SECONDS`, where WALL_SECONDS is the
@@ -262,6 +263,9 @@ def main(argv):
 
 
 if __name__ == '__main__':
+    if sys.argv[1:] == ['--serve']:
+        from peer_serve import serve
+        sys.exit(serve('peer_socp', lambda args: main([sys.argv[0]] + args)))
     try:
         sys.exit(main(sys.argv))
     except (InputError, OSError) as e:

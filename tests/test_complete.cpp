@@ -245,7 +245,7 @@ TEST(Complete, BadlyScaledMarginalGraspFoundByTheFuzzer) {
   // fuzz_spatial_differential, class mirrored-repeated, μ = 1, coordinates near 2^45: complete (which decides badly
   // scaled grasps on a power-of-two rescaled copy, certificate mapped back) certifies not FC by the marginal
   // projection; its certificate must hold on the input itself. The 8-edge pyramid built at 256 bits and decided by
-  // the exact LP is then not a safe inner approximation (its rounded edges may stick out of the cones by 1e-77, and
+  // the exact LP is then not a safe inner approximation (its rounded edges may stick out of the cones by 1e-256, and
   // a marginal grasp has u_i = 0 on whole cones), which is why the fuzz targets compare it only with strict
   // certificates; its answer here is recorded, not asserted.
   const double a = 0x1.2c2c2c2c2c2c2p+45, b = 0x1.2c2c2c2c2c2ffp+45;

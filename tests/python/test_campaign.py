@@ -1,0 +1,181 @@
+"""Fuzz shards and campaigns (docs/campaigns.md, docs/sharding.md §Fuzz shards).
+
+`fcv fuzz … --shard K/N --partial P` for every K, then `fcv fuzz … --merge P…` gives the unsharded campaign's table
+and JSON byte for byte (--no-timing), planar (1, 3 and 7 shards, whole sets included) and spatial (2 shards).
+`fcv campaign` runs the shards on a Dask LocalCluster with a checkpoint directory: killed three times at random
+points (SIGKILL of a worker, then of the client), then run again with the same directory, it gives the
+single-process run's bytes; report and gate campaigns likewise. Bad partials, bad flag mixes and another campaign's
+checkpoint are one line, exit 2."""
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+
+import psutil
+import pytest
+
+from conftest import ROOT, run
+from test_gate_shards import config as gate_config, outputs as gate_outputs
+from test_report_shards import inputs as report_inputs
+
+# the C++ methods only: the Python peers' start-up would dominate the run time
+PLANAR = ['--count', '70', '--whole-sets', '2', '--whole-max-contacts', '8', '--seed', '5', '--no-timing', '--quiet',
+          '--methods', 'naive,findints,qd,qhull-graspit']
+
+
+def fuzz(fcv, *args):
+    r = run(fcv, 'fuzz', *args)
+    assert r.returncode == 0, r.stderr
+    return r
+
+
+def single(fcv, tmp_path, args, tag):
+    js = tmp_path / (tag + '.json')
+    r = fuzz(fcv, *args, '--json', js)
+    return r.stdout, js.read_bytes()
+
+
+def merged(fcv, tmp_path, args, n, tag):
+    parts = []
+    for k in range(n):
+        p = tmp_path / ('%s-%d-of-%d.json' % (tag, k, n))
+        fuzz(fcv, *args, '--shard', '%d/%d' % (k, n), '--partial', p)
+        parts.append(p)
+    random.Random(n).shuffle(parts)
+    js = tmp_path / ('%s-merged-%d.json' % (tag, n))
+    r = fuzz(fcv, *args, '--merge', *parts, '--json', js)
+    return parts, (r.stdout, js.read_bytes())
+
+
+def test_merged_fuzz_shards_are_the_unsharded_campaign(fcv, tmp_path):
+    want = single(fcv, tmp_path, PLANAR, 'planar')
+    assert 'whole-' in want[0] and b'"reproducers"' in want[1]
+    for n in (3, 7):
+        parts, got = merged(fcv, tmp_path, PLANAR, n, 'planar')
+        assert got == want, n
+    # spatial: undecided grasps, μ and six numbers per contact in the reproducers
+    spatial = ['--dim', '3', '--count', '1', '--seed', '3', '--no-timing', '--quiet', '--methods',
+               'nsc-filter,linearized-4']
+    want3 = single(fcv, tmp_path, spatial, 'spatial')
+    assert b'"undecided"' in want3[1] and b'"mu"' in want3[1]
+    assert merged(fcv, tmp_path, spatial, 2, 'spatial')[1] == want3
+    # refusals: one line, exit 2
+    bad = [
+        (PLANAR + ['--merge', str(parts[0]), str(parts[1])], 'is missing'),
+        (PLANAR + ['--merge'] + [str(p) for p in parts] + [str(parts[0])], 'is also in'),
+        (['--count', '71', '--merge'] + [str(p) for p in parts], 'another campaign'),
+        (PLANAR + ['--shard', '0/2'], '--shard K/N and --partial FILE go together'),
+        (PLANAR + ['--shard', '0/2', '--partial', str(tmp_path / 'x.json'), '--json', str(tmp_path / 'y.json')],
+         'not --json'),
+        (['--seconds', '5', '--shard', '0/2', '--partial', str(tmp_path / 'x.json')], 'no shards'),
+    ]
+    for args, needle in bad:
+        r = run(fcv, 'fuzz', *args)
+        lines = [l for l in r.stderr.splitlines() if l.startswith('fcv:')]
+        assert r.returncode == 2 and len(lines) == 1 and needle in lines[0], (args, r.stderr)
+
+
+def campaign_cmd(fcv, command, args, ck, out, shards, workers=2):
+    return [fcv, 'campaign', command, *map(str, args), '--checkpoint', str(ck), '--out', str(out),
+            '--shards', str(shards), '--workers', str(workers), '--quiet']
+
+
+def worker_processes(client):
+    try:
+        kids = psutil.Process(client.pid).children(recursive=True)
+    except psutil.NoSuchProcess:
+        return []
+    out = []
+    for p in kids:
+        try:
+            cmd = ' '.join(p.cmdline())
+        except psutil.Error:
+            continue
+        if 'spawn_main' in cmd:  # a Dask worker process (its nanny lives in the client)
+            out.append(p)
+    return out
+
+
+def kill_group(proc):
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    proc.wait()
+
+
+def shards_done(ck):
+    return len(list(ck.glob('shard-*-of-24.json')))
+
+
+def wait_for(cond, seconds=120):
+    deadline = time.monotonic() + seconds
+    while not cond() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return cond()
+
+
+def test_a_campaign_killed_three_times_gives_the_single_process_bytes(fcv, tmp_path):
+    """Three times: start the campaign, SIGKILL one of its Dask workers a random moment after a shard has finished
+    (its shard runs again), SIGKILL the client a random moment after the next one; then run it to the end."""
+    args = ['--count', '512', '--whole-sets', '4', '--whole-max-contacts', '10', '--seed', '9', '--no-timing',
+            '--methods', 'naive,findints,qd,qhull-graspit']
+    want = single(fcv, tmp_path, args + ['--quiet'], 'whole')
+    ck, out = tmp_path / 'ck', tmp_path / 'out'
+    rnd = random.Random(20261218)
+    killed = []
+    for attempt in range(3):
+        before = shards_done(ck)
+        client = subprocess.Popen(campaign_cmd(fcv, 'fuzz', args, ck, out, 24), start_new_session=True,
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            assert wait_for(lambda: shards_done(ck) > before or client.poll() is not None)
+            time.sleep(rnd.uniform(0, 0.5))
+            workers = worker_processes(client)
+            assert workers and client.poll() is None, 'the campaign ended before its worker could be killed'
+            rnd.choice(workers).kill()
+            mid = shards_done(ck)
+            assert wait_for(lambda: shards_done(ck) > mid or client.poll() is not None)
+            time.sleep(rnd.uniform(0, 0.5))
+            assert client.poll() is None, 'the campaign ended before its client could be killed'
+            client.send_signal(signal.SIGKILL)
+            killed.append(shards_done(ck))
+        finally:
+            kill_group(client)  # what the killed client leaves behind (its cluster) goes with the machine
+    assert len(killed) == 3 and killed[-1] < 24, killed
+    r = subprocess.run(campaign_cmd(fcv, 'fuzz', args, ck, out, 24), capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    got = ((out / 'fuzz.txt').read_text(), (out / 'fuzz.json').read_bytes())
+    assert got == want
+    # the same directory again: nothing left to run, the same bytes
+    r = subprocess.run(campaign_cmd(fcv, 'fuzz', args, ck, tmp_path / 'out2', 24), capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / 'out2' / 'fuzz.json').read_bytes() == want[1]
+
+
+def test_report_and_gate_campaigns_are_the_single_process_runs(fcv, tmp_path):
+    opts = report_inputs(tmp_path) + ['--no-pictures']
+    whole = tmp_path / 'whole'
+    r = run(fcv, 'report', *opts, '--out', whole)
+    assert r.returncode == 0, r.stderr
+    r = subprocess.run(campaign_cmd(fcv, 'report', opts, tmp_path / 'rck', tmp_path / 'rout', 3),
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    for name in ('report.md', 'report.json'):
+        assert (tmp_path / 'rout' / name).read_bytes() == (whole / name).read_bytes(), name
+    c = gate_config(tmp_path)
+    gwhole = tmp_path / 'gwhole'
+    gwhole.mkdir()
+    r = run(fcv, 'gate', c, '--json', gwhole / 'gate.json', '--junit', gwhole / 'junit.xml', '--no-timing', '--quiet')
+    assert r.returncode == 1, r.stderr  # the config's bound fails cases
+    r = subprocess.run(campaign_cmd(fcv, 'gate', [c, '--no-timing'], tmp_path / 'gck', tmp_path / 'gout', 3),
+                       capture_output=True, text=True)
+    assert r.returncode == 1, r.stderr  # the gate's own exit status
+    got = {k: v.replace(b'OUT', b'') for k, v in gate_outputs(tmp_path / 'gout').items() if k != 'gate.txt'}
+    assert got == {k: v.replace(b'OUT', b'') for k, v in gate_outputs(gwhole).items()}
+    # another campaign in the same checkpoint directory
+    r = subprocess.run(campaign_cmd(fcv, 'gate', [c], tmp_path / 'gck', tmp_path / 'gout', 3), capture_output=True,
+                       text=True)
+    assert r.returncode == 2 and r.stderr.count('fcv:') == 1 and 'another campaign' in r.stderr, r.stderr
