@@ -168,8 +168,8 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 add_library(fcv_gate STATIC gate/config.cpp gate/gate.cpp gate/outputs.cpp)
 target_link_libraries(fcv_gate PUBLIC fcv_report nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
 
-add_executable(fcv cli/fcv.cpp cli/cmd_compare.cpp cli/cmd_enumerate.cpp cli/cmd_report.cpp cli/cmd_fuzz.cpp cli/cmd_campaign.cpp
-               cli/cmd_gate.cpp cli/cmd_import.cpp cli/cmd_regions.cpp)
+add_executable(fcv cli/fcv.cpp cli/cmd_compare.cpp cli/cmd_enumerate.cpp cli/cmd_report.cpp cli/cmd_fuzz.cpp
+               cli/cmd_campaign.cpp cli/cmd_decode.cpp cli/cmd_gate.cpp cli/cmd_import.cpp cli/cmd_regions.cpp)
 target_link_libraries(fcv PRIVATE fcv_gate CLI11::CLI11)
 
 # The CMake package (docs/gate.md §CMake): find_package(fcv) gives fcv::fcv, fcv::predicate and fcv_add_gate(),

@@ -47,6 +47,7 @@ void add_import(CLI::App& app, Commands& c);     // cli/cmd_import.cpp
 void add_regions(CLI::App& app, Commands& c);    // cli/cmd_regions.cpp
 void add_merge(CLI::App& app, Commands& c);      // cli/cmd_compare.cpp
 void add_campaign(CLI::App& app, Commands& c);   // cli/cmd_campaign.cpp
+void add_decode(CLI::App& app, Commands& c);     // cli/cmd_decode.cpp
 
 // External methods (docs/external-methods.md): --method SPEC (repeated), --declare NAME:KEY=VALUE,…, --timeout.
 struct ExternalArgs {

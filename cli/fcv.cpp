@@ -130,6 +130,7 @@ int run(int argc, char** argv) {
   add_regions(app, cmds);
   add_merge(app, cmds);
   add_campaign(app, cmds);
+  add_decode(app, cmds);
   app.add_subcommand("methods", "list every method: name, tier, contract, input domain, source");
   const auto known = app.get_subcommands([&](const CLI::App* s) { return argc >= 2 && s->get_name() == argv[1]; });
   if (argc >= 2 && argv[1][0] != '-' && known.empty()) {
