@@ -417,11 +417,11 @@ std::vector<FuzzUnit> fuzz_units(const FuzzOptions& opt) {
 std::vector<UnitResult> run_fuzz_units(const FuzzOptions& opt, Shard shard) {
   const auto methods = opt.methods.empty() ? default_fuzz_methods(opt.dim) : opt.methods;
   const auto units = fuzz_units(opt);
-  const std::size_t lo = units.size() * shard.k / shard.count, hi = units.size() * (shard.k + 1) / shard.count;
   const Stopwatch clock;
   std::vector<UnitResult> out;
   std::uint64_t queries = 0;
-  for (std::size_t i = lo; i < hi; ++i) {
+  const std::size_t mine = units.size() / shard.count + (shard.k < units.size() % shard.count ? 1 : 0);
+  for (std::size_t i = shard.k; i < units.size(); i += shard.count) {
     const Stopwatch unit_clock;
     out.push_back(run_unit(opt, methods, units[i]));
     out.back().position = i;
@@ -429,7 +429,7 @@ std::vector<UnitResult> run_fuzz_units(const FuzzOptions& opt, Shard shard) {
     queries += out.back().tally.queries;
     if (shard.count == 1) unit_progress(opt, units, i, queries, clock);
     else if (opt.progress)
-      std::fprintf(stderr, "fcv fuzz: shard %u/%u, unit %zu/%zu, %.1f s\n", shard.k, shard.count, i + 1 - lo, hi - lo,
+      std::fprintf(stderr, "fcv fuzz: shard %u/%u, unit %zu/%zu, %.1f s\n", shard.k, shard.count, out.size(), mine,
                    clock.seconds());
   }
   return out;

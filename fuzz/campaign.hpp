@@ -109,7 +109,8 @@ struct UnitResult {
   double seconds = 0;  // the unit's run time (a merge's `seconds` is their sum)
 };
 std::vector<FuzzUnit> fuzz_units(const FuzzOptions& opt);
-// Shard K of N: the units [K·U/N, (K+1)·U/N) of the U units (a contiguous run of the campaign's order).
+// Shard K of N: the units at positions K, K + N, K + 2N, … (every N-th, so the heavier whole sets at the end of the
+// order spread over the shards).
 std::vector<UnitResult> run_fuzz_units(const FuzzOptions& opt, Shard shard);
 // The campaign's result from every unit's, in position order: the unsharded run's counts and reproducers.
 FuzzResult merge_fuzz_units(const FuzzOptions& opt, const std::vector<UnitResult>& units);

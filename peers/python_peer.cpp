@@ -121,6 +121,7 @@ int request(Server& s, const std::vector<std::string>& args) {
 struct Pool {
   std::mutex m;
   std::map<std::string, std::vector<std::unique_ptr<Server>>> idle;
+  std::map<std::string, bool> cannot_serve;  // a script whose server died on its first request: one call each
   ~Pool() { idle.clear(); }
 };
 Pool& pool() {
@@ -130,25 +131,54 @@ Pool& pool() {
 
 }  // namespace
 
+namespace {
+// A server of the script from the pool, or a fresh one (*fresh), or none (the script cannot serve).
+std::unique_ptr<Server> take_server(const char* script, bool* fresh) {
+  {
+    std::lock_guard<std::mutex> lock(pool().m);
+    if (pool().cannot_serve[script]) return nullptr;
+    auto& v = pool().idle[script];
+    if (!v.empty()) {
+      std::unique_ptr<Server> s = std::move(v.back());
+      v.pop_back();
+      *fresh = false;
+      return s;
+    }
+  }
+  *fresh = true;
+  return start_server(script);
+}
+
+// After a request: back to the pool, or (a fresh server that died on its first request: a script without --serve)
+// the script marked as one that cannot serve.
+void give_back(const char* script, std::unique_ptr<Server> s, int rc, bool fresh) {
+  std::lock_guard<std::mutex> lock(pool().m);
+  if (rc >= 0) pool().idle[script].push_back(std::move(s));
+  else if (fresh) pool().cannot_serve[script] = true;
+}
+}  // namespace
+
 int run_served_peer_script(const char* script, const std::vector<std::string>& args) {
   for (const auto& a : args)
     if (a.find_first_of("\t\n") != std::string::npos) return run_peer_script(script, args);
-  std::unique_ptr<Server> s;
-  {
-    std::lock_guard<std::mutex> lock(pool().m);
-    auto& v = pool().idle[script];
-    if (!v.empty()) s = std::move(v.back()), v.pop_back();
-  }
-  const bool fresh = !s;
-  if (!s) s = start_server(script);
+  bool fresh = false;
+  std::unique_ptr<Server> s = take_server(script, &fresh);
   if (!s) return run_peer_script(script, args);
   const int rc = request(*s, args);
-  // a server that dies on its first request (a script without --serve): the call as one process instead; one that
-  // dies later fails this call, and the next starts a fresh one
+  give_back(script, std::move(s), rc, fresh);
+  // a server that died on its first request: the call as one process instead; one that dies later fails this call,
+  // and the next starts a fresh one
   if (rc < 0) return fresh ? run_peer_script(script, args) : -1;
-  std::lock_guard<std::mutex> lock(pool().m);
-  pool().idle[script].push_back(std::move(s));
   return rc;
+}
+
+bool served_peer_ready(const char* script) {
+  bool fresh = false;
+  std::unique_ptr<Server> s = take_server(script, &fresh);
+  if (!s) return false;
+  const int rc = request(*s, {});  // an empty request: "0" once the script and its imports have loaded
+  give_back(script, std::move(s), rc, fresh);
+  return rc == 0;
 }
 
 PeerTempDir::PeerTempDir(const char* tag) {

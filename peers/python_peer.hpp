@@ -30,6 +30,9 @@ int run_peer_script(const char* script, const std::vector<std::string>& args);
 // starts another. The servers end when fcv closes their stdin (at exit). -1 when no server could run the request
 // (then the caller fails as for a failed script).
 int run_served_peer_script(const char* script, const std::vector<std::string>& args);
+// True when a server of the script has started and answered an empty request (its imports loaded): the peers'
+// availability probe, which leaves the server in the pool for the calls that follow.
+bool served_peer_ready(const char* script);
 
 // A fresh directory /tmp/fcv-TAG-XXXXXX; file(name) names a file in it, and the destructor removes every file so
 // named and then the directory. Throws std::runtime_error when the directory cannot be made.

@@ -22,7 +22,7 @@ constexpr const char* kScript = "peer_scipy_hull.py";
 bool scipy_available() {
   static const int ok = [] {
     if (access(peer_script(kScript).c_str(), R_OK) != 0) return 0;
-    return python_can_import("scipy.spatial") ? 1 : 0;
+    return served_peer_ready(kScript) || python_can_import("scipy.spatial") ? 1 : 0;  // the server, else a plain probe
   }();
   return ok != 0;
 }

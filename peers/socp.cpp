@@ -37,7 +37,7 @@ bool parse_answer(const std::string& line, SocpAnswer& a) {
 bool socp_available() {
   static const int ok = [] {
     if (access(peer_script(kScript).c_str(), R_OK) != 0) return 0;
-    return python_can_import("cvxpy, clarabel") ? 1 : 0;
+    return served_peer_ready(kScript) || python_can_import("cvxpy, clarabel") ? 1 : 0;  // the server, else a plain probe
   }();
   return ok != 0;
 }

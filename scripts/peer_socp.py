@@ -66,6 +66,7 @@ import sys
 for _var in ('OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS', 'MKL_NUM_THREADS'):
     os.environ.setdefault(_var, '1')
 
+import clarabel  # noqa: F401  (the solver cvxpy is asked for: a missing one fails the start, as fcv's probe expects)
 import cvxpy as cp
 import numpy as np
 

@@ -26,6 +26,10 @@ import time
 
 CHECKPOINT_FORMAT = 'fcv-campaign-checkpoint'
 DEFAULT_SHARDS = 16
+# distributed sets MALLOC_TRIM_THRESHOLD_=65536 for its workers (and in this process); glibc then trims after every
+# free and fcv's GMP-heavy shards run 15-20 % slower. The shards get the value this process started with.
+_MALLOC_VARS = ('MALLOC_TRIM_THRESHOLD_',)
+_ORIGINAL = {k: os.environ.get(k) for k in _MALLOC_VARS}
 
 
 class CampaignError(Exception):
@@ -46,14 +50,25 @@ def shard_name(k, n):
     return 'shard-%d-of-%d.json' % (k, n)
 
 
-def run_shard(fcv, command, args, k, n, checkpoint):
+def _shard_env(original):
+    env = dict(os.environ)
+    for k, v in original.items():
+        if v is None:
+            env.pop(k, None)
+        else:
+            env[k] = v
+    return env
+
+
+def run_shard(fcv, command, args, k, n, checkpoint, original=None):
     """One shard, on a worker: fcv writes its partial result beside the final name, renamed when fcv succeeded."""
     final = os.path.join(checkpoint, shard_name(k, n))
     if os.path.exists(final):
         return k
     tmp = '%s.tmp-%d-%d' % (final, os.getpid(), time.monotonic_ns())
     cmd = [fcv, command] + list(args) + ['--shard', '%d/%d' % (k, n), '--partial', tmp, '--quiet']
-    r = subprocess.run(cmd, capture_output=True, text=True, preexec_fn=_die_with_parent)
+    r = subprocess.run(cmd, capture_output=True, text=True, preexec_fn=_die_with_parent,
+                       env=_shard_env(original or {}))
     if r.returncode != 0:
         try:
             os.unlink(tmp)
@@ -139,7 +154,7 @@ def run(command, args, checkpoint, out, shards=DEFAULT_SHARDS, workers=2, schedu
             if not quiet and client.dashboard_link and scheduler:
                 sys.stderr.write('fcv campaign: dashboard %s\n' % client.dashboard_link)
             from dask.distributed import as_completed
-            futures = [client.submit(run_shard, fcv, command, args, k, shards, os.path.abspath(checkpoint),
+            futures = [client.submit(run_shard, fcv, command, args, k, shards, os.path.abspath(checkpoint), _ORIGINAL,
                                      key='fcv-%s-shard-%d-of-%d' % (command, k, shards), pure=False, retries=1)
                        for k in todo]
             done = from_checkpoint
@@ -158,9 +173,9 @@ def run(command, args, checkpoint, out, shards=DEFAULT_SHARDS, workers=2, schedu
     if quiet:
         cmd.append('--quiet')
     if stdout_file is None:
-        return subprocess.run(cmd).returncode
+        return subprocess.run(cmd, env=_shard_env(_ORIGINAL)).returncode
     with open(stdout_file, 'w') as f:
-        return subprocess.run(cmd, stdout=f).returncode
+        return subprocess.run(cmd, stdout=f, env=_shard_env(_ORIGINAL)).returncode
 
 
 def main(argv=None):
