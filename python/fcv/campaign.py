@@ -114,7 +114,7 @@ def _check_checkpoint(checkpoint, command, args, shards):
     os.replace(tmp, path)
 
 
-def _client(workers, scheduler, quiet):
+def _client(workers, scheduler):
     from dask.distributed import Client, LocalCluster
     if scheduler:
         return Client(scheduler), None
@@ -149,7 +149,7 @@ def run(command, args, checkpoint, out, shards=DEFAULT_SHARDS, workers=2, schedu
     from_checkpoint = shards - len(todo)
     start = time.monotonic()
     if todo:
-        client, cluster = _client(workers, scheduler, quiet)
+        client, cluster = _client(workers, scheduler)
         try:
             if not quiet and client.dashboard_link and scheduler:
                 sys.stderr.write('fcv campaign: dashboard %s\n' % client.dashboard_link)
@@ -178,8 +178,14 @@ def run(command, args, checkpoint, out, shards=DEFAULT_SHARDS, workers=2, schedu
         return subprocess.run(cmd, stdout=f, env=_shard_env(_ORIGINAL)).returncode
 
 
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, exit 2, as every fcv usage error
+        sys.stderr.write('fcv: campaign: %s (fcv campaign --help)\n' % message)
+        sys.exit(2)
+
+
 def main(argv=None):
-    p = argparse.ArgumentParser(prog='fcv campaign', description=__doc__.split('\n\n')[0], allow_abbrev=False)
+    p = _Parser(prog='fcv campaign', description=__doc__.split('\n\n')[0], allow_abbrev=False)
     p.add_argument('command', choices=['report', 'fuzz', 'gate'])
     p.add_argument('--checkpoint', required=True, help='the directory of the shards\' partial results')
     p.add_argument('--out', required=True, help='the directory of the merged outputs')

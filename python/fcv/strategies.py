@@ -7,11 +7,12 @@
     def test_mine(g):
         assert my_fc(g.contacts) == g.exact
 
-Each example is drawn as 64-bit words and decoded by the degeneracy-making decoders of ``fcv fuzz`` and the libFuzzer
-targets (``fcv decode``, the words as big-endian bytes: nudged-exact, concurrent, parallel, mirrored/repeated, opposite normals, extreme
-exponents, rational rotations, exact geometry nudged by 0–4 ulps), so hypothesis's shrinking of the words (fewer,
-smaller) gives simpler degenerate sets. The verdict is the exact judge's: ``exact`` for planar quadruples; ``complete`` (certified,
-capped at double precision) for spatial ones, whose undecided grasps are filtered out.
+Each example is drawn as 64-bit words and decoded by the degeneracy-making decoders of ``fcv fuzz`` and the
+libFuzzer targets (``fcv decode``, the words as big-endian bytes): nudged-exact, concurrent, parallel,
+mirrored/repeated, opposite normals, extreme exponents, rational rotations, exact geometry nudged by 0–4 ulps.
+Hypothesis's shrinking of the words (fewer, smaller) gives simpler degenerate sets. The verdict is the exact
+judge's: ``exact`` for planar quadruples; ``complete`` (certified, capped at double precision) for spatial ones,
+whose undecided grasps are filtered out.
 
 The strategies run one long-lived ``fcv decode --lines`` per dimension: $FCV_BIN, else ``fcv`` on PATH.
 """

@@ -175,6 +175,10 @@ def test_report_and_gate_campaigns_are_the_single_process_runs(fcv, tmp_path):
     assert r.returncode == 1, r.stderr  # the gate's own exit status
     got = {k: v.replace(b'OUT', b'') for k, v in gate_outputs(tmp_path / 'gout').items() if k != 'gate.txt'}
     assert got == {k: v.replace(b'OUT', b'') for k, v in gate_outputs(gwhole).items()}
+    # a usage error of the driver: one line, exit 2
+    r = subprocess.run([str(fcv), 'campaign', 'bogus', '--checkpoint', str(tmp_path / 'x'), '--out',
+                        str(tmp_path / 'y')], capture_output=True, text=True)
+    assert r.returncode == 2 and r.stderr.count('\n') == 1 and r.stderr.startswith('fcv: campaign:'), r.stderr
     # another campaign in the same checkpoint directory
     r = subprocess.run(campaign_cmd(fcv, 'gate', [c], tmp_path / 'gck', tmp_path / 'gout', 3), capture_output=True,
                        text=True)
