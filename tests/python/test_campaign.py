@@ -6,6 +6,7 @@ and JSON byte for byte (--no-timing), planar (1, 3 and 7 shards, whole sets incl
 points (SIGKILL of a worker, then of the client), then run again with the same directory, it gives the
 single-process run's bytes; report and gate campaigns likewise. Bad partials, bad flag mixes and another campaign's
 checkpoint are one line, exit 2."""
+import json
 import os
 import random
 import signal
@@ -52,6 +53,18 @@ def merged(fcv, tmp_path, args, n, tag):
 def test_merged_fuzz_shards_are_the_unsharded_campaign(fcv, tmp_path):
     want = single(fcv, tmp_path, PLANAR, 'planar')
     assert 'whole-' in want[0] and b'"reproducers"' in want[1]
+    # the merge of units is also the unsharded run's path: its sums are checked against each other here
+    doc = json.loads(want[1])
+    attributed = 0
+    for c in doc['classes'] + doc['whole_sets']['classes']:
+        assert c['sets'] > 0
+        for m in c['methods']:
+            assert m['faults'] == m['false_positive'] + m['false_negative']
+            if 'attribution' in m:
+                attributed += 1
+                for kind in ('false_positive', 'false_negative'):
+                    assert sum(m['attribution'][kind].values()) == m[kind], (c['name'], m['name'], kind)
+    assert attributed > 0
     for n in (3, 7):
         parts, got = merged(fcv, tmp_path, PLANAR, n, 'planar')
         assert got == want, n
