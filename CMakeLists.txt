@@ -8,6 +8,29 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# `pip wheel . -C cmake.define.FCV_WHEEL_FROM_BUILD=DIR` (scripts/build_wheel.sh): the wheel packs the module and the
+# executable that the build in DIR made from these sources, instead of compiling everything a second time.
+if(SKBUILD AND FCV_WHEEL_FROM_BUILD)
+  file(GLOB _core_so "${FCV_WHEEL_FROM_BUILD}/python/fcv/_core*.so")
+  if(NOT _core_so OR NOT EXISTS "${FCV_WHEEL_FROM_BUILD}/fcv")
+    message(FATAL_ERROR "FCV_WHEEL_FROM_BUILD=${FCV_WHEEL_FROM_BUILD}: no python/fcv/_core*.so or fcv there (build first)")
+  endif()
+  install(FILES ${_core_so} "${FCV_WHEEL_FROM_BUILD}/python/fcv/_core.pyi" DESTINATION fcv COMPONENT python)
+  install(PROGRAMS "${FCV_WHEEL_FROM_BUILD}/fcv" DESTINATION "${SKBUILD_SCRIPTS_DIR}" COMPONENT python)
+  foreach(t _core _core_stub fcv)  # the targets pyproject.toml names: built already
+    add_custom_target(${t})
+  endforeach()
+  return()
+endif()
+
+# The Python module (python/module.cpp) links the static libraries below into a shared object: they are compiled
+# position-independent (without semantic interposition, so calls inside a library still inline as in an executable).
+option(FCV_PYTHON_MODULE "Build the Python module fcv._core (nanobind; docs/python.md)" ON)
+if(FCV_PYTHON_MODULE)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 # No -ffast-math anywhere. Every translation unit is compiled without FP contraction; the one FMA variant
 # (float/naive_fma.cpp) turns contraction on for itself alone.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
@@ -171,6 +194,35 @@ target_link_libraries(fcv_gate PUBLIC fcv_report nlohmann_json::nlohmann_json Pk
 add_executable(fcv cli/fcv.cpp cli/cmd_compare.cpp cli/cmd_enumerate.cpp cli/cmd_report.cpp cli/cmd_fuzz.cpp
                cli/cmd_campaign.cpp cli/cmd_decode.cpp cli/cmd_gate.cpp cli/cmd_import.cpp cli/cmd_regions.cpp)
 target_link_libraries(fcv PRIVATE fcv_gate CLI11::CLI11)
+
+# python/: the module fcv._core (nanobind) beside the package's Python files in build/python, so PYTHONPATH=build/python
+# imports the package of this build (docs/python.md §Module); `pip install .` builds the same through scikit-build-core
+# (pyproject.toml), and its wheel also carries the fcv executable.
+if(FCV_PYTHON_MODULE)
+  if(NOT SKBUILD)
+    set(Python_EXECUTABLE ${FCV_PYTHON})
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir OUTPUT_STRIP_TRAILING_WHITESPACE
+                  OUTPUT_VARIABLE nanobind_ROOT)
+  find_package(nanobind CONFIG REQUIRED)
+  nanobind_add_module(_core NB_STATIC python/module.cpp)
+  target_link_libraries(_core PRIVATE fcv_fuzzlib)
+  set(FCV_PYDIR ${CMAKE_BINARY_DIR}/python/fcv)
+  set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FCV_PYDIR})
+  file(GLOB _pyfiles CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/fcv/*.py ${CMAKE_SOURCE_DIR}/python/fcv/py.typed)
+  foreach(f ${_pyfiles})
+    get_filename_component(_n ${f} NAME)
+    configure_file(${f} ${FCV_PYDIR}/${_n} COPYONLY)
+  endforeach()
+  nanobind_add_stub(_core_stub MODULE fcv._core OUTPUT ${FCV_PYDIR}/_core.pyi PYTHON_PATH ${CMAKE_BINARY_DIR}/python
+                    DEPENDS _core)
+  install(TARGETS _core LIBRARY DESTINATION fcv COMPONENT python)
+  install(FILES ${FCV_PYDIR}/_core.pyi DESTINATION fcv COMPONENT python)
+  if(SKBUILD)
+    install(TARGETS fcv RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR} COMPONENT python)
+  endif()
+endif()
 
 # The CMake package (docs/gate.md §CMake): find_package(fcv) gives fcv::fcv, fcv::predicate and fcv_add_gate(),
 # from an install prefix (cmake --install build --prefix P) or from this build tree (fcv_DIR=build).

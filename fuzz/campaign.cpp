@@ -18,15 +18,6 @@
 namespace fcv::fuzz {
 
 namespace {
-class SplitWords : public WordSource {
- public:
-  explicit SplitWords(std::uint64_t seed) : r_(seed) {}
-  std::uint64_t next() override { return r_.next(); }
-
- private:
-  SplitMix64 r_;
-};
-
 // scripts/check_certificates.py on one batch's certificates; its rejection is a FuzzBug. Without a runnable Python
 // the campaign says so once on stderr (the certificates are then checked by complete's own exact checks only).
 void certificate_check(const std::string& certs, const std::string& contacts, std::uint64_t undecided,
@@ -113,7 +104,7 @@ void append_set(ContactSet& all, std::vector<Quad>& quads, const ContactSet& s) 
 // time, so a batch is split by μ).
 void spatial_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t batch,
                    const std::vector<std::string>& methods, const FuzzOptions& opt, ClassTally& tally) {
-  SplitWords words(seed);
+  SeededWords words(seed);
   std::map<double, std::pair<ContactSet, std::vector<Quad>>> by_mu;
   for (std::uint64_t b = 0; b < batch; ++b) {
     const ContactSet s = gc.make(words);
@@ -218,7 +209,7 @@ namespace {
 // set), each set alone through every exact path first.
 void planar_batch(const GeneratorClass& gc, std::uint64_t seed, std::uint64_t batch,
                   const std::vector<std::string>& methods, const FuzzOptions& opt, ClassTally& tally) {
-  SplitWords words(seed);
+  SeededWords words(seed);
   ContactSet all_sets;
   all_sets.object = gc.name;
   std::vector<Quad> quads;
@@ -316,7 +307,7 @@ UnitResult run_unit(const FuzzOptions& opt, const std::vector<std::string>& meth
   }
   const auto& wc = whole_set_classes();
   r.tally = empty_tallies({wc[u.cls]}, whole_set_methods(methods)).at(0);
-  SplitWords words(opt.seed * 0xc2b2ae3d27d4eb4fULL + u.index * 977 + u.cls);
+  SeededWords words(opt.seed * 0xc2b2ae3d27d4eb4fULL + u.index * 977 + u.cls);
   ContactSet set = wc[u.cls].make(words);
   set.file = "whole set " + std::to_string(u.index) + " of class " + wc[u.cls].name;
   whole_set_run(set, whole_set_methods(methods), opt, r.tally, r.checked_paths);

@@ -5,6 +5,8 @@
 // findints-exact, quickhull and lp against the rational reference exact-gmp (harness/oracle_check.hpp; the batch
 // paths on every quadruple, the reference on 4096 spread evenly, the oracles on 64). Any
 // disagreement between exact paths is a bug in fcv: the reproducer is printed and the target aborts.
+// $FCV_FUZZ_WHOLE_MAX_CONTACTS (5…40, default 40) caps the sets' size, as `fcv fuzz --whole-max-contacts` does: the
+// per-input work of long campaigns (docs/fuzzing.md §Campaigns).
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +14,18 @@
 #include "fuzz/generators.hpp"
 #include "harness/compare.hpp"
 #include "model/contacts_io.hpp"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  if (const char* cap = std::getenv("FCV_FUZZ_WHOLE_MAX_CONTACTS")) {
+    const int n = std::atoi(cap);
+    if (n < 5 || n > 40) {
+      std::fprintf(stderr, "fcv: FCV_FUZZ_WHOLE_MAX_CONTACTS=%s: a number of contacts from 5 to 40\n", cap);
+      std::exit(2);
+    }
+    fcv::fuzz::set_whole_set_max_contacts(n);
+  }
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace fcv;

@@ -11,11 +11,12 @@
 // The oracle here is `complete` capped at double precision (decide(idx, 53): the double barrier stage and its marginal
 // projection); a grasp it leaves undecided at that cap is skipped. The MPFR stages are left to `fcv compare` and
 // `fcv fuzz`: under ASan + UBSan they cost 40–200 s on a marginal grasp they end up leaving undecided.
-// Float beside it: the spatial float methods of the registry that are available. The filters (nsc-filter,
-// nsc-filter-corrected: microseconds; a necessary condition errs only by rejecting an FC grasp) run on every input;
-// of the peers that cost milliseconds (linearized-4/8/16 through the exact LP, qhull6-8 through qhull in R⁶) one runs
-// per input, chosen by the word after the quadruple pick, so every peer meets every kind of input and an input always
-// takes the same path. `socp-float` is left out: it starts a Python process per call, far too slow for libFuzzer
+// Float beside it: the spatial float methods of the registry that are available and decide force closure. The
+// double filters (nsc-filter, nsc-filter-corrected: microseconds; a necessary condition errs only by rejecting an FC
+// grasp) run on every input; of the others — the peers that cost milliseconds (linearized-4/8/16 through the exact
+// LP, qhull6-8 through qhull in R⁶), the filters at MPFR precisions, seed 004's tests — one runs per input, chosen by
+// the word after the quadruple pick, so every method meets every kind of input and an input always takes the same
+// path. `socp-float` is left out: it starts a Python process per call, far too slow for libFuzzer
 // (bench_complete and `fcv compare` run it in batches). Check (b) runs when the chosen word is 1 mod 8.
 // A float answer that differs from a decided `complete` verdict is recorded, not a crash: appended as one line
 // `CLASS METHOD complete=fc|not-fc said=0|1|2 mu=%a` and the four contacts (px py pz nx ny nz, %a) to the file
@@ -47,14 +48,17 @@ namespace {
 }
 
 struct FloatMethods {
-  std::vector<const fcv::Method*> cheap, peers;  // the filters (µs); the peers (ms: exact LP or qhull in R⁶)
+  // the double filters (µs), on every input; the rest, one per input: the peers (ms: exact LP or qhull in R⁶), the
+  // filters at MPFR precisions, seed 004's force-closure tests
+  std::vector<const fcv::Method*> cheap, peers;
 };
 const FloatMethods& float_methods() {
   static const FloatMethods v = [] {
     FloatMethods r;
     for (const auto& m : fcv::registry())
-      if (m.spatial() && m.info.tier == fcv::Tier::Float && !m.info.has_tag("python") && m.is_available())
-        (m.filter() ? r.cheap : r.peers).push_back(&m);
+      if (m.spatial() && m.info.tier == fcv::Tier::Float && !m.info.has_tag("python") && m.is_available() &&
+          m.info.property == "force-closure")  // a method of another property (Def. 6's θ-span) is not judged here
+        (m.filter() && !m.info.has_tag("mpfr") ? r.cheap : r.peers).push_back(&m);
     return r;
   }();
   return v;

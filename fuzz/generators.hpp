@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "model/contacts.hpp"
+#include "model/sample.hpp"
 
 namespace fcv::fuzz {
 
@@ -28,6 +29,17 @@ class ByteWords : public WordSource {
  private:
   const std::uint8_t* d_;
   std::size_t n_, pos_ = 0;
+};
+
+// The words of SplitMix64(seed) (model/sample.hpp): the randomness of `fcv fuzz`, one seed per batch
+// (fuzz/campaign.cpp), of the Python module's generators and of the tests.
+class SeededWords : public WordSource {
+ public:
+  explicit SeededWords(std::uint64_t seed) : r_(seed) {}
+  std::uint64_t next() override { return r_.next(); }
+
+ private:
+  SplitMix64 r_;
 };
 
 struct GeneratorClass {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A bounded smoke of each libFuzzer target (default 20 s each, under 2 minutes in all): any crash, sanitizer report
-# or exact-vs-exact disagreement exits non-zero. Expects fuzz/build.sh to have run (OUT as there).
+# or exact-vs-exact disagreement exits non-zero. Each run's corpus is then merged back with fuzz/merge.sh. Expects fuzz/build.sh to have run (OUT as there).
 # fuzz_spatial_differential runs in libFuzzer's fork mode with a per-input timeout (FCV_SPATIAL_TIMEOUT seconds,
 # default 2) whose timeouts are counted, not fatal: on a marginal grasp that it ends up leaving undecided, the
 # certified oracle `complete` spends 3–15 s (40–200 s under the sanitizers); crashes stay fatal, including those of
@@ -40,4 +40,8 @@ for t in fuzz_contacts_parser fuzz_planar_differential fuzz_planar_batch fuzz_sp
     sed "s/^/  $t: /" >&2 || true
   timeouts=$(compgen -G "$work/$t.art/timeout-*" | wc -l || true)
   [ "$timeouts" -eq 0 ] || echo "  $t: $timeouts input(s) over the per-input timeout (not a failure)" >&2
+  # the run's corpus merged back into an empty one (fuzz/merge.sh, libFuzzer's -merge=1): it keeps some units
+  merged=$(bash fuzz/merge.sh "$OUT/$t" "$work/$t.merged" "$work/$t")
+  echo "  $merged" >&2
+  [ "$(find "$work/$t.merged" -type f | wc -l)" -gt 0 ] || { echo "fuzz/smoke.sh: $t: the merge kept nothing" >&2; exit 1; }
 done

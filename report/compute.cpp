@@ -34,8 +34,8 @@ bool usable(const Method& m, const char* where) {
   return false;
 }
 
-// planar_only: the judge and the planar runs (a shard's part: the peers' availability is not asked, which starts
-// their Python interpreter).
+// planar_only: the judge, the planar runs and Table 1's filters (a shard's part: the peers' availability is not
+// asked, which starts their Python interpreter).
 ReportMethods choose_methods(bool planar_only) {
   ReportMethods c;
   c.judge = with_tag(planar, "judge");
@@ -50,6 +50,10 @@ ReportMethods choose_methods(bool planar_only) {
       if (planar(m) && m.info.has_tag("report") && m.info.has_tag(f)) c.planar.push_back(&m);
   for (const auto& m : registry())  // report methods of no thesis family: after the thesis' columns
     if (planar(m) && m.info.has_tag("report") && !family_of(m) && &m != c.judge) c.planar.push_back(&m);
+  // seed 000's Table 1 (its compares are sharded too): the report's filters, and the paper's
+  for (const auto& m : registry())
+    if (spatial(m) && m.filter() && m.info.tier == Tier::Float && m.info.has_tag("report")) c.spatial_filters.push_back(&m);
+  c.table1_filter = with_tag(spatial, "table1");
   if (planar_only) return c;
   for (const auto& m : registry())  // re-run on the peers' sample for scale: the thesis' per-quadruple tests
     if (planar(m) && m.info.tier == Tier::Float && m.info.has_tag("thesis") && !m.enumerate) c.peers.push_back(&m);
@@ -60,9 +64,6 @@ ReportMethods choose_methods(bool planar_only) {
   c.spatial_peers.push_back(with_tag(spatial, "judge"));
   for (const auto& m : registry())
     if (spatial(m) && m.info.tier == Tier::Float && m.info.has_tag("peer") && usable(m, "")) c.spatial_peers.push_back(&m);
-  for (const auto& m : registry())
-    if (spatial(m) && m.filter() && m.info.tier == Tier::Float && m.info.has_tag("report")) c.spatial_filters.push_back(&m);
-  c.table1_filter = with_tag(spatial, "table1");
   return c;
 }
 
@@ -220,14 +221,17 @@ ReportResult compute_report(const std::vector<ContactSet>& objects, const std::v
   ReportResult r;
   r.opt = opt;
   r.methods = choose_methods(true);
-  if (!opt.merge.empty()) read_merged(r, objects, exact2d);  // (before the peers' availability: a bad file fails fast)
+  if (!opt.merge.empty()) read_merged(r, objects, exact2d, objects3d);  // (before the peers' availability: fails fast)
   if (!opt.sharded) r.methods = choose_methods(false);
   r.objects = objects.size();
   r.objects3d = objects3d.size();
   r.runs.reserve(objects.size());  // ExactRun points into it
   planar_runs(objects, r);
   exact_geometry_runs(exact2d, r);
-  if (opt.sharded) return r;  // a shard's part ends here (report/shards.cpp)
+  if (opt.sharded) {  // a shard's part ends with seed 000's Table 1 on its quadruples (report/shards.cpp)
+    table1_runs(objects3d, r);
+    return r;
+  }
   fuzz_runs(objects3d, r);
   if (!objects3d.empty()) compute_spatial(objects3d, exact3d, r);
   external_runs(objects, objects3d, r);

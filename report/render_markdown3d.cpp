@@ -1,5 +1,6 @@
 // report/render_markdown3d.cpp — the spatial sections of report.md: `complete` against the linearized peers, the
 // solids' exact geometry, seed 000's Table 1 with the paper's numbers beside ours.
+#include <cmath>
 #include <map>
 
 #include "report/report_result.hpp"
@@ -85,7 +86,8 @@ std::string table1_section(const ReportResult& r) {
                                                                      : "; `fcv report --full` runs the paper's n = 100"},
                                     {"filter", faithful->name()},
                                     {"corrected", corrected ? corrected->name() : std::string("-")}});
-  auto T = [&](const char* f, double x) { return r.opt.timing ? fmt(f, x) : std::string("–"); };
+  // (a merged report has no time of complete on the passes: NaN, shown as –)
+  auto T = [&](const char* f, double x) { return r.opt.timing && std::isfinite(x) ? fmt(f, x) : std::string("–"); };
   for (const auto& t : r.table1) {
     const auto* f = row(t.cmp, faithful);
     const auto* c = corrected ? row(t.cmp, corrected) : f;
@@ -93,7 +95,7 @@ std::string table1_section(const ReportResult& r) {
     const std::uint64_t notfc = t.cmp.oracle_not_fc;
     auto spec = [&](std::uint64_t rej) { return notfc ? fmt("%.4f", double(rej) / double(notfc)) : std::string("-"); };
     md += "| " + t.object + " | " + std::to_string(t.n) + " | " + num(t.cmp.queries) + " | " + T("%.2f", t.unfiltered) +
-          " | " + T("%.2f", filtered) + " | " + (r.opt.timing ? fmt("%.2f", t.unfiltered / filtered) : "–") + " | " +
+          " | " + T("%.2f", filtered) + " | " + T("%.2f", t.unfiltered / filtered) + " | " +
           num(t.cmp.oracle_fc) + " | " + num(f->false_positive) + " | " + spec(f->rejected_not_fc) + " | " +
           num(f->false_negative) + " | " + num(f->exact.float_vs_exact) + " | " + num(f->exact.soundness_violations) +
           " | " + num(t.cmp.oracle_fc - t.fc_kept) + " | " + num(c->false_negative) + " / " +

@@ -16,7 +16,7 @@ std::string run_report(const std::vector<ContactSet>& objects, const std::vector
   const report::ReportResult r = report::compute_report(objects, objects3d, opt, exact2d, exact3d);
   if (opt.sharded) {  // one shard: its partial result instead of the report (docs/sharding.md §Report shards)
     std::ofstream f(opt.partial, std::ios::binary);
-    f << report::report_partial_json(r, objects, exact2d);
+    f << report::report_partial_json(r, objects, exact2d, objects3d);
     if (!f) throw std::runtime_error("cannot write " + opt.partial);
     return {};
   }

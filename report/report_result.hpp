@@ -131,11 +131,17 @@ Plots report_plots(const ReportResult& r, const std::vector<ContactSet>& objects
 CompareResult all_quadruples(ReportResult& r, const std::string& key, const ContactSet& cs,
                              const std::vector<std::string>& methods, CompareOptions co);
 // --merge: reads and checks the partial results of every shard (one set of inputs, every shard once) and merges
-// each compare; a defect is an InputError naming the file.
-void read_merged(ReportResult& r, const std::vector<ContactSet>& objects, const std::vector<ExactVariant>& exact2d);
+// each compare; a defect is an InputError naming the file. objects3d: the solids of seed 000's Table 1.
+void read_merged(ReportResult& r, const std::vector<ContactSet>& objects, const std::vector<ExactVariant>& exact2d,
+                 const std::vector<ContactSet>& objects3d);
 // --shard: the partial result of this shard (docs/formats.md §Gate and report partial results).
 std::string report_partial_json(const ReportResult& r, const std::vector<ContactSet>& objects,
-                                const std::vector<ExactVariant>& exact2d);
+                                const std::vector<ExactVariant>& exact2d, const std::vector<ContactSet>& objects3d);
+
+// report/compute3d.cpp: the contact sets of seed 000's Table 1 (a fixed-seed subsample of n contacts per solid), and
+// its rows (the all-quadruple compares only, on a shard).
+std::vector<ContactSet> table1_sets(const std::vector<ContactSet>& objects3d, unsigned n);
+void table1_runs(const std::vector<ContactSet>& objects3d, ReportResult& r);
 
 // report/compute.cpp
 ReportResult compute_report(const std::vector<ContactSet>& objects, const std::vector<ContactSet>& objects3d,

@@ -1,6 +1,6 @@
 // report/shards.cpp — `fcv report --shard K/N --partial FILE` and `fcv report --merge FILE…` (docs/sharding.md
 // §Report shards). The report's all-quadruple compares (each planar object's run, each exact-geometry object and its
-// unit-normal twin) are its only parts whose cost grows as n⁴; a shard runs those on shard K of their quadruples,
+// unit-normal twin, each solid's run of seed 000's Table 1) are its only parts whose cost grows as n⁴; a shard runs those on shard K of their quadruples,
 // with the kernel checker on, and writes their partial results. The merge reads every shard's, merges each compare
 // and runs the rest of the report — the sampled tables, fuzzing, the solids, seed 004 — itself, so the merged
 // report is the unsharded report byte for byte (--no-timing). The tier statistics are computed apart from the
@@ -19,7 +19,8 @@ namespace {
 
 // The keys of the report's all-quadruple compares, in the order compute_report runs them, with their contact sets.
 std::vector<std::pair<std::string, const ContactSet*>> keyed_sets(const std::vector<ContactSet>& objects,
-                                                                  const std::vector<ExactVariant>& exact2d) {
+                                                                  const std::vector<ExactVariant>& exact2d,
+                                                                  const std::vector<ContactSet>& table1) {
   std::vector<std::pair<std::string, const ContactSet*>> keys;
   for (std::size_t i = 0; i < objects.size(); ++i)
     keys.emplace_back("planar " + std::to_string(i) + " " + objects[i].object, &objects[i]);
@@ -27,20 +28,24 @@ std::vector<std::pair<std::string, const ContactSet*>> keyed_sets(const std::vec
     keys.emplace_back("exact geometry " + std::to_string(i) + " " + exact2d[i].exact.object, &exact2d[i].exact);
     keys.emplace_back("unit twin " + std::to_string(i) + " " + exact2d[i].exact.object, &exact2d[i].unit);
   }
+  for (std::size_t i = 0; i < table1.size(); ++i)
+    keys.emplace_back("table1 " + std::to_string(i) + " " + table1[i].object, &table1[i]);
   return keys;
 }
 
 // What the shards' compares depend on: the methods, the checker's sample, the per-contact tallies (pictures), and
 // every keyed contact set's numbers.
 ShardDocumentKind partial_kind(const ReportResult& r, const std::vector<ContactSet>& objects,
-                               const std::vector<ExactVariant>& exact2d) {
+                               const std::vector<ExactVariant>& exact2d, const std::vector<ContactSet>& table1) {
   Fnv1a f;
   for (const Method* m : r.methods.planar) f.mix(m->name() + ",");
+  if (!table1.empty())
+    for (const Method* m : r.methods.spatial_filters) f.mix(m->name() + ";");
   f.mix(" sample " + std::to_string(r.opt.oracle_sample) + (r.opt.pictures ? " pictures" : " no pictures"));
-  for (const auto& [key, cs] : keyed_sets(objects, exact2d)) f.mix("\n" + key + " " + contacts_digest(*cs));
+  for (const auto& [key, cs] : keyed_sets(objects, exact2d, table1)) f.mix("\n" + key + " " + contacts_digest(*cs));
   return {"fcv-report-partial", "fcv report", "compares", "key", f.hex(),
           "another report",
-          "its objects, methods, --sample and --no-pictures"};
+          "its objects, methods, --sample, --table1-n and --no-pictures"};
 }
 
 }  // namespace
@@ -59,9 +64,11 @@ CompareResult all_quadruples(ReportResult& r, const std::string& key, const Cont
   return res;
 }
 
-void read_merged(ReportResult& r, const std::vector<ContactSet>& objects, const std::vector<ExactVariant>& exact2d) {
-  const auto items = read_shard_documents(partial_kind(r, objects, exact2d), r.opt.merge);
-  for (const auto& [key, cs] : keyed_sets(objects, exact2d)) {
+void read_merged(ReportResult& r, const std::vector<ContactSet>& objects, const std::vector<ExactVariant>& exact2d,
+                 const std::vector<ContactSet>& objects3d) {
+  const auto table1 = table1_sets(objects3d, r.opt.table1_n);
+  const auto items = read_shard_documents(partial_kind(r, objects, exact2d, table1), r.opt.merge);
+  for (const auto& [key, cs] : keyed_sets(objects, exact2d, table1)) {
     const auto it = items.find(key);
     if (it == items.end()) throw InputError(r.opt.merge.at(0), 0, "no partial result for " + key);
     r.shards.merged[key] = merge_items(it->second, key);
@@ -69,11 +76,11 @@ void read_merged(ReportResult& r, const std::vector<ContactSet>& objects, const 
 }
 
 std::string report_partial_json(const ReportResult& r, const std::vector<ContactSet>& objects,
-                                const std::vector<ExactVariant>& exact2d) {
+                                const std::vector<ExactVariant>& exact2d, const std::vector<ContactSet>& objects3d) {
   nlohmann::json items = nlohmann::json::array();
   for (const auto& [key, text] : r.shards.written)
     items.push_back({{"key", key}, {"compare", nlohmann::json::parse(text)}});
-  return shard_document(partial_kind(r, objects, exact2d), r.opt.shard, items);
+  return shard_document(partial_kind(r, objects, exact2d, table1_sets(objects3d, r.opt.table1_n)), r.opt.shard, items);
 }
 
 }  // namespace fcv::report

@@ -4,7 +4,8 @@
 #        nlohmann/json (the gate's config), CMake, Ninja;
 #        clang with libFuzzer and the sanitizers (fuzz/build.sh)
 #   Python: a virtual environment in .venv with sympy, mpmath, numpy, scipy, matplotlib, pytest, cvxpy, clarabel,
-#        PyYAML (the CI examples' tests), dask and distributed (fcv campaign), hypothesis (fcv.strategies)
+#        PyYAML (the CI examples' tests), dask and distributed (fcv campaign), hypothesis (fcv.strategies),
+#        nanobind and scikit-build-core (the Python module, python/module.cpp; `pip wheel . --no-build-isolation`)
 #   headless Chromium (the test that opens report.html); GNU time (bench/bench_large_n.py reads peak memory)
 # Safe to run again: apt-get and pip skip what is already there.
 set -euo pipefail
@@ -35,7 +36,7 @@ if [ ! -x "$venv/bin/python" ]; then
   echo "install-deps: creating Python virtual environment $venv" >&2
   python3 -m venv "$venv"
 fi
-if ! "$venv/bin/python" -c "import sympy, mpmath, numpy, matplotlib, pytest, scipy, cvxpy, clarabel, yaml, dask, distributed, hypothesis" 2>/dev/null; then
+if ! "$venv/bin/python" -c "import sympy, mpmath, numpy, matplotlib, pytest, scipy, cvxpy, clarabel, yaml, dask, distributed, hypothesis, nanobind, scikit_build_core" 2>/dev/null; then
   echo "install-deps: installing Python packages into $venv" >&2
   "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$here/scripts/requirements.txt"
 fi

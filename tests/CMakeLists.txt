@@ -14,7 +14,7 @@ add_dependencies(test_external_plugin fcv_naive_plugin)
 add_test(NAME pytest COMMAND ${FCV_PYTHON} -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/python
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # COST: the longest test starts first under ctest -j (a fresh build directory has no timings to order by)
-set_tests_properties(pytest PROPERTIES ENVIRONMENT "FCV_BIN=$<TARGET_FILE:fcv>" TIMEOUT 1200 COST 100000)
+set_tests_properties(pytest PROPERTIES ENVIRONMENT "FCV_BIN=$<TARGET_FILE:fcv>;FCV_PYTHONPATH=${CMAKE_BINARY_DIR}/python" TIMEOUT 1200 COST 100000)
 # The benchmark must keep running (its numbers are printed, never asserted).
 add_test(NAME bench_smoke COMMAND fcv_bench_exact ${CMAKE_SOURCE_DIR}/corpus/2d/star.contacts --reps 1 --gmp-quads 2000)
 add_test(NAME bench_findints_smoke COMMAND fcv_bench_findints --reps 1 --objects star)

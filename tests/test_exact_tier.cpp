@@ -54,15 +54,6 @@ bool rational_fc(const ContactSet& cs, const Quad& q) {
   return s[0] != 0 && s[0] == s[1] && s[1] == s[2] && s[2] == s[3];
 }
 
-class Words : public fuzz::WordSource {
- public:
-  explicit Words(std::uint64_t seed) : r_(seed) {}
-  std::uint64_t next() override { return r_.next(); }
-
- private:
-  SplitMix64 r_;
-};
-
 ContactSet issue_example() {
   return make_planar("issue-example", {{-1, 0, 0x1p-1074, 1}, {1, 0, 0x1p-1074, 1}, {-1, 1, 0, -0.25}, {1, 1, -1, -1}});
 }
@@ -87,7 +78,7 @@ TEST(ExactTier, WholeSetsAgreeWithRationalCofactors) {
   std::uint64_t quads = 0, fc = 0, sets = 0;
   for (const auto& cls : fuzz::whole_set_classes())
     for (std::uint64_t k = 0; k < 12; ++k) {
-      Words w(0xabcdefULL * (k + 1) + std::hash<std::string>{}(cls.name));
+      fuzz::SeededWords w(0xabcdefULL * (k + 1) + std::hash<std::string>{}(cls.name));
       const ContactSet cs = cls.make(w);
       const auto n = static_cast<std::uint32_t>(cs.size());
       BitVec table(quad_count(n)), pencils(quad_count(n));
@@ -116,7 +107,7 @@ TEST(ExactTier, CheckOraclesPassesOnWholeSetsAndIssueExample) {
   std::vector<ContactSet> sets{issue_example()};
   for (const auto& cls : fuzz::whole_set_classes())
     for (std::uint64_t k = 0; k < 3; ++k) {
-      Words w(77 + k * 1000 + std::hash<std::string>{}(cls.name));
+      fuzz::SeededWords w(77 + k * 1000 + std::hash<std::string>{}(cls.name));
       sets.push_back(cls.make(w));
     }
   for (const auto& cs : sets) {
@@ -163,7 +154,7 @@ TEST(ExactTier, SampleAndAllQuadruplesGiveTheSameVerdicts) {
   std::uint64_t checked = 0;
   for (const auto& cls : fuzz::whole_set_classes())
     for (std::uint64_t k = 0; k < 4; ++k) {
-      Words w(4242 + k * 31 + std::hash<std::string>{}(cls.name));
+      fuzz::SeededWords w(4242 + k * 31 + std::hash<std::string>{}(cls.name));
       const ContactSet cs = cls.make(w);
       CompareOptions all, smp;
       all.progress = smp.progress = false;

@@ -28,15 +28,6 @@ using namespace fcv;
 
 namespace {
 
-class SplitWords : public fuzz::WordSource {
- public:
-  explicit SplitWords(std::uint64_t seed) : r_(seed) {}
-  std::uint64_t next() override { return r_.next(); }
-
- private:
-  SplitMix64 r_;
-};
-
 // Fixed words, then zeros.
 class ListWords : public fuzz::WordSource {
  public:
@@ -51,7 +42,7 @@ class ListWords : public fuzz::WordSource {
 std::uint64_t seed_of(std::size_t class_index, int k) { return 0x3d00000000ULL + 1000 * class_index + k; }
 
 ContactSet decode(const fuzz::GeneratorClass& g, std::uint64_t seed) {
-  SplitWords w(seed);
+  fuzz::SeededWords w(seed);
   return g.make(w);
 }
 

@@ -196,3 +196,77 @@ def test_report_and_gate_campaigns_are_the_single_process_runs(fcv, tmp_path):
     r = subprocess.run(campaign_cmd(fcv, 'gate', [c], tmp_path / 'gck', tmp_path / 'gout', 3), capture_output=True,
                        text=True)
     assert r.returncode == 2 and r.stderr.count('fcv:') == 1 and 'another campaign' in r.stderr, r.stderr
+
+
+TOY_TARGET = r'''
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+/* A toy libFuzzer target for the campaign machinery: it records every input that starts with 'R' (as the
+   differential targets record float disagreements to $FCV_FUZZ_RECORD) and crashes on the 8 bytes "BOOMBOOM",
+   recognised by their hash only, so that libFuzzer's comparison tracing cannot find them. */
+int LLVMFuzzerTestOneInput(const uint8_t* d, size_t n) {
+  uint64_t h = 1469598103934665603ULL;
+  for (size_t i = 0; i < n; ++i) h = (h ^ d[i]) * 1099511628211ULL;
+  if (n == 8 && h == BOOM_HASH) abort();
+  const char* rec = getenv("FCV_FUZZ_RECORD");
+  if (rec && n >= 1 && d[0] == 'R') {
+    FILE* f = fopen(rec, "a");
+    fprintf(f, "R %zu\n", n);
+    fclose(f);
+  }
+  return 0;
+}
+'''
+
+
+def toy_target(tmp_path):
+    src, exe = tmp_path / 'toy.c', tmp_path / 'toy_fuzzer'
+    src.write_text(TOY_TARGET)
+    h = 1469598103934665603
+    for b in b'BOOMBOOM':
+        h = ((h ^ b) * 1099511628211) % 2**64
+    r = subprocess.run(['clang', '-O1', '-fsanitize=fuzzer', '-DBOOM_HASH=%dULL' % h, str(src), '-o', str(exe)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return exe
+
+
+def test_a_libfuzzer_campaign_shards_checkpoints_merges_and_keeps_crashes(fcv, tmp_path):
+    exe = toy_target(tmp_path)
+    seeds = tmp_path / 'seeds'
+    seeds.mkdir()
+    (seeds / 'a').write_bytes(b'R12')
+    (seeds / 'b').write_bytes(b'xyz')
+    ck, out = tmp_path / 'ck', tmp_path / 'out'
+    args = ['campaign', 'libfuzzer', exe, '-max_len=16', '--executions', '30000', '--shards', '3', '--workers', '2',
+            '--seed-corpus', seeds, '--checkpoint', ck, '--out', out, '--quiet']
+    r = run(fcv, *args)
+    assert r.returncode == 0, r.stderr
+    summary = json.loads((out / 'libfuzzer.json').read_text())
+    shards = [json.loads((ck / ('shard-%d-of-3.json' % k)).read_text()) for k in range(3)]
+    assert [s['seed'] for s in shards] == [1, 2, 3] and all(s['runs'] == 10000 for s in shards)
+    assert summary['executions'] == sum(s['number_of_executed_units'] for s in shards) >= 30000
+    assert summary['crashes'] == 0 and summary['corpus_units'] >= 2 and 'no crash' in r.stdout
+    records = (out / 'records.txt').read_text().splitlines()
+    assert records == sorted(set(records)) and 'R 3' in records and summary['records'] == len(records)
+    # a rerun finds every shard done: same outputs, no shard runs again
+    before = {p: p.stat().st_mtime_ns for p in ck.glob('shard-*.json')}
+    r = run(fcv, *args)
+    assert r.returncode == 0, r.stderr
+    assert {p: p.stat().st_mtime_ns for p in ck.glob('shard-*.json')} == before
+    assert json.loads((out / 'libfuzzer.json').read_text())['executions'] == summary['executions']
+    # a crash fails the campaign, its reproducer kept; the flags the campaign gives itself are refused
+    (seeds / 'c').write_bytes(b'BOOMBOOM')
+    r = run(fcv, 'campaign', 'libfuzzer', exe, '--executions', '100', '--shards', '1', '--seed-corpus', seeds,
+            '--checkpoint', tmp_path / 'ck2', '--out', tmp_path / 'out2', '--quiet')
+    assert r.returncode == 1 and 'reproducer and log in' in r.stderr, r.stderr
+    kept = list((tmp_path / 'ck2' / 'crashes').glob('shard-0-crash-*'))
+    assert kept and kept[0].read_bytes() == b'BOOMBOOM'
+    for bad in (['-runs=5'], ['-fork=2'], ['notaflag']):
+        r = run(fcv, 'campaign', 'libfuzzer', exe, *bad, '--executions', '10', '--checkpoint', tmp_path / 'ck3',
+                '--out', tmp_path / 'o3')
+        assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    r = run(fcv, 'campaign', 'libfuzzer', exe, '--checkpoint', tmp_path / 'ck3', '--out', tmp_path / 'o3')
+    assert r.returncode == 2 and '--executions' in r.stderr

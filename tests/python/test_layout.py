@@ -22,6 +22,7 @@ ALLOWED = {
     'report': {'fuzz', 'harness', 'peers', 'float', 'exact', 'oracle', 'algo', 'model', 'support'},
     'gate': {'report', 'fuzz', 'harness', 'peers', 'float', 'exact', 'oracle', 'algo', 'model', 'support'},
     'cli': {'gate', 'report', 'fuzz', 'harness', 'peers', 'float', 'exact', 'oracle', 'algo', 'model', 'support'},
+    'python': {'gate', 'report', 'fuzz', 'harness', 'peers', 'float', 'exact', 'oracle', 'algo', 'model', 'support'},
 }
 
 

@@ -97,3 +97,31 @@ def test_report_shard_refusals(fcv, tmp_path):
     refused('--shard', '0/2', '--partial', tmp_path / 'z.json', '--out', tmp_path / 'o', says='not the report')
     refused('--shard', '0/2', '--partial', tmp_path / 'z.json', '--merge', parts[0], says='not --shard')
     refused('--shard', '2/2', '--partial', tmp_path / 'z.json', says='--shard is K/N')
+
+
+def test_merged_report_shards_with_seed_000_table1(fcv, tmp_path):
+    # one small planar object and two solids: Table 1 (the filters beside complete on all C(12,4) = 495 grasps of
+    # each solid's subsample) is sharded with the planar run; its pipeline counts come from the comparison
+    subset(CORPUS / '2d' / 'hexagon.contacts', tmp_path / 'c' / 'hexagon.contacts', 20)
+    for o in ('tetrahedron', 'cube'):
+        (tmp_path / 'c' / (o + '.contacts')).write_text((CORPUS / '3d' / (o + '.contacts')).read_text())
+    opts = ['--corpus', tmp_path / 'c', '--no-timing', '--quiet', '--no-pictures', '--fuzz-count', '0',
+            '--fuzz-count-3d', '0', '--sweep-sample', '0', '--ponce-sample', '0', '--peer-sample', '0',
+            '--sample', '0', '--spatial-sample', '0', '--table1-n', '12']
+    whole = tmp_path / 'whole'
+    report(fcv, opts, '--out', whole)
+    want = outputs(whole, ('report.md', 'report.json'))
+    t1 = json.loads(want['report.json'])['spatial']['table1']
+    assert [t['object'] for t in t1] == ['cube', 'tetrahedron'] and all(t['grasps'] == 495 for t in t1)
+    for t in t1:  # the pipeline's counts, from the comparison (the unsharded run checked them against the pipeline)
+        f = next(m for m in t['compare']['methods'] if m['name'] == 'nsc-filter')
+        assert t['passes'] == f['fc'] and t['fc_kept_by_pipeline'] == t['compare']['oracle_fc'] - f['false_negative']
+    parts, out = sharded(fcv, tmp_path, opts, 3, 't')
+    keys = [c['key'] for c in json.loads(parts[0].read_text())['compares']]
+    assert keys == ['planar 0 hexagon', 'table1 0 cube', 'table1 1 tetrahedron'], keys
+    assert outputs(out, ('report.md', 'report.json')) == want
+    # with timing, a merged Table 1 has no time of complete on the passes
+    timed = [o for o in opts if o != '--no-timing']
+    parts, out = sharded(fcv, tmp_path, timed, 2, 'tt')
+    rows = json.loads((out / 'report.json').read_text())['spatial']['table1']
+    assert all(r['complete_on_passes_seconds'] is None and r['unfiltered_seconds'] > 0 for r in rows)

@@ -11,7 +11,6 @@ from hypothesis import given, settings, HealthCheck
 
 from conftest import ROOT, run
 
-sys.path.insert(0, str(ROOT / 'python'))
 import fcv.strategies as fs  # noqa: E402
 
 

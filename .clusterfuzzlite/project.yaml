@@ -1,0 +1,2 @@
+# ClusterFuzzLite (docs/fuzzing.md §ClusterFuzzLite): fcv's four libFuzzer targets, built by .clusterfuzzlite/build.sh.
+language: c++
