@@ -17,7 +17,7 @@ debs=(build-essential cmake ninja-build pkg-config
       libglpk-dev libppl-dev libcdd-dev
       chromium-headless-shell
       clang libclang-rt-14-dev
-      python3-venv time)
+      python3-venv python3-dev time)
 
 missing=()
 for p in "${debs[@]}"; do
