@@ -86,9 +86,10 @@ add_library(fcv_exact STATIC exact/planar_fc_gmp.cpp exact/planar_fc_memo.cpp ex
             exact/nsc_filter_exact.cpp exact/isolated_worker.cpp
             exact/ponce_lemma1_exactly.cpp exact/ponce_theta_span_exactly.cpp exact/ponce_concurrent_exactly.cpp
             exact/ponce_prop1_exactly.cpp exact/ponce_projection_exactly.cpp
-            exact/ponce_lp_filtered.cpp exact/ponce_irredundant.cpp)
+            exact/ponce_lp_filtered.cpp exact/ponce_lp_qsopt.cpp exact/ponce_irredundant.cpp)
 find_library(GLPK_LIB glpk REQUIRED)
-target_link_libraries(fcv_exact PUBLIC fcv_algo CGAL::CGAL ${MPFR_LIB} ${GLPK_LIB})
+find_library(QSOPT_EX_LIB qsopt_ex REQUIRED)  # Debian's libqsopt-ex-dev: the regions' exact LP
+target_link_libraries(fcv_exact PUBLIC fcv_algo CGAL::CGAL ${MPFR_LIB} ${GLPK_LIB} ${QSOPT_EX_LIB})
 
 # oracle/: independent ground truth (model/, support/ and CGAL only).
 add_library(fcv_oracle STATIC oracle/quickhull.cpp oracle/positive_span_lp.cpp oracle/complete.cpp
@@ -150,7 +151,8 @@ file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp CONTENT 
 # harness/: the registry, the one comparison, fault classification, JSON, the embedded corpus.
 add_library(fcv_harness STATIC harness/registry.cpp harness/compare.cpp harness/compare_render.cpp
             harness/queries.cpp harness/geometry_reference.cpp harness/oracle_check.cpp harness/progress.cpp
-            harness/embedded_corpus.cpp harness/external.cpp harness/verdicts_file.cpp harness/regions.cpp harness/compare_partial.cpp harness/shard_documents.cpp ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)
+            harness/embedded_corpus.cpp harness/external.cpp harness/verdicts_file.cpp harness/regions.cpp harness/compare_partial.cpp harness/shard_documents.cpp harness/enumerate.cpp
+            ${CMAKE_BINARY_DIR}/generated/embedded_corpus.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(fcv_harness PUBLIC fcv_peers nlohmann_json::nlohmann_json)
 

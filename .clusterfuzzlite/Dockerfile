@@ -5,7 +5,8 @@ FROM gcr.io/oss-fuzz-base/base-builder:ubuntu-24-04
 RUN apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       cmake ninja-build pkg-config python3 patchelf \
       libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev libqhull-dev \
-      libcli11-dev libtbb-dev libtomlplusplus-dev nlohmann-json3-dev libglpk-dev libppl-dev libcdd-dev
+      libcli11-dev libtbb-dev libtomlplusplus-dev nlohmann-json3-dev libglpk-dev libppl-dev libcdd-dev \
+      libqsopt-ex-dev
 COPY . $SRC/fcv
 WORKDIR $SRC/fcv
 COPY .clusterfuzzlite/build.sh $SRC/

@@ -7,7 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "harness/compare.hpp"
-#include "harness/progress.hpp"
+#include "harness/enumerate.hpp"
 #include "model/contacts_io.hpp"
 #include "model/quad_list_io.hpp"
 
@@ -20,111 +20,15 @@ struct EnumerateArgs {
   ExternalArgs external;
 };
 
-// The (k, l) pairs of one anchor, each one key k·2³² + l, in increasing order: two counting-sort passes (by l, then
-// stably by k: O(size + n)) for a large group, a comparison sort for a small one. FINDINTS' range searches report a
-// group's pairs bucket by bucket, in no index order; a comparison sort took half of the enumeration's time.
-void sort_pairs(std::vector<std::uint64_t>& kl, std::vector<std::uint64_t>& tmp, std::vector<std::uint32_t>& cnt,
-                std::uint32_t n) {
-  if (kl.size() * 8 < n || kl.size() < 64) {
-    std::sort(kl.begin(), kl.end());
-    return;
-  }
-  tmp.resize(kl.size());
-  auto pass = [&](const std::vector<std::uint64_t>& from, std::vector<std::uint64_t>& to, int shift) {
-    cnt.assign(n + 1, 0);
-    for (const std::uint64_t x : from) ++cnt[static_cast<std::uint32_t>(x >> shift) + 1];
-    for (std::uint32_t v = 0; v < n; ++v) cnt[v + 1] += cnt[v];
-    for (const std::uint64_t x : from) to[cnt[static_cast<std::uint32_t>(x >> shift)]++] = x;
-  };
-  pass(kl, tmp, 0);
-  pass(tmp, kl, 32);
-}
-
-// Streamed: quadruples arrive grouped by anchor (i, j) in lexicographic order; each group's (k, l) pairs are sorted
-// and written.
-template <class Write>
-void enumerate_stream(const Method& m, const ContactSet& cs, bool progress, Shard shard, Write& write) {
-  (void)run_method_check(m, cs, false);
-  struct Ctx {
-    std::uint32_t i = 0, j = 0, n = 0;
-    std::vector<std::uint64_t> kl, tmp;
-    std::vector<std::uint32_t> cnt;
-    Write* w;
-    void flush() {
-      sort_pairs(kl, tmp, cnt, n);
-      for (const std::uint64_t x : kl) (*w)(Quad{i, j, static_cast<std::uint32_t>(x >> 32), static_cast<std::uint32_t>(x)});
-      kl.clear();
-    }
-  } ctx{0, 0, static_cast<std::uint32_t>(cs.size()), {}, {}, {}, &write};
-  QuadSink sink{[](void* c, const Quad& q) {
-                  auto* x = static_cast<Ctx*>(c);
-                  if (!x->kl.empty() && (x->i != q[0] || x->j != q[1])) x->flush();
-                  x->i = q[0], x->j = q[1];
-                  x->kl.push_back(std::uint64_t{q[2]} << 32 | q[3]);
-                },
-                &ctx};
-  ProgressPrinter pp(m.name(), progress);
-  m.enumerate(cs, sink, pp.hook(), shard);
-  ctx.flush();
-}
-
-// Methods without a whole-set run (and every method on a shard) answer in batches: lexicographic order, FC ones
-// written; the failed or undecided ones are counted on stderr, never listed as FC or silently dropped.
-template <class Write>
-void enumerate_batches(const Method& m, const ContactSet& cs, bool progress, Shard shard, Write& write) {
-  (void)run_method_check(m, cs, false);
-  ProgressPrinter pp(m.name(), progress);
-  const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
-  std::uint64_t total = 0;
-  for_each_anchor(n, false, Progress{}, [&](std::uint32_t, std::uint32_t j) { total += binom(n - 1 - j, 2); }, shard);
-  std::vector<Quad> batch;
-  std::vector<Verdict> st;
-  std::uint64_t undecided = 0, done = 0;
-  auto flush = [&] {
-    m.decide(cs, batch, st);
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      if (st[i] == Verdict::FC) write(batch[i]);
-      undecided += st[i] == Verdict::Failed || st[i] == Verdict::Undecided;
-    }
-    done += batch.size();
-    pp.hook()(done, total);
-    batch.clear();
-  };
-  auto anchor = [&](std::uint32_t i, std::uint32_t j) {
-    for (std::uint32_t k = j + 1; k < n; ++k)
-      for (std::uint32_t l = k + 1; l < n; ++l) {
-        batch.push_back(Quad{i, j, k, l});
-        if (batch.size() == 4096) flush();
-      }
-  };
-  for_each_anchor(n, false, Progress{}, anchor, shard);
-  if (!batch.empty()) flush();
-  if (undecided)
-    std::fprintf(stderr, "fcv: %s: %llu quadruples undecided (%s), not listed\n", m.name().c_str(),
-                 static_cast<unsigned long long>(undecided),
-                 m.can_fail && m.failure == Failure::HullFailed ? "hull failed" : "no certified answer");
-}
-
 int run_enumerate(const EnumerateArgs& a, const Common& common) {
   const ContactSet cs = read_contacts_file(a.file);
   const Method& m = method_or_spec(a.method, a.external);
   if (a.format != "text" && a.format != "bin") throw UsageError("--format is text or bin, not '" + a.format + "'");
   const std::uint32_t n = static_cast<std::uint32_t>(cs.size());
   QuadListWriter out(a.out, n, a.format == "bin" ? QuadListFormat::Binary : QuadListFormat::Text);
-  auto write = [&out](const Quad& q) { out.put(q); };
   const Shard shard = parse_shard(a.shard);
-  if (m.enumerate) {
-    enumerate_stream(m, cs, !common.quiet, shard, write);
-  } else if (!m.decide_all || !shard.all()) {
-    enumerate_batches(m, cs, !common.quiet, shard, write);
-  } else {
-    const BitVec v = run_method(m, cs, !common.quiet);
-    for (std::uint32_t i = 0; i < n; ++i)
-      for (std::uint32_t j = i + 1; j < n; ++j)
-        for (std::uint32_t k = j + 1; k < n; ++k)
-          for (std::uint32_t l = k + 1; l < n; ++l)
-            if (v.get(quad_rank(Quad{i, j, k, l}))) write(Quad{i, j, k, l});
-  }
+  const EnumerateCounts c = enumerate_fc(m, cs, shard, !common.quiet, [&out](const Quad& q) { out.put(q); });
+  if (c.undecided) std::fprintf(stderr, "fcv: %s\n", undecided_message(m, c.undecided).c_str());
   out.close();
   std::fprintf(stderr, "fcv: %s: %llu FC quadruples of %llu%s written to %s\n", m.name().c_str(),
                static_cast<unsigned long long>(out.count()), static_cast<unsigned long long>(quad_count(n)),

@@ -66,6 +66,14 @@ struct LpFilterStats {
 };
 ponce::LpAnswer<mpq_class> ponce_lp_filtered(const std::vector<ponce::Halfspace<mpq_class>>& rows,
                                              const std::vector<mpq_class>& c, LpFilterStats* stats = nullptr);
+// exact/ponce_lp_qsopt.cpp: the same answer for the regions' LP (§3.3), QSopt_ex's exact simplex, its optimum and
+// multipliers certified over Q (primal and dual feasibility, equal objectives), CGAL's solver when they are not.
+ponce::LpAnswer<mpq_class> ponce_lp_qsopt(const std::vector<ponce::Halfspace<mpq_class>>& rows,
+                                          const std::vector<mpq_class>& c, LpFilterStats* stats = nullptr);
+// The certificate it checks: x satisfies every row, y ≥ 0 (one multiplier per row), Σ y_i a_i = c and
+// Σ y_i (−b_i) = c·x; then x is optimal (weak duality).
+bool ponce_lp_certified(const std::vector<ponce::Halfspace<mpq_class>>& rows, const std::vector<mpq_class>& c,
+                        const std::vector<mpq_class>& x, const std::vector<mpq_class>& y);
 // exact/ponce_irredundant.cpp: §4.1.1's final step over Q (the candidates violated somewhere in the region of the
 // others, first of each duplicate, in input order), by Clarkson's method with exact certificates.
 struct IrredundantStats {

@@ -33,7 +33,7 @@ const std::vector<RegionAlgorithm>& region_algorithms() {
       {"cdd-vertex-projection", "oracle", "cddlib double description over GMP rationals: P's vertices, projected, their hull"},
       {"ppl-projection", "oracle", "PPL C_Polyhedron, remove_space_dimensions, minimized constraints"},
       {"ponce-regions", "float", "seed 004 §3.3 LP (18 variables, (2') at the 256 box vertices, (5), (6)) on ponce-projection-gauss, Dantzig simplex"},
-      {"ponce-regions-exact", "exact", "the same LP over Q on the oracles' exact projection, CGAL's exact LP"},
+      {"ponce-regions-exact", "exact", "the same LP over Q on the oracles' exact projection, QSopt_ex on its dual, certified over Q"},
   };
   return v;
 }
@@ -283,7 +283,9 @@ RegionRow exact_region(const orc::Canonical& facets, const std::array<ponce::Fac
   for (const auto& f : facets) hs.push_back({std::vector<Q>(f.begin(), f.end() - 1), f.back()});
   const auto lp = ponce::region_lp<Q>(hs, ponce::face_frames<Q>(faces), gp);
   row.box_rows = lp.box_rows;
-  const auto a = ex::ponce_lp_exact(lp.rows, ponce::region_objective<Q>(exact_q(opt.wu), exact_q(opt.wv)));
+  // QSopt_ex's exact simplex, its optimum certified over Q (CGAL's solver otherwise): docs/ponce.md §Independent
+  // contact regions
+  const auto a = ex::ponce_lp_qsopt(lp.rows, ponce::region_objective<Q>(exact_q(opt.wu), exact_q(opt.wv)));
   row.status = lp_status(static_cast<int>(a.status));
   if (a.status == ponce::LpAnswer<Q>::Optimal) {
     row.value = a.value.get_d();

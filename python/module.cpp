@@ -24,6 +24,7 @@
 #include "fuzz/generators.hpp"
 #include "fuzz/generators3d.hpp"
 #include "harness/compare.hpp"
+#include "harness/enumerate.hpp"
 #include "harness/compare_render.hpp"
 #include "harness/registry.hpp"
 #include "model/contacts_io.hpp"
@@ -160,39 +161,18 @@ Array1<std::uint8_t> decide_grasps(GraspsIn g, const std::string& method, double
   return verdict_array(all);
 }
 
-// The FC quadruples of every C(n,4), lexicographic (the order of `fcv enumerate`).
+// The FC quadruples of every C(n,4), lexicographic: `fcv enumerate`'s rows (harness/enumerate.hpp). Quadruples the
+// method leaves undecided are not listed, and a RuntimeWarning says how many, as the CLI's stderr line does.
 Array2<std::uint32_t> enumerate(const ContactSet& cs, const std::string& method) {
   const Method& m = usable_method(method, cs);
   std::vector<Quad> fc;
+  EnumerateCounts c;
   {
     nb::gil_scoped_release unlocked;
-    const auto n = static_cast<std::uint32_t>(cs.size());
-    if (m.decide_all) {
-      const BitVec bits = run_method(m, cs, false);
-      for (std::uint32_t i = 0; i < n; ++i)
-        for (std::uint32_t j = i + 1; j < n; ++j)
-          for (std::uint32_t k = j + 1; k < n; ++k)
-            for (std::uint32_t l = k + 1; l < n; ++l)
-              if (bits.get(quad_rank(Quad{i, j, k, l}))) fc.push_back(Quad{i, j, k, l});
-    } else {
-      std::vector<Quad> batch;
-      std::vector<Verdict> v;
-      auto flush = [&] {
-        m.decide(cs, batch, v);
-        for (std::size_t x = 0; x < batch.size(); ++x)
-          if (v[x] == Verdict::FC) fc.push_back(batch[x]);
-        batch.clear();
-      };
-      for (std::uint32_t i = 0; i < n; ++i)
-        for (std::uint32_t j = i + 1; j < n; ++j)
-          for (std::uint32_t k = j + 1; k < n; ++k)
-            for (std::uint32_t l = k + 1; l < n; ++l) {
-              batch.push_back(Quad{i, j, k, l});
-              if (batch.size() == 4096) flush();
-            }
-      if (!batch.empty()) flush();
-    }
+    c = enumerate_fc(m, cs, Shard{}, false, [&fc](const Quad& q) { fc.push_back(q); });
   }
+  if (c.undecided && PyErr_WarnEx(PyExc_RuntimeWarning, undecided_message(m, c.undecided).c_str(), 1) != 0)
+    throw nb::python_error();
   return quads_array(std::move(fc));
 }
 

@@ -45,15 +45,15 @@ const std::vector<std::string> kConcurrent = {"ponce-concurrent-closed", "ponce-
 // it and PPL takes the projection-cone route; cddlib's block elimination is its second oracle. Those two routes'
 // cost bounds its m: PPL 5 s at m = 3, 23 s at m = 4, 157 s at m = 5, 946 s at m = 6 (Table 1's range); the block
 // elimination 8 s, 44 s, 147 s, and more at m = 6. On the tetrahedron, cddlib's double description is the second
-// oracle at every m, and the block elimination runs as a third for m ≤ 4 (4 s, 20 s). The exact regions LP (CGAL
-// over the exact projection's box rows) runs on the tetrahedron at m = 3 only: on polyhedron-18 it had not finished
-// after minutes.
+// oracle at every m, and the block elimination runs as a third for m ≤ 4 (4 s, 20 s). The exact regions LP
+// (QSopt_ex on its dual, certified over Q; exact/ponce_lp_qsopt.cpp) runs over Table 1's range, m = 3…6, on both:
+// 10–25 s each (with its 256 box checks), where CGAL's solver took minutes on polyhedron-18 at m = 3.
 struct RegionCase {
   const char* mesh;
   std::array<int, 4> faces;
   unsigned m_max, block_m_max, corrected_m_max, regions_exact_m_max;
 };
-const RegionCase kRegionCases[] = {{"tetrahedron", {0, 1, 2, 3}, 8, 4, 5, 3}, {"polyhedron-18", {6, 9, 13, 16}, 6, 6, 4, 0}};
+const RegionCase kRegionCases[] = {{"tetrahedron", {0, 1, 2, 3}, 8, 4, 5, 6}, {"polyhedron-18", {6, 9, 13, 16}, 6, 6, 4, 6}};
 
 CompareOptions sample_options(const ReportResult& r) {
   CompareOptions o;
@@ -308,8 +308,9 @@ std::string table1(const ReportResult& r) {
   char b[512];
   s += "\n### Table 1: the grasp-region polytope\n\nThe 18-variable LP of §3.3 (weights ½, ½): (2') written at the "
        "256 box vertices, one row per choice of ends of the parameters a facet involves. `ponce-regions` runs the "
-       "paper's Dantzig simplex on the faithful projection (`ponce-projection-gauss`); `ponce-regions-exact` runs "
-       "CGAL's exact LP on the exact projection (the tetrahedron at m = 3 only: minutes beyond). Every box vertex is checked exactly "
+       "paper's Dantzig simplex on the faithful projection (`ponce-projection-gauss`); `ponce-regions-exact` solves "
+       "the same LP exactly on the exact projection (QSopt_ex on its dual, the optimum certified over Q; "
+       "docs/ponce.md §Independent contact regions). Every box vertex is checked exactly "
        "against the unprojected (2). Paper's numbers (the tetrahedron's) in brackets.\n\n| object | m | planes | silhouette (exact) | float: box "
        "rows | value | box vertices not grasps | exact: box rows | value | box vertices not grasps |\n"
        "|---|---:|---|---:|---|---:|---:|---:|---:|---:|\n";

@@ -14,7 +14,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 debs=(build-essential cmake ninja-build pkg-config
       libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libgtest-dev libboost-dev libqhull-dev
       libcli11-dev libtbb-dev libtomlplusplus-dev nlohmann-json3-dev
-      libglpk-dev libppl-dev libcdd-dev
+      libglpk-dev libppl-dev libcdd-dev libqsopt-ex-dev
       chromium-headless-shell
       clang libclang-rt-14-dev
       python3-venv python3-dev time)

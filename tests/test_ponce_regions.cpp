@@ -24,6 +24,26 @@ using Q = mpq_class;
 
 OffMesh tetrahedron() { return read_off_file(std::string(FCV_SOURCE_DIR) + "/corpus/3d/meshes/tetrahedron.off"); }
 
+// rationals k/1000, k in −1000…1000, from a fixed 64-bit LCG: objectives for the LP tests
+struct RationalStream {
+  std::uint64_t state;
+  Q next() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    Q q(static_cast<long>((state >> 33) % 2001) - 1000, 1000);
+    q.canonicalize();
+    return q;
+  }
+};
+
+// the facets of the PPL reference projection as half-spaces
+std::vector<ponce::Halfspace<Q>> ppl_facets(const ponce::GraspPolytope<Q>& P) {
+  const auto ppl = orc::project_ppl(P);
+  EXPECT_TRUE(ppl.ok);
+  std::vector<ponce::Halfspace<Q>> facets;
+  for (const auto& f : ppl.facets) facets.push_back({std::vector<Q>(f.begin(), f.end() - 1), f.back()});
+  return facets;
+}
+
 std::array<ponce::FaceVertices, 4> faces(const OffMesh& m) {
   std::array<ponce::FaceVertices, 4> f;
   for (int i = 0; i < 4; ++i)
@@ -244,18 +264,10 @@ TEST(PonceProjection, ClarksonFinalStepEqualsTheOneLpPerCandidateStep) {
 // variables) and over the projection's facets (8 variables); and the stats show the certificate path was taken.
 TEST(PonceProjection, FilteredLpEqualsTheExactLp) {
   const auto P = ponce::grasp_polytope<Q>(faces(tetrahedron()), 0.17632698070846498, ponce::PyramidSpec{4, false, false}, 0);
-  const auto ppl = orc::project_ppl(P);
-  ASSERT_TRUE(ppl.ok);
-  std::vector<ponce::Halfspace<Q>> facets;
-  for (const auto& f : ppl.facets) facets.push_back({std::vector<Q>(f.begin(), f.end() - 1), f.back()});
+  const auto facets = ppl_facets(P);
   ex::LpFilterStats st;
-  std::uint64_t state = 12345;
-  auto next = [&] {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    Q q(static_cast<long>((state >> 33) % 2001) - 1000, 1000);
-    q.canonicalize();
-    return q;
-  };
+  RationalStream rs{12345};
+  auto next = [&] { return rs.next(); };
   for (int t = 0; t < 60; ++t) {
     const bool over_p = t % 2 == 0;
     const auto& rows = over_p ? P.rows : facets;
@@ -269,6 +281,55 @@ TEST(PonceProjection, FilteredLpEqualsTheExactLp) {
     }
   }
   EXPECT_GT(st.certified, 30u);
+}
+
+// QSopt_ex's exact simplex (in a child process) gives CGAL's optimum on the same objectives, its answers carry the
+// certificate, infeasible and unbounded programs reach CGAL, and the parent's numbers and rounding mode survive.
+TEST(PonceProjection, QsoptLpEqualsTheExactLp) {
+  const auto facets = ppl_facets(
+      ponce::grasp_polytope<Q>(faces(tetrahedron()), 0.17632698070846498, ponce::PyramidSpec{3, false, false}, 0));
+  ASSERT_FALSE(facets.empty());
+  ex::LpFilterStats st;
+  RationalStream rs{777};
+  for (int t = 0; t < 12; ++t) {
+    std::vector<Q> c(8);
+    for (auto& x : c) x = rs.next();
+    const auto a = ex::ponce_lp_qsopt(facets, c, &st);
+    const auto b = ex::ponce_lp_exact(facets, c, true);
+    ASSERT_EQ(a.status, b.status) << t;
+    ASSERT_EQ(a.status, ponce::LpAnswer<Q>::Optimal) << t;
+    EXPECT_EQ(a.value, b.value) << t;
+  }
+  EXPECT_EQ(st.certified, 12u);
+  EXPECT_EQ(st.fallbacks, 0u);
+  // x ≤ 1 and −x ≤ −2: infeasible; max x over x ≥ 0: unbounded. Both are CGAL's to decide.
+  const std::vector<ponce::Halfspace<Q>> empty{{{Q(1)}, Q(-1)}, {{Q(-1)}, Q(2)}}, open{{{Q(-1)}, Q(0)}};
+  EXPECT_EQ(ex::ponce_lp_qsopt(empty, {Q(1)}, &st).status, ponce::LpAnswer<Q>::Infeasible);
+  EXPECT_EQ(ex::ponce_lp_qsopt(open, {Q(1)}, &st).status, ponce::LpAnswer<Q>::Unbounded);
+  EXPECT_EQ(st.fallbacks, 2u);
+  EXPECT_EQ(std::fegetround(), FE_TONEAREST);
+  Q big(1);
+  for (int i = 0; i < 200; ++i) big *= Q(3, 2);  // the parent's GMP allocator still works
+  EXPECT_GT(big, Q(1));
+}
+
+// The certificate rejects what is not a proof: max x + y over x ≤ 1, y ≤ 2, x + y ≤ 5/2 is 5/2, at (1, 3/2) with
+// y = (0, 0, 1); a point outside a row, a negative multiplier, a combination other than c, a gap between the
+// objectives, or a missing multiplier each fail.
+TEST(PonceProjection, LpCertificateRejectsWhatIsNotAProof) {
+  const std::vector<ponce::Halfspace<Q>> rows{{{Q(1), Q(0)}, Q(-1)}, {{Q(0), Q(1)}, Q(-2)}, {{Q(1), Q(1)}, Q(-5, 2)}};
+  const std::vector<Q> c{Q(1), Q(1)};
+  EXPECT_TRUE(ex::ponce_lp_certified(rows, c, {Q(1), Q(3, 2)}, {Q(0), Q(0), Q(1)}));
+  EXPECT_TRUE(ex::ponce_lp_certified(rows, c, {Q(1, 2), Q(2)}, {Q(0), Q(0), Q(1)}));  // another optimum
+  EXPECT_FALSE(ex::ponce_lp_certified(rows, c, {Q(1), Q(2)}, {Q(0), Q(0), Q(1)}));      // x + y = 3 > 5/2
+  EXPECT_FALSE(ex::ponce_lp_certified(rows, c, {Q(1, 2), Q(3, 2)}, {Q(0), Q(0), Q(1)}));  // feasible, not optimal
+  EXPECT_FALSE(ex::ponce_lp_certified(rows, c, {Q(1), Q(3, 2)}, {Q(1), Q(1), Q(0)}));  // weaker bound 3
+  // max x over x ≤ 1, 2x ≤ 2: y = (3, −1) gives c and the optimum 1, and only its sign is wrong
+  const std::vector<ponce::Halfspace<Q>> twice{{{Q(1)}, Q(-1)}, {{Q(2)}, Q(-2)}};
+  EXPECT_TRUE(ex::ponce_lp_certified(twice, {Q(1)}, {Q(1)}, {Q(1), Q(0)}));
+  EXPECT_FALSE(ex::ponce_lp_certified(twice, {Q(1)}, {Q(1)}, {Q(3), Q(-1)}));  // y < 0
+  EXPECT_FALSE(ex::ponce_lp_certified(rows, c, {Q(1), Q(3, 2)}, {Q(0), Q(0), Q(2)}));   // 2(x + y) is not c
+  EXPECT_FALSE(ex::ponce_lp_certified(rows, c, {Q(1), Q(3, 2)}, {Q(0), Q(1)}));         // one multiplier per row
 }
 
 TEST(PonceRegions, ExactBoxIsInsideTheUnprojectedPolytope) {

@@ -314,11 +314,16 @@ def run_libfuzzer(args, checkpoint, out, shards, workers, scheduler, quiet, exec
     target = os.path.abspath(args[0])
     seeds = [os.path.abspath(corpus)] if corpus else []
     runs = -(-executions // shards)
+    # the targets' own settings ($FCV_FUZZ_WHOLE_MAX_CONTACTS, ...) are the client's, given to every shard wherever
+    # its worker runs, and part of the campaign's identity
+    settings = {k: v for k, v in sorted(os.environ.items()) if k.startswith('FCV_FUZZ_') and k != 'FCV_FUZZ_RECORD'}
     _check_checkpoint(checkpoint, 'libfuzzer', [os.path.basename(target)] + list(args[1:]) +
-                      ['--executions', str(executions)] + (['--seed-corpus', seeds[0]] if seeds else []), shards)
+                      ['--executions', str(executions)] + (['--seed-corpus', seeds[0]] if seeds else []) +
+                      ['env:%s=%s' % kv for kv in settings.items()], shards)
     todo, from_checkpoint = _todo(checkpoint, shards)
     ck = os.path.abspath(checkpoint)
-    _run_shards(run_libfuzzer_shard, lambda k: (target, args[1:], k, shards, runs, ck, seeds, _ORIGINAL), todo,
+    given = dict(_ORIGINAL, **settings)
+    _run_shards(run_libfuzzer_shard, lambda k: (target, args[1:], k, shards, runs, ck, seeds, given), todo,
                 shards, from_checkpoint, 'libfuzzer', workers, scheduler, quiet)
     os.makedirs(out, exist_ok=True)
     s = merge_libfuzzer(target, checkpoint, shards, seeds, out)

@@ -204,7 +204,8 @@ TOY_TARGET = r'''
 #include <stdlib.h>
 #include <string.h>
 /* A toy libFuzzer target for the campaign machinery: it records every input that starts with 'R' (as the
-   differential targets record float disagreements to $FCV_FUZZ_RECORD) and crashes on the 8 bytes "BOOMBOOM",
+   differential targets record float disagreements to $FCV_FUZZ_RECORD), tagged with $FCV_FUZZ_TOY_TAG when that
+   is set (a target's own setting, as $FCV_FUZZ_WHOLE_MAX_CONTACTS), and crashes on the 8 bytes "BOOMBOOM",
    recognised by their hash only, so that libFuzzer's comparison tracing cannot find them. */
 int LLVMFuzzerTestOneInput(const uint8_t* d, size_t n) {
   uint64_t h = 1469598103934665603ULL;
@@ -212,8 +213,9 @@ int LLVMFuzzerTestOneInput(const uint8_t* d, size_t n) {
   if (n == 8 && h == BOOM_HASH) abort();
   const char* rec = getenv("FCV_FUZZ_RECORD");
   if (rec && n >= 1 && d[0] == 'R') {
+    const char* tag = getenv("FCV_FUZZ_TOY_TAG");
     FILE* f = fopen(rec, "a");
-    fprintf(f, "R %zu\n", n);
+    fprintf(f, "%s %zu\n", tag ? tag : "R", n);
     fclose(f);
   }
   return 0;
@@ -257,6 +259,16 @@ def test_a_libfuzzer_campaign_shards_checkpoints_merges_and_keeps_crashes(fcv, t
     assert r.returncode == 0, r.stderr
     assert {p: p.stat().st_mtime_ns for p in ck.glob('shard-*.json')} == before
     assert json.loads((out / 'libfuzzer.json').read_text())['executions'] == summary['executions']
+    # the targets' own $FCV_FUZZ_* settings reach every shard, and are part of the campaign's identity
+    env = dict(os.environ, FCV_FUZZ_TOY_TAG='T')
+    tagged = [a if a != ck else tmp_path / 'ckt' for a in args]
+    tagged = [a if a != out else tmp_path / 'outt' for a in tagged]
+    r = run(fcv, *tagged, env=env)
+    assert r.returncode == 0, r.stderr
+    assert 'T 3' in (tmp_path / 'outt' / 'records.txt').read_text().splitlines()
+    assert 'env:FCV_FUZZ_TOY_TAG=T' in json.loads((tmp_path / 'ckt' / 'campaign.json').read_text())['args']
+    r = run(fcv, *tagged, env=dict(os.environ, FCV_FUZZ_TOY_TAG='U'))
+    assert r.returncode == 2 and 'another campaign' in r.stderr, r.stderr
     # a crash fails the campaign, its reproducer kept; the flags the campaign gives itself are refused
     (seeds / 'c').write_bytes(b'BOOMBOOM')
     r = run(fcv, 'campaign', 'libfuzzer', exe, '--executions', '100', '--shards', '1', '--seed-corpus', seeds,

@@ -101,6 +101,25 @@ def test_enumerate_equals_the_cli(fcv_bin, tmp_path, method):
     assert got.shape[1] == 4 and len(got) > 0 and np.array_equal(got, want)
 
 
+def test_enumerate_counts_what_it_leaves_out():
+    """A method that fails on some quadruples: enumerate lists its FC ones only, and a RuntimeWarning gives the
+    count of the others (the CLI's stderr line)."""
+    cs = fcv.contacts(fcv.read_contacts(planar('star')).rows[::8][:30], object='star30')
+
+    def half_failing(batch):
+        r = det_fc(batch).astype(np.uint8)
+        r[batch[:, 0, 0] > batch[:, 1, 0]] = 2  # failed where the first contact lies right of the second
+        return r
+    fcv.method(half_failing, name='py-half-failing', can_fail=True)
+    q = fcv.quadruples(len(cs))
+    codes = fcv.decide(cs, 'py-half-failing', q)
+    with pytest.warns(RuntimeWarning, match='%d quadruples undecided' % int((codes == fcv.FAILED).sum())):
+        got = fcv.enumerate(cs, 'py-half-failing')
+    want = q[codes == fcv.FC]
+    want = want[np.lexsort(want.T[::-1])]
+    assert (codes == fcv.FAILED).any() and len(want) > 0 and np.array_equal(got, want)
+
+
 def det_fc(batch):
     """A float predicate in numpy: the four frictionless wrenches (n, p x n) positively span the plane's wrench
     space when the 3x3 cofactors alternate in sign (Lemma 1 style), evaluated in double."""
