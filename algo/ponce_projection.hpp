@@ -26,7 +26,9 @@
 //   when its direction r (the null vector of the ten rows) keeps every row of H_v feasible; the ray from v along r is
 //   shot against every row, and the vertex at its end (incident rows: the ten, the rows still tight along r, and the
 //   rows of minimal ratio; bit words identify vertices, as §4.1 does) is pushed when new. Final: a support plane is a
-//   facet when the projected vertices on it span 7 dimensions (§4.1.2).
+//   facet when the projected vertices on it span 7 dimensions (§4.1.2). `corrected` (fcv's variant) eliminates each
+//   4-subset by the cofactor combination, as the corrected Gaussian elimination does: the faithful tracking inherits
+//   the sign rule for its support planes and its generating subsets, so it misses facets and contour edges.
 // Zero tests: exact in the exact tier; in double, the paper's one tolerance EPS = 1e-6 (relative to the row's size)
 // for "tight" and for pivots, the only one the paper gives.
 #pragma once
@@ -45,9 +47,15 @@
 
 namespace fcv::ponce {
 
-enum class ProjectionAlgorithm { Gauss, GaussCorrected, Contour };
+enum class ProjectionAlgorithm { Gauss, GaussCorrected, Contour, ContourCorrected };
 inline const char* projection_name(ProjectionAlgorithm a) {
-  return a == ProjectionAlgorithm::Gauss ? "gauss" : a == ProjectionAlgorithm::GaussCorrected ? "gauss-corrected" : "contour";
+  switch (a) {
+    case ProjectionAlgorithm::Gauss: return "gauss";
+    case ProjectionAlgorithm::GaussCorrected: return "gauss-corrected";
+    case ProjectionAlgorithm::Contour: return "contour";
+    case ProjectionAlgorithm::ContourCorrected: return "contour-corrected";
+  }
+  return "?";
 }
 
 template <class T>
@@ -353,7 +361,8 @@ int affine_rank(const std::vector<std::vector<T>>& pts) {
 // Contour tracking. lp11 finds the start vertex. max_incident: vertices with more incident rows are not expanded
 // (counted in skipped_vertices; C(p, 10) subsets each).
 template <class T>
-ProjectionResult<T> project_contour(const GraspPolytope<T>& P, const LpSolve<T>& lp11, int max_incident = 20) {
+ProjectionResult<T> project_contour(const GraspPolytope<T>& P, const LpSolve<T>& lp11, bool corrected = false,
+                                    int max_incident = 20) {
   const auto t0 = std::chrono::steady_clock::now();
   ProjectionResult<T> res;
   const int d = P.d, k = P.k, n = static_cast<int>(P.rows.size());
@@ -411,7 +420,7 @@ ProjectionResult<T> project_contour(const GraspPolytope<T>& P, const LpSolve<T>&
             std::vector<Halfspace<T>> t;
             for (int x : ix) t.push_back(P.rows[static_cast<std::size_t>(x)]);
             Halfspace<T> h;
-            if (!eliminate_stepwise(t, k, h)) continue;
+            if (!(corrected ? eliminate_cofactors(t, h) : eliminate_stepwise(t, k, h))) continue;
             planes.emplace(canonical(h), h);
             std::uint64_t m = 0;
             for (int x : ix) m |= std::uint64_t(1) << x;

@@ -29,6 +29,8 @@ const std::vector<RegionAlgorithm>& region_algorithms() {
       {"ponce-projection-gauss-exact", "exact", "Gaussian elimination over Q, CGAL's exact LP"},
       {"ponce-projection-gauss-corrected-exact", "exact", "the corrected Gaussian elimination over Q"},
       {"ponce-projection-contour-exact", "exact", "contour tracking over Q"},
+      {"ponce-projection-contour-corrected", "float", "contour tracking with the cofactor combination for its support planes (fcv's correction), double"},
+      {"ponce-projection-contour-corrected-exact", "exact", "the corrected contour tracking over Q"},
       {"cdd-block-elimination", "oracle", "cddlib dd_BlockElimination, then ray-shooting redundancy removal, over GMP rationals"},
       {"cdd-vertex-projection", "oracle", "cddlib double description over GMP rationals: P's vertices, projected, their hull"},
       {"ppl-projection", "oracle", "PPL C_Polyhedron, remove_space_dimensions, minimized constraints"},
@@ -379,7 +381,7 @@ PatternResult run_pattern(const PatternInputs& in, const RegionsOptions& opt, in
   pr.sample_inside = static_cast<std::uint64_t>(std::count(truth.begin(), truth.end(), 1));
   using A = ponce::ProjectionAlgorithm;
   std::vector<ponce::Halfspace<double>> gauss_float;
-  for (const A a : {A::Gauss, A::GaussCorrected, A::Contour}) {
+  for (const A a : {A::Gauss, A::GaussCorrected, A::Contour, A::ContourCorrected}) {
     const std::string name = std::string("ponce-projection-") + ponce::projection_name(a);
     const bool need = a == A::Gauss && wanted(opt, "ponce-regions");
     if (!wanted(opt, name) && !need) continue;
@@ -395,9 +397,13 @@ PatternResult run_pattern(const PatternInputs& in, const RegionsOptions& opt, in
     sample_faults(res.facets, pts, truth, row);
     pr.projections.push_back(row);
   }
-  for (const A a : {A::Gauss, A::GaussCorrected, A::Contour}) {
+  for (const A a : {A::Gauss, A::GaussCorrected, A::Contour, A::ContourCorrected}) {
     const std::string name = std::string("ponce-projection-") + ponce::projection_name(a) + "-exact";
-    if (!wanted(opt, name)) continue;
+    // the exact contour trackings solve C(p, 10) null vectors over Q at every vertex (170 s on the tetrahedron at
+    // m = 3): run when named only
+    const bool contour = a == A::Contour || a == A::ContourCorrected;
+    if (contour ? std::find(opt.methods.begin(), opt.methods.end(), name) == opt.methods.end() : !wanted(opt, name))
+      continue;
     if (opt.progress) std::fprintf(stderr, "fcv regions: pattern %s: %s\n", pr.pattern_text.c_str(), name.c_str());
     const auto res = ex::ponce_projection_exactly(Pq, a);
     ProjectionRow row;

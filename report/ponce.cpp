@@ -51,9 +51,10 @@ const std::vector<std::string> kConcurrent = {"ponce-concurrent-closed", "ponce-
 struct RegionCase {
   const char* mesh;
   std::array<int, 4> faces;
-  unsigned m_max, block_m_max, corrected_m_max, regions_exact_m_max;
+  unsigned m_max, block_m_max, corrected_m_max, regions_exact_m_max, contour_exact_m_max;
 };
-const RegionCase kRegionCases[] = {{"tetrahedron", {0, 1, 2, 3}, 8, 4, 5, 6}, {"polyhedron-18", {6, 9, 13, 16}, 6, 6, 4, 6}};
+const RegionCase kRegionCases[] = {{"tetrahedron", {0, 1, 2, 3}, 8, 4, 5, 6, 3},
+                                   {"polyhedron-18", {6, 9, 13, 16}, 6, 6, 4, 6, 0}};
 
 CompareOptions sample_options(const ReportResult& r) {
   CompareOptions o;
@@ -108,6 +109,11 @@ void ponce_runs(const std::vector<ContactSet>& objects, const std::vector<Contac
       if (m <= c.block_m_max) o.methods.push_back("cdd-block-elimination");
       if (m <= c.corrected_m_max) o.methods.push_back("ponce-projection-gauss-corrected");
       if (m <= 4) o.methods.push_back("ponce-projection-contour");
+      if (m <= 4) o.methods.push_back("ponce-projection-contour-corrected");
+      if (m <= c.contour_exact_m_max) {  // 170 s each on the tetrahedron at m = 3 (C(p, 10) exact null vectors)
+        o.methods.push_back("ponce-projection-contour-exact");
+        o.methods.push_back("ponce-projection-contour-corrected-exact");
+      }
       if (m <= 6) o.methods.push_back("ponce-regions");
       if (m <= c.regions_exact_m_max) o.methods.push_back("ponce-regions-exact");
       r.ponce.regions.push_back(run_regions(mesh, o));
@@ -214,8 +220,9 @@ std::string fig10_times(const ReportResult& r, bool tetrahedron) {
   s += tetrahedron ? "; the paper's SPARCstation 10 in brackets): contour / Gauss is the ratio the paper reports as "
                      "2× to 34×.\n\n"
                    : ").\n\n";
-  s += "| m | Gauss total | Gauss-corrected total | contour total | fcv exact | PPL | cdd DD | cdd block |\n"
-       "|---:|---|---:|---|---:|---:|---:|---:|\n";
+  s += "| m | Gauss total | Gauss-corrected total | contour total | contour-corrected total | contour exact | "
+       "contour-corrected exact | fcv exact | PPL | cdd DD | cdd block |\n"
+       "|---:|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& rr : r.ponce.regions) {
     if (is_tetrahedron(rr) != tetrahedron) continue;
     const PatternResult& p = rr.patterns.at(0);
@@ -235,6 +242,9 @@ std::string fig10_times(const ReportResult& r, bool tetrahedron) {
     if (pr) line += " [" + std::to_string(static_cast<int>(pr->total_ge)) + "]";
     line += " | " + sec(gc) + " | " + sec(ct);
     if (ct && pr) line += " [" + std::to_string(static_cast<int>(pr->total_ct)) + "]";
+    line += " | " + sec(row_of(p, "ponce-projection-contour-corrected")) + " | " +
+            sec(row_of(p, "ponce-projection-contour-exact")) + " | " +
+            sec(row_of(p, "ponce-projection-contour-corrected-exact"));
     line += " | " + sec(row_of(p, "ponce-projection-gauss-corrected-exact")) + " | " + sec(row_of(p, "ppl-projection")) +
             " | " + sec(dd) + " | " + sec(bl) + " |\n";
     s += line;
@@ -263,8 +273,9 @@ std::string fig10_table(const ReportResult& r, bool tetrahedron) {
        "\"Gauss exact: missing\" is the faithful elimination evaluated over Q (algorithmic).\n\n"
        "| m | planes | exact | oracles | fcv exact | Gauss: combos | output | final | missing / spurious | unsafe / "
        "cons. | Gauss exact: missing | Gauss-corrected: final | missing / spurious | unsafe / cons. | contour: combos | "
-       "vertices | edges | output | final | missing / spurious |\n"
-       "|---:|---:|---:|---|---|---|---|---|---|---|---:|---:|---|---|---|---|---|---|---|---|\n";
+       "vertices | edges | output | final | missing / spurious | contour-corrected: final | missing / spurious | "
+       "unsafe / cons. | contour exact: missing | contour-corrected exact: missing |\n"
+       "|---:|---:|---:|---|---|---|---|---|---|---|---:|---:|---|---|---|---|---|---|---|---|---|---|---|---:|---:|\n";
   for (const auto& rr : r.ponce.regions) {
     if (is_tetrahedron(rr) != tetrahedron) continue;
     const PatternResult& p = rr.patterns.at(0);
@@ -294,9 +305,20 @@ std::string fig10_table(const ReportResult& r, bool tetrahedron) {
       s += " " + u(ct->combinations) + paper(pr, &PaperRow::combos_ct) + " | " + u(ct->vertices) +
            paper(pr, &PaperRow::vertices_ct) + " | " + u(ct->edges) + paper(pr, &PaperRow::edges_ct) + " | " +
            u(ct->output) + paper(pr, &PaperRow::output_ct) + " | " + u(ct->final_size) + paper(pr, &PaperRow::final_ct) +
-           " | " + u(ct->missing) + " / " + u(ct->spurious) + " |\n";
+           " | " + u(ct->missing) + " / " + u(ct->spurious) + " |";
     else
-      s += " not run (m > 4: C(p, 10) subsets at degenerate vertices) | | | | | |\n";
+      s += " not run (m > 4: C(p, 10) subsets at degenerate vertices) | | | | | |";
+    const ProjectionRow* cc = row_of(p, "ponce-projection-contour-corrected");
+    if (cc)
+      s += " " + u(cc->final_size) + " | " + u(cc->missing) + " / " + u(cc->spurious) + " | " + u(cc->unsafe) + " / " +
+           u(cc->conservative) + " |";
+    else
+      s += " not run | | |";
+    for (const char* x : {"ponce-projection-contour-exact", "ponce-projection-contour-corrected-exact"}) {
+      const ProjectionRow* e = row_of(p, x);
+      s += " " + (e ? u(e->missing) : std::string("-")) + " |";
+    }
+    s += "\n";
   }
   return s + fig10_times(r, tetrahedron);
 }

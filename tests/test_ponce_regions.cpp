@@ -127,6 +127,33 @@ TEST(PonceProjection, FaithfulGaussianEliminationMissesFacetsInDoubleAndExactly)
   EXPECT_GT(p.sample_inside, 0u);
 }
 
+// The faithful contour tracking inherits the sign rule for its support planes and misses facets; the corrected one
+// (cofactor combinations) misses none and has no unsafe point, in double, on the tetrahedron and on polyhedron-18.
+TEST(PonceProjection, CorrectedContourTrackingMissesNoFacet) {
+  const OffMesh poly = read_off_file(std::string(FCV_SOURCE_DIR) + "/corpus/3d/meshes/polyhedron-18.off");
+  for (const bool tet : {true, false}) {
+    RegionsOptions o;
+    o.spec = {3, false, false};
+    if (!tet) o.faces = {6, 9, 13, 16};
+    o.methods = {"ponce-projection-contour", "ponce-projection-contour-corrected", "ppl-projection"};
+    o.sample = 200;
+    const RegionsResult r = run_regions(tet ? tetrahedron() : poly, o);
+    const auto& p = r.patterns.at(0);
+    const ProjectionRow *faithful = nullptr, *corrected = nullptr;
+    for (const auto& x : p.projections) {
+      if (x.name == "ponce-projection-contour") faithful = &x;
+      if (x.name == "ponce-projection-contour-corrected") corrected = &x;
+    }
+    ASSERT_TRUE(faithful && corrected) << tet;
+    EXPECT_EQ(p.reference_facets, 93u) << tet;
+    EXPECT_GT(faithful->missing, 40u) << tet;
+    EXPECT_GT(faithful->unsafe, 0u) << tet;
+    EXPECT_EQ(corrected->missing, 0u) << tet;
+    EXPECT_EQ(corrected->unsafe, 0u) << tet;
+    EXPECT_LE(corrected->spurious, 2u) << tet;  // near-duplicate planes in double
+  }
+}
+
 std::vector<std::vector<Q>> canonical_of(const std::vector<ponce::Halfspace<Q>>& hs) {
   std::vector<std::vector<Q>> c;
   for (const auto& h : hs) c.push_back(orc::canonical_row(h.a, h.b));
