@@ -53,7 +53,7 @@ bool write_all(int fd, const std::string& s) {
 }
 
 // In the child: solve the dual program, min Σ y_i (−b_i) over y ≥ 0 with Σ y_i a_i = c, and write "optimal\n", the
-// multipliers of its n equality rows (the primal point, up to QSopt_ex's sign convention) one per line, then
+// multipliers of its n equality rows (QSopt_ex's pi: the primal point x itself) one per line, then
 // "i y_i" for the nonzero y; anything else writes nothing. The dual has n rows where the primal has m: QSopt_ex's
 // basis is n × n, which is what makes its rational phase cheap on thousands of rows. Never returns.
 [[noreturn]] void child_solve(int fd, const std::vector<ponce::Halfspace<mpq_class>>& rows,
@@ -177,12 +177,7 @@ bool ponce_lp_certified(const std::vector<ponce::Halfspace<mpq_class>>& rows, co
 ponce::LpAnswer<mpq_class> ponce_lp_qsopt(const std::vector<ponce::Halfspace<mpq_class>>& rows,
                                           const std::vector<mpq_class>& c, LpFilterStats* stats) {
   std::vector<mpq_class> x, y;
-  bool ok = qsopt_solve(rows, c, x, y);
-  if (ok && !ponce_lp_certified(rows, c, x, y)) {  // the equality rows' multipliers, in the other sign convention
-    for (auto& v : x) v = -v;
-    ok = ponce_lp_certified(rows, c, x, y);
-  }
-  if (ok) {
+  if (qsopt_solve(rows, c, x, y) && ponce_lp_certified(rows, c, x, y)) {
     if (stats) ++stats->certified;
     ponce::LpAnswer<mpq_class> a;
     a.status = ponce::LpAnswer<mpq_class>::Optimal;

@@ -96,14 +96,10 @@ std::uint64_t enumerate_batches(const Method& m, const ContactSet& cs, bool prog
 
 EnumerateCounts enumerate_fc(const Method& m, const ContactSet& cs, Shard shard, bool progress, const Write& write) {
   EnumerateCounts c;
-  const Write counted = [&](const Quad& q) {
-    ++c.fc;
-    write(q);
-  };
   if (m.enumerate) {
-    enumerate_stream(m, cs, progress, shard, counted);
+    enumerate_stream(m, cs, progress, shard, write);
   } else if (!m.decide_all || !shard.all()) {
-    c.undecided = enumerate_batches(m, cs, progress, shard, counted);
+    c.undecided = enumerate_batches(m, cs, progress, shard, write);
   } else {
     const BitVec v = run_method(m, cs, progress);
     const auto n = static_cast<std::uint32_t>(cs.size());
@@ -111,7 +107,7 @@ EnumerateCounts enumerate_fc(const Method& m, const ContactSet& cs, Shard shard,
       for (std::uint32_t j = i + 1; j < n; ++j)
         for (std::uint32_t k = j + 1; k < n; ++k)
           for (std::uint32_t l = k + 1; l < n; ++l)
-            if (v.get(quad_rank(Quad{i, j, k, l}))) counted(Quad{i, j, k, l});
+            if (v.get(quad_rank(Quad{i, j, k, l}))) write(Quad{i, j, k, l});
   }
   return c;
 }

@@ -14,7 +14,7 @@
 namespace fcv {
 
 struct EnumerateCounts {
-  std::uint64_t fc = 0, undecided = 0;  // undecided: failed or without a certified answer
+  std::uint64_t undecided = 0;  // failed or without a certified answer (the FC ones are the caller's to count)
 };
 
 // Three paths, one order: a method's own streaming enumeration (FINDINTS), its whole-set bit vector, or batches

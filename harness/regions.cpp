@@ -206,9 +206,10 @@ void sample_faults(const std::vector<ponce::Halfspace<T>>& facets, const std::ve
   }
 }
 
-bool wanted(const RegionsOptions& opt, const std::string& name) {
-  return opt.methods.empty() || std::find(opt.methods.begin(), opt.methods.end(), name) != opt.methods.end();
+bool named(const RegionsOptions& opt, const std::string& name) {
+  return std::find(opt.methods.begin(), opt.methods.end(), name) != opt.methods.end();
 }
+bool wanted(const RegionsOptions& opt, const std::string& name) { return opt.methods.empty() || named(opt, name); }
 
 template <class T>
 void copy_stats(const ponce::ProjectionResult<T>& p, ProjectionRow& row) {
@@ -402,8 +403,7 @@ PatternResult run_pattern(const PatternInputs& in, const RegionsOptions& opt, in
     // the exact contour trackings solve C(p, 10) null vectors over Q at every vertex (170 s on the tetrahedron at
     // m = 3): run when named only
     const bool contour = a == A::Contour || a == A::ContourCorrected;
-    if (contour ? std::find(opt.methods.begin(), opt.methods.end(), name) == opt.methods.end() : !wanted(opt, name))
-      continue;
+    if (!(contour ? named(opt, name) : wanted(opt, name))) continue;
     if (opt.progress) std::fprintf(stderr, "fcv regions: pattern %s: %s\n", pr.pattern_text.c_str(), name.c_str());
     const auto res = ex::ponce_projection_exactly(Pq, a);
     ProjectionRow row;
