@@ -47,13 +47,14 @@
 
 namespace fcv::ponce {
 
-enum class ProjectionAlgorithm { Gauss, GaussCorrected, Contour, ContourCorrected };
+enum class ProjectionAlgorithm { Gauss, GaussCorrected, Contour, ContourCorrected, ContourPerturbed };
 inline const char* projection_name(ProjectionAlgorithm a) {
   switch (a) {
     case ProjectionAlgorithm::Gauss: return "gauss";
     case ProjectionAlgorithm::GaussCorrected: return "gauss-corrected";
     case ProjectionAlgorithm::Contour: return "contour";
     case ProjectionAlgorithm::ContourCorrected: return "contour-corrected";
+    case ProjectionAlgorithm::ContourPerturbed: return "contour-perturbed";  // algo/ponce_contour_perturbed.hpp
   }
   return "?";
 }
@@ -358,6 +359,59 @@ int affine_rank(const std::vector<std::vector<T>>& pts) {
   return rank;
 }
 
+// The support planes through a vertex or basis with rows H (§4.1.2): its vertical rows, and each 4-subset of its
+// non-vertical rows that `eliminate(ix, h)` turns into a plane h (added to `planes`). Returns the generating sets as
+// bit masks (a vertical row alone, or the four rows); `combos` counts the 4-subsets.
+template <class T, class Eliminate>
+std::vector<std::uint64_t> generating_sets(const GraspPolytope<T>& P, const std::vector<int>& H,
+                                           std::map<std::vector<T>, Halfspace<T>>& planes, std::uint64_t& combos,
+                                           const Eliminate& eliminate) {
+  std::vector<std::uint64_t> gen;
+  std::vector<int> nv;
+  for (int i : H)
+    if (!P.vertical[static_cast<std::size_t>(i)]) nv.push_back(i);
+    else {
+      const Halfspace<T> h = drop_first(P.rows[static_cast<std::size_t>(i)], P.k);
+      planes.emplace(canonical(h), h);
+      gen.push_back(std::uint64_t(1) << i);
+    }
+  const int q = static_cast<int>(nv.size());
+  for (int a = 0; a < q; ++a)
+    for (int b = a + 1; b < q; ++b)
+      for (int e = b + 1; e < q; ++e)
+        for (int f = e + 1; f < q; ++f) {
+          ++combos;
+          const int ix[4] = {nv[static_cast<std::size_t>(a)], nv[static_cast<std::size_t>(b)], nv[static_cast<std::size_t>(e)],
+                             nv[static_cast<std::size_t>(f)]};
+          Halfspace<T> h;
+          if (!eliminate(ix, h)) continue;
+          if (!h.a.empty()) planes.emplace(canonical(h), h);
+          std::uint64_t m = 0;
+          for (int x : ix) m |= std::uint64_t(1) << x;
+          gen.push_back(m);
+        }
+  return gen;
+}
+
+// The contour trackings' output and final step (§4.1.2): the support planes found, and among them the facets, those
+// on which the projected vertices of P span 7 dimensions.
+template <class T>
+void contour_final(const std::map<std::vector<T>, Halfspace<T>>& planes, const std::map<std::uint64_t, std::vector<T>>& vertex,
+                   int d, int k, std::chrono::steady_clock::time_point t0, ProjectionResult<T>& res) {
+  for (const auto& [key, h] : planes) res.output.push_back(h);
+  res.projection_seconds = seconds_since(t0);
+  std::vector<std::vector<T>> proj;
+  for (const auto& [m, x] : vertex) proj.push_back(std::vector<T>(x.begin() + k, x.end()));
+  for (const auto& h : res.output) {
+    const T sc = row_scale(h);
+    std::vector<std::vector<T>> on;
+    for (const auto& y : proj)
+      if (is_zero(value_at(h, y), sc)) on.push_back(y);
+    if (affine_rank(on) >= d - k - 1) res.facets.push_back(h);
+  }
+  res.total_seconds = seconds_since(t0);
+}
+
 // Contour tracking. lp11 finds the start vertex. max_incident: vertices with more incident rows are not expanded
 // (counted in skipped_vertices; C(p, 10) subsets each).
 template <class T>
@@ -400,32 +454,12 @@ ProjectionResult<T> project_contour(const GraspPolytope<T>& P, const LpSolve<T>&
       ++res.skipped_vertices;
       continue;
     }
-    std::vector<std::uint64_t> gen;  // generating 4-subsets and vertical rows (as masks)
-    std::vector<int> nv;
-    for (int i : H)
-      if (!P.vertical[static_cast<std::size_t>(i)]) nv.push_back(i);
-      else {
-        const Halfspace<T> h = drop_first(P.rows[static_cast<std::size_t>(i)], k);
-        planes.emplace(canonical(h), h);
-        gen.push_back(std::uint64_t(1) << i);
-      }
-    const int q = static_cast<int>(nv.size());
-    for (int a = 0; a < q; ++a)
-      for (int b = a + 1; b < q; ++b)
-        for (int e = b + 1; e < q; ++e)
-          for (int f = e + 1; f < q; ++f) {
-            ++res.combinations;
-            const int ix[4] = {nv[static_cast<std::size_t>(a)], nv[static_cast<std::size_t>(b)], nv[static_cast<std::size_t>(e)],
-                               nv[static_cast<std::size_t>(f)]};
-            std::vector<Halfspace<T>> t;
-            for (int x : ix) t.push_back(P.rows[static_cast<std::size_t>(x)]);
-            Halfspace<T> h;
-            if (!(corrected ? eliminate_cofactors(t, h) : eliminate_stepwise(t, k, h))) continue;
-            planes.emplace(canonical(h), h);
-            std::uint64_t m = 0;
-            for (int x : ix) m |= std::uint64_t(1) << x;
-            gen.push_back(m);
-          }
+    const std::vector<std::uint64_t> gen =
+        generating_sets(P, H, planes, res.combinations, [&](const int (&ix)[4], Halfspace<T>& h) {
+          std::vector<Halfspace<T>> t;
+          for (int x : ix) t.push_back(P.rows[static_cast<std::size_t>(x)]);
+          return corrected ? eliminate_cofactors(t, h) : eliminate_stepwise(t, k, h);
+        });
     // every (d − 1)-subset of H containing a generator spans a contour edge when its direction is feasible
     const int p = static_cast<int>(H.size());
     std::vector<int> sel(static_cast<std::size_t>(d - 1));
@@ -488,19 +522,7 @@ ProjectionResult<T> project_contour(const GraspPolytope<T>& P, const LpSolve<T>&
   }
   res.vertices = vertex.size();
   res.edges = edges.size();
-  for (const auto& [key, h] : planes) res.output.push_back(h);
-  res.projection_seconds = seconds_since(t0);
-  // final: a support plane is a facet when its projected vertices span 7 dimensions
-  std::vector<std::vector<T>> proj;
-  for (const auto& [m, x] : vertex) proj.push_back(std::vector<T>(x.begin() + k, x.end()));
-  for (const auto& h : res.output) {
-    const T sc = row_scale(h);
-    std::vector<std::vector<T>> on;
-    for (const auto& y : proj)
-      if (is_zero(value_at(h, y), sc)) on.push_back(y);
-    if (affine_rank(on) >= d - k - 1) res.facets.push_back(h);
-  }
-  res.total_seconds = seconds_since(t0);
+  contour_final(planes, vertex, d, k, t0, res);
   return res;
 }
 

@@ -4,6 +4,7 @@
 //      step by Clarkson's method) vs cddlib's exact block elimination (dd_BlockElimination over GMP, then
 //      dd_RedundantRowsViaShooting, oracle/projection_cdd.cpp) on the same system — goal ≤ 1×; cddlib's double description beside it;
 //   2. the float contour tracking vs the float Gaussian elimination (faithful, double) — the paper reports 2× to 34×;
+//      2b. the same with the perturbed contour tracking (fcv's reading, which passes the degenerate vertices, m = 3…M);
 //   3. the exact concurrent-grasp test (`ponce-concurrent-open-exact`) per grasp vs `complete` per grasp, on the
 //      same sampled grasps of the 3D corpus.
 //   usage: fcv_bench_ponce [--m-max M] [--block-m-max B] [--grasps K]
@@ -89,20 +90,28 @@ int main(int argc, char** argv) {
   }
   std::printf("goal: fcv's exact projection <= 1x cddlib's block elimination (the 'vs block' column)\n\n");
 
+  // contour / Gauss in double on the same system, m = 3…last
+  auto contour_vs_gauss = [&](ponce::ProjectionAlgorithm a, int last) {
+    for (int m = 3; m <= last; ++m) {
+      const auto P = ponce::grasp_polytope<double>(faces, mu, {m, false, false}, 0);
+      double t0 = now_s();
+      (void)flt::ponce_projection(P, ponce::ProjectionAlgorithm::Gauss);
+      const double tg = now_s() - t0;
+      t0 = now_s();
+      const auto ct = flt::ponce_projection(P, a);
+      const double tc = now_s() - t0;
+      std::printf("%3d %12.4f %12.4f %9.2fx %10llu\n", m, tg, tc, tc / tg, (unsigned long long)ct.vertices);
+    }
+  };
   std::printf("2. float contour tracking vs float Gaussian elimination (faithful, double; seconds)\n");
   std::printf("%3s %12s %12s %10s %10s\n", "m", "Gauss", "contour", "ratio", "vertices");
-  for (int m = 3; m <= std::min(m_max, 4); ++m) {
-    const auto P = ponce::grasp_polytope<double>(faces, mu, {m, false, false}, 0);
-    double t0 = now_s();
-    (void)flt::ponce_projection(P, ponce::ProjectionAlgorithm::Gauss);
-    const double tg = now_s() - t0;
-    t0 = now_s();
-    const auto ct = flt::ponce_projection(P, ponce::ProjectionAlgorithm::Contour);
-    const double tc = now_s() - t0;
-    std::printf("%3d %12.4f %12.4f %9.2fx %10llu\n", m, tg, tc, tc / tg, (unsigned long long)ct.vertices);
-  }
+  contour_vs_gauss(ponce::ProjectionAlgorithm::Contour, std::min(m_max, 4));
   std::printf("(m >= 5: the contour tracking stops at its first vertex, more than 20 incident rows; see docs/ponce.md)\n");
-  std::printf("the paper: Gauss / contour from 2x to 34x (contour faster); here 'ratio' = contour / Gauss\n\n");
+  std::printf("the paper: Gauss / contour from 2x to 34x (contour faster); here 'ratio' = contour / Gauss\n");
+  std::printf("2b. the perturbed contour tracking (fcv's reading, double) vs the same Gaussian elimination\n");
+  std::printf("%3s %12s %12s %10s %10s\n", "m", "Gauss", "perturbed", "ratio", "bases");
+  contour_vs_gauss(ponce::ProjectionAlgorithm::ContourPerturbed, m_max);
+  std::printf("\n");
 
   std::printf("3. exact concurrent-grasp test vs complete, per grasp (microseconds)\n");
   std::printf("%-14s %8s %16s %14s %10s\n", "solid", "grasps", "concurrent-exact", "complete", "ratio");

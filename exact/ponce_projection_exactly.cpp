@@ -1,10 +1,12 @@
-// exact/ponce_projection_exactly.cpp — `ponce-projection-gauss-exact`, `-gauss-corrected-exact`, `-contour-exact`
-// and `-contour-corrected-exact`: seed 004 §3.2's two projection algorithms (algo/ponce_projection.hpp) evaluated over GMP
+// exact/ponce_projection_exactly.cpp — `ponce-projection-gauss-exact`, `-gauss-corrected-exact`, `-contour-exact`,
+// `-contour-corrected-exact` and `-contour-perturbed-exact`: seed 004 §3.2's two projection algorithms
+// (algo/ponce_projection.hpp, algo/ponce_contour_perturbed.hpp) evaluated over GMP
 // rationals on the exact polytope (model/grasp_polytope.hpp from the mesh's doubles and the double pyramid), every
 // zero test exact. Every linear program is decided over Q: GLPK in double proposes a basis that is certified exactly,
 // CGAL's exact solver otherwise (exact/ponce_lp_filtered.cpp); the final step of the elimination is the same
 // predicate decided by Clarkson's method (exact/ponce_irredundant.cpp).
 #include "exact/ponce.hpp"
+#include "algo/ponce_contour_perturbed.hpp"
 #include <chrono>
 #include <cstdio>
 #include "exact/ponce_lp_exact.hpp"
@@ -68,6 +70,7 @@ ponce::ProjectionResult<mpq_class> ponce_projection_exactly(const ponce::GraspPo
                                                             ponce::ProjectionAlgorithm a) {
   const ponce::LpSolve<mpq_class> lp = [](const std::vector<ponce::Halfspace<mpq_class>>& rows,
                                           const std::vector<mpq_class>& c) { return ponce_lp_filtered(rows, c); };
+  if (a == ponce::ProjectionAlgorithm::ContourPerturbed) return ponce::project_contour_perturbed<mpq_class>(P, lp);
   if (a == ponce::ProjectionAlgorithm::Contour || a == ponce::ProjectionAlgorithm::ContourCorrected)
     return ponce::project_contour<mpq_class>(P, lp, a == ponce::ProjectionAlgorithm::ContourCorrected);
   const ponce::FinalStep<mpq_class> final_step = [](const std::vector<ponce::Halfspace<mpq_class>>& cand) {

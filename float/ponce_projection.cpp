@@ -1,9 +1,11 @@
 // float/ponce_projection.cpp — `ponce-projection-gauss`, `ponce-projection-gauss-corrected`,
-// `ponce-projection-contour` and `ponce-projection-contour-corrected` in IEEE double: seed 004 §3.2's two projection algorithms (algo/ponce_projection.hpp) on
+// `ponce-projection-contour`, `ponce-projection-contour-corrected` and `ponce-projection-contour-perturbed` in IEEE
+// double: seed 004 §3.2's two projection algorithms (algo/ponce_projection.hpp, algo/ponce_contour_perturbed.hpp) on
 // the concurrent-grasp polytope (model/grasp_polytope.hpp, built in double), every linear program solved by the
 // paper's routine (algo/dantzig_simplex.hpp, EPS = 1e-6). Contract: the projection of the polytope onto the face
 // parameters (its canonical facet set), judged against the exact projection and the cddlib/PPL oracles.
 #include "algo/dantzig_simplex.hpp"
+#include "algo/ponce_contour_perturbed.hpp"
 #include "float/ponce.hpp"
 
 namespace fcv::flt {
@@ -38,6 +40,7 @@ ponce::LpAnswer<double> lp_nr(const std::vector<ponce::Halfspace<double>>& rows,
 
 ponce::ProjectionResult<double> ponce_projection(const ponce::GraspPolytope<double>& P, ponce::ProjectionAlgorithm a) {
   const ponce::LpSolve<double> lp = lp_nr;
+  if (a == ponce::ProjectionAlgorithm::ContourPerturbed) return ponce::project_contour_perturbed<double>(P, lp);
   if (a == ponce::ProjectionAlgorithm::Contour || a == ponce::ProjectionAlgorithm::ContourCorrected)
     return ponce::project_contour<double>(P, lp, a == ponce::ProjectionAlgorithm::ContourCorrected);
   return ponce::project_gaussian<double>(P, a == ponce::ProjectionAlgorithm::GaussCorrected, lp, lp);

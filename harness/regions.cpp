@@ -31,9 +31,11 @@ const std::vector<RegionAlgorithm>& region_algorithms() {
       {"ponce-projection-contour-exact", "exact", "contour tracking over Q"},
       {"ponce-projection-contour-corrected", "float", "contour tracking with the cofactor combination for its support planes (fcv's correction), double"},
       {"ponce-projection-contour-corrected-exact", "exact", "the corrected contour tracking over Q"},
+      {"ponce-projection-contour-perturbed", "float", "contour tracking by bases of the symbolically perturbed polytope, cofactor support planes (fcv's reading of §4.1's refinement), double"},
+      {"ponce-projection-contour-perturbed-exact", "exact", "the perturbed contour tracking over Q"},
       {"cdd-block-elimination", "oracle", "cddlib dd_BlockElimination, then ray-shooting redundancy removal, over GMP rationals"},
       {"cdd-vertex-projection", "oracle", "cddlib double description over GMP rationals: P's vertices, projected, their hull"},
-      {"ppl-projection", "oracle", "PPL C_Polyhedron, remove_space_dimensions, minimized constraints"},
+      {"ppl-projection", "oracle", "PPL C_Polyhedron: remove_space_dimensions, or the projection cone's rays; minimized constraints"},
       {"ponce-regions", "float", "seed 004 §3.3 LP (18 variables, (2') at the 256 box vertices, (5), (6)) on ponce-projection-gauss, Dantzig simplex"},
       {"ponce-regions-exact", "exact", "the same LP over Q on the oracles' exact projection, QSopt_ex on its dual, certified over Q"},
   };
@@ -265,6 +267,7 @@ RegionRow float_region(const std::vector<ponce::Halfspace<double>>& facets, cons
   const auto lp = ponce::region_lp<double>(facets, ponce::face_frames<double>(faces), {gp[0].get_d(), gp[1].get_d(), gp[2].get_d()});
   row.box_rows = lp.box_rows;
   const auto a = flt::ponce_lp(lp.rows, ponce::region_objective<double>(opt.wu, opt.wv));
+  row.solver = "dantzig";
   row.status = lp_status(static_cast<int>(a.status));
   if (a.status == ponce::LpAnswer<double>::Optimal) {
     row.value = a.value;
@@ -288,7 +291,9 @@ RegionRow exact_region(const orc::Canonical& facets, const std::array<ponce::Fac
   row.box_rows = lp.box_rows;
   // QSopt_ex's exact simplex, its optimum certified over Q (CGAL's solver otherwise): docs/ponce.md §Independent
   // contact regions
-  const auto a = ex::ponce_lp_qsopt(lp.rows, ponce::region_objective<Q>(exact_q(opt.wu), exact_q(opt.wv)));
+  ex::LpFilterStats stats;
+  const auto a = ex::ponce_lp_qsopt(lp.rows, ponce::region_objective<Q>(exact_q(opt.wu), exact_q(opt.wv)), &stats);
+  row.solver = stats.certified ? "qsopt-certified" : "cgal";
   row.status = lp_status(static_cast<int>(a.status));
   if (a.status == ponce::LpAnswer<Q>::Optimal) {
     row.value = a.value.get_d();
@@ -306,45 +311,66 @@ struct PatternInputs {
   std::array<Q, 3> gp;
 };
 
-// The reference is PPL's projection (it also gives the vertices of the sample), or cddlib's double description when
-// PPL fails. cddlib's double description always runs beside it (seconds, or it declines a large P); its block
-// elimination runs when in the method set (its redundancy removal is exact LPs over GMP: seconds to minutes).
+// The oracles that run are those in the method set (all three by default; PPL and cddlib's double description when it
+// names none). The reference is the first of them that answered, in the order PPL's projection (it also gives the
+// vertices of the sample), cddlib's double description (vertices too; it declines a large P), cddlib's block
+// elimination (no vertices: no sample). So a run that names only the block elimination (polyhedron-18 at m = 7, 8,
+// where PPL takes hours) is judged by it alone.
 void run_oracles(const ponce::GraspPolytope<Q>& Pq, const RegionsOptions& opt, PatternResult& pr,
                  orc::Canonical& reference, std::vector<std::vector<Q>>& points) {
-  const orc::ProjectionOracle ppl = orc::project_ppl(Pq);  // always: the reference
-  if (opt.progress) std::fprintf(stderr, "fcv regions: pattern %s: cdd-vertex-projection\n", pr.pattern_text.c_str());
-  const orc::ProjectionOracle cddv = orc::project_cdd_vertices(Pq);
-  const bool want_block = wanted(opt, "cdd-block-elimination");
-  orc::ProjectionOracle block;
+  orc::ProjectionOracle ppl, cddv, block;
+  // a method set that names no oracle is judged by PPL and cddlib's double description, as the default set is
+  const bool none = !named(opt, "ppl-projection") && !named(opt, "cdd-vertex-projection") && !named(opt, "cdd-block-elimination");
+  const bool want_ppl = none || wanted(opt, "ppl-projection"), want_cddv = none || wanted(opt, "cdd-vertex-projection"),
+             want_block = wanted(opt, "cdd-block-elimination");
+  if (want_ppl) {
+    if (opt.progress) std::fprintf(stderr, "fcv regions: pattern %s: ppl-projection\n", pr.pattern_text.c_str());
+    ppl = orc::project_ppl(Pq);
+  }
+  if (want_cddv) {
+    if (opt.progress) std::fprintf(stderr, "fcv regions: pattern %s: cdd-vertex-projection\n", pr.pattern_text.c_str());
+    cddv = orc::project_cdd_vertices(Pq);
+  }
   if (want_block) {
     if (opt.progress) std::fprintf(stderr, "fcv regions: pattern %s: cdd-block-elimination\n", pr.pattern_text.c_str());
     block = orc::project_cdd(Pq);
   }
-  const orc::ProjectionOracle& ref = ppl.ok ? ppl : cddv;
-  reference = ref.facets;
-  pr.reference_oracle = ppl.ok ? "ppl-projection" : "cdd-vertex-projection";
-  pr.reference_facets = reference.size();
-  pr.reference_equalities = ref.equalities;
-  pr.oracles_agree = ppl.ok;
-  for (const auto& [name, o] : {std::pair<const char*, const orc::ProjectionOracle*>{"cdd-vertex-projection", &cddv},
-                                {"cdd-block-elimination", want_block ? &block : nullptr}}) {
-    if (!o) continue;
+  const std::array<std::pair<const char*, const orc::ProjectionOracle*>, 3> all = {
+      {{"ppl-projection", want_ppl ? &ppl : nullptr},
+       {"cdd-vertex-projection", want_cddv ? &cddv : nullptr},
+       {"cdd-block-elimination", want_block ? &block : nullptr}}};
+  const orc::ProjectionOracle* ref = nullptr;
+  for (const auto& [name, o] : all) {
+    if (!o || o->not_run) continue;
+    if (!ref && o->ok) {
+      ref = o;
+      pr.reference_oracle = name;
+    } else if (pr.reference_error.empty() && !o->ok) {
+      pr.reference_error = std::string(name) + ": " + o->error;
+    }
+  }
+  if (ref) {
+    reference = ref->facets;
+    pr.reference_facets = reference.size();
+    pr.reference_equalities = ref->equalities;
+    points = ref->points;
+  } else if (pr.reference_error.empty()) {
+    pr.reference_error = "no projection oracle in the method set ran";
+  }
+  pr.oracles_agree = ref != nullptr;
+  for (const auto& [name, o] : all) {
+    if (!o || o == ref) continue;
     if (o->not_run) {
       pr.not_run.push_back(name);
       continue;
     }
     pr.compared.push_back(name);
-    pr.oracles_agree = pr.oracles_agree && o->ok && o->facets == ppl.facets && o->equalities == ppl.equalities;
+    pr.oracles_agree = pr.oracles_agree && o->ok && o->facets == ref->facets && o->equalities == ref->equalities;
   }
   pr.oracles_agree = pr.oracles_agree && !pr.compared.empty();
-  pr.reference_error = !ppl.ok ? "ppl: " + ppl.error
-                       : !cddv.ok && !cddv.not_run ? "cdd: " + cddv.error
-                       : want_block && !block.ok ? "cdd block elimination: " + block.error
-                                                 : "";
-  points = ppl.ok ? ppl.points : cddv.points;
   for (const orc::ProjectionOracle* o : std::initializer_list<const orc::ProjectionOracle*>{&block, &cddv, &ppl}) {
     const char* name = o == &block ? "cdd-block-elimination" : o == &cddv ? "cdd-vertex-projection" : "ppl-projection";
-    if (!wanted(opt, name)) continue;
+    if (!wanted(opt, name)) continue;  // ran as a judge only: no row
     ProjectionRow row;
     row.name = name;
     row.tier = "oracle";
@@ -379,10 +405,11 @@ PatternResult run_pattern(const PatternInputs& in, const RegionsOptions& opt, in
   const auto pts = sample_points(verts, opt.sample, opt.seed);
   std::vector<char> truth;
   for (const auto& p : pts) truth.push_back(inside_exact(reference, p) ? 1 : 0);
+  pr.sample_points = pts.size();
   pr.sample_inside = static_cast<std::uint64_t>(std::count(truth.begin(), truth.end(), 1));
   using A = ponce::ProjectionAlgorithm;
   std::vector<ponce::Halfspace<double>> gauss_float;
-  for (const A a : {A::Gauss, A::GaussCorrected, A::Contour, A::ContourCorrected}) {
+  for (const A a : {A::Gauss, A::GaussCorrected, A::Contour, A::ContourCorrected, A::ContourPerturbed}) {
     const std::string name = std::string("ponce-projection-") + ponce::projection_name(a);
     const bool need = a == A::Gauss && wanted(opt, "ponce-regions");
     if (!wanted(opt, name) && !need) continue;
@@ -398,11 +425,11 @@ PatternResult run_pattern(const PatternInputs& in, const RegionsOptions& opt, in
     sample_faults(res.facets, pts, truth, row);
     pr.projections.push_back(row);
   }
-  for (const A a : {A::Gauss, A::GaussCorrected, A::Contour, A::ContourCorrected}) {
+  for (const A a : {A::Gauss, A::GaussCorrected, A::Contour, A::ContourCorrected, A::ContourPerturbed}) {
     const std::string name = std::string("ponce-projection-") + ponce::projection_name(a) + "-exact";
     // the exact contour trackings solve C(p, 10) null vectors over Q at every vertex (170 s on the tetrahedron at
-    // m = 3): run when named only
-    const bool contour = a == A::Contour || a == A::ContourCorrected;
+    // m = 3), or walk thousands of bases over Q (the perturbed one: 66 s at m = 5): run when named only
+    const bool contour = a == A::Contour || a == A::ContourCorrected || a == A::ContourPerturbed;
     if (!(contour ? named(opt, name) : wanted(opt, name))) continue;
     if (opt.progress) std::fprintf(stderr, "fcv regions: pattern %s: %s\n", pr.pattern_text.c_str(), name.c_str());
     const auto res = ex::ponce_projection_exactly(Pq, a);
@@ -460,6 +487,7 @@ void region_json(Json& j, const RegionRow& g, bool with_timing) {
   j.field("status", g.status);
   j.field("value", g.value);
   if (!g.value_exact.empty()) j.field("value_exact", g.value_exact);
+  j.field("solver", g.solver);
   j.key("box");
   j.begin_array();
   for (double x : g.box) j.value(x);
@@ -509,6 +537,7 @@ void regions_json(Json& j, const RegionsResult& r, bool with_timing) {
     j.field("oracles_agree", p.oracles_agree);
     if (!p.reference_error.empty()) j.field("error", p.reference_error);
     j.end_object();
+    j.field("sample_points", p.sample_points);
     j.field("sample_inside", p.sample_inside);
     j.key("projections");
     j.begin_array();
@@ -542,12 +571,12 @@ std::string regions_text(const RegionsResult& r) {
   for (const auto& p : r.patterns) {
     std::snprintf(b, sizeof b,
                   "pattern %s: %s, %llu rows (%llu cone rows); exact projection %llu facets%s, oracles (%s) %s; "
-                  "sample %zu points, %llu inside\n",
+                  "sample %llu points, %llu inside\n",
                   p.pattern_text.c_str(), p.theta_span ? "normals theta-span" : "normals do NOT theta-span",
                   (unsigned long long)p.rows, (unsigned long long)p.cone_rows, (unsigned long long)p.reference_facets,
                   p.reference_equalities ? " (not full-dimensional)" : "", oracle_list(p).c_str(),
                   p.compared.empty() ? "not compared" : p.oracles_agree ? "agree" : "DISAGREE",
-                  r.sample, (unsigned long long)p.sample_inside);
+                  (unsigned long long)p.sample_points, (unsigned long long)p.sample_inside);
     s += b;
     std::snprintf(b, sizeof b, "  %-38s %-6s %8s %8s %8s %7s %6s %7s %8s %7s %7s %9s\n", "projection", "tier", "combos",
                   "vertices", "edges", "output", "final", "missing", "spurious", "unsafe", "conserv", "seconds");
@@ -561,9 +590,10 @@ std::string regions_text(const RegionsResult& r) {
       s += b;
     }
     for (const auto& g : p.regions) {
-      std::snprintf(b, sizeof b, "  %-38s %-6s %s, value %.9g, %llu box rows, box vertices infeasible %llu / %llu\n",
-                    g.name.c_str(), g.tier.c_str(), g.status.c_str(), g.value, (unsigned long long)g.box_rows,
-                    (unsigned long long)g.vertices_infeasible, (unsigned long long)g.vertices_checked);
+      std::snprintf(b, sizeof b, "  %-38s %-6s %s (%s), value %.9g, %llu box rows, box vertices infeasible %llu / %llu\n",
+                    g.name.c_str(), g.tier.c_str(), g.status.c_str(), g.solver.c_str(), g.value,
+                    (unsigned long long)g.box_rows, (unsigned long long)g.vertices_infeasible,
+                    (unsigned long long)g.vertices_checked);
       s += b;
     }
   }

@@ -50,6 +50,8 @@ struct RegionRow {
   std::string status;            // "optimal", "infeasible", "unbounded", "not run: …"
   double value = 0;              // the optimum (the rank), as a double
   std::string value_exact;       // the exact optimum ("" for float)
+  std::string solver;            // whose answer this is: "dantzig" (float), "qsopt-certified" or "cgal" (exact: QSopt_ex's
+                                 // certificate failed, or it found no optimum, and CGAL's solver answered)
   std::array<double, 16> box{};  // a1−, a1+, b1−, b1+, …
   std::uint64_t box_rows = 0;    // Table 1 "Final Convex Size"
   std::uint64_t vertices_checked = 0, vertices_infeasible = 0;  // the 256 box vertices against (2), exactly
@@ -62,11 +64,13 @@ struct PatternResult {
   bool theta_span = false;   // the faces' pyramids θ-positively span (exact)
   std::uint64_t rows = 0, cone_rows = 0;
   std::uint64_t reference_facets = 0, reference_equalities = 0;
-  std::string reference_oracle;        // ppl-projection, or cdd-vertex-projection when PPL failed
-  std::vector<std::string> compared;   // the cddlib routes that ran beside PPL and were compared with it
-  std::vector<std::string> not_run;    // the cddlib routes that declined this system (their rows say why)
-  bool oracles_agree = false;          // at least one route was compared, and each gave PPL's facet set
+  std::string reference_oracle;        // the first oracle of the method set that answered: ppl-projection,
+                                       // cdd-vertex-projection, cdd-block-elimination (harness/regions.cpp)
+  std::vector<std::string> compared;   // the other oracles that ran and were compared with the reference
+  std::vector<std::string> not_run;    // the oracles that declined this system (their rows say why)
+  bool oracles_agree = false;          // at least one oracle was compared, and each gave the reference's facet set
   std::string reference_error;
+  std::uint64_t sample_points = 0;  // points of the region sample: 0 when the reference has no vertices (block elimination)
   std::uint64_t sample_inside = 0;  // sample points inside the exact region
   std::vector<ProjectionRow> projections;
   std::vector<RegionRow> regions;

@@ -51,10 +51,12 @@ const std::vector<std::string> kConcurrent = {"ponce-concurrent-closed", "ponce-
 struct RegionCase {
   const char* mesh;
   std::array<int, 4> faces;
-  unsigned m_max, block_m_max, corrected_m_max, regions_exact_m_max, contour_exact_m_max;
+  unsigned m_max, block_m_max, corrected_m_max, regions_exact_m_max, contour_exact_m_max, perturbed_exact_m_max;
 };
-const RegionCase kRegionCases[] = {{"tetrahedron", {0, 1, 2, 3}, 8, 4, 5, 6, 3},
-                                   {"polyhedron-18", {6, 9, 13, 16}, 6, 6, 4, 6, 0}};
+// The perturbed tracking over Q visits every basis of the perturbed polytope's contour (15,000 on the tetrahedron at
+// m = 5, 66 s; 3,000 on polyhedron-18 at m = 3, 41 s, its numbers larger): m ≤ 5 and m = 3.
+const RegionCase kRegionCases[] = {{"tetrahedron", {0, 1, 2, 3}, 8, 4, 5, 6, 3, 5},
+                                   {"polyhedron-18", {6, 9, 13, 16}, 6, 6, 4, 6, 0, 3}};
 
 CompareOptions sample_options(const ReportResult& r) {
   CompareOptions o;
@@ -110,6 +112,8 @@ void ponce_runs(const std::vector<ContactSet>& objects, const std::vector<Contac
       if (m <= c.corrected_m_max) o.methods.push_back("ponce-projection-gauss-corrected");
       if (m <= 4) o.methods.push_back("ponce-projection-contour");
       if (m <= 4) o.methods.push_back("ponce-projection-contour-corrected");
+      o.methods.push_back("ponce-projection-contour-perturbed");  // every m: seconds in double
+      if (m <= c.perturbed_exact_m_max) o.methods.push_back("ponce-projection-contour-perturbed-exact");
       if (m <= c.contour_exact_m_max) {  // 170 s each on the tetrahedron at m = 3 (C(p, 10) exact null vectors)
         o.methods.push_back("ponce-projection-contour-exact");
         o.methods.push_back("ponce-projection-contour-corrected-exact");
@@ -252,6 +256,49 @@ std::string fig10_times(const ReportResult& r, bool tetrahedron) {
   return s;
 }
 
+// Fig. 10(c) by the perturbed contour tracking (algo/ponce_contour_perturbed.hpp), which passes the degenerate
+// vertices where the printed tracking stops (m ≥ 5): in double for every m, over Q where the report runs it.
+std::string fig10_perturbed(const ReportResult& r, bool tetrahedron) {
+  std::string s;
+  bool any = false;
+  for (const auto& rr : r.ponce.regions)
+    any = any || (is_tetrahedron(rr) == tetrahedron && row_of(rr.patterns.at(0), "ponce-projection-contour-perturbed"));
+  if (!any) return s;
+  s += "\nFig. 10(c) by the perturbed contour tracking (`ponce-projection-contour-perturbed`, fcv's reading of "
+       "§4.1's refinement: the rows' constants perturbed symbolically, the polytope walked by bases, cofactor support "
+       "planes; docs/ponce.md §Projection). Vertices are the bases visited (the perturbed polytope's vertices), edges "
+       "the contour edges between them";
+  s += tetrahedron ? "; the paper's Fig. 10(c) in brackets.\n\n" : ".\n\n";
+  s += "| m | combos | vertices | edges | output | final | missing / spurious | unsafe / cons. | exact: vertices | "
+       "final | missing / spurious |";
+  s += r.opt.timing ? " seconds | exact seconds |\n|---:|---|---|---|---|---|---|---|---:|---:|---|---:|---:|\n"
+                    : "\n|---:|---|---|---|---|---|---|---|---:|---:|---|\n";
+  char b[64];
+  for (const auto& rr : r.ponce.regions) {
+    if (is_tetrahedron(rr) != tetrahedron) continue;
+    const PatternResult& p = rr.patterns.at(0);
+    const ProjectionRow* f = row_of(p, "ponce-projection-contour-perturbed");
+    if (!f) continue;
+    const ProjectionRow* e = row_of(p, "ponce-projection-contour-perturbed-exact");
+    const PaperRow* pr = tetrahedron ? paper_row(rr.spec.m) : nullptr;
+    s += "| " + std::to_string(rr.spec.m) + " | " + u(f->combinations) + paper(pr, &PaperRow::combos_ct) + " | " +
+         u(f->vertices) + paper(pr, &PaperRow::vertices_ct) + " | " + u(f->edges) + paper(pr, &PaperRow::edges_ct) +
+         " | " + u(f->output) + paper(pr, &PaperRow::output_ct) + " | " + u(f->final_size) +
+         paper(pr, &PaperRow::final_ct) + " | " + u(f->missing) + " / " + u(f->spurious) + " | " + u(f->unsafe) +
+         " / " + u(f->conservative) + " | ";
+    s += e ? u(e->vertices) + " | " + u(e->final_size) + " | " + u(e->missing) + " / " + u(e->spurious) + " |"
+           : std::string("not run | | |");
+    if (r.opt.timing) {
+      std::snprintf(b, sizeof b, " %.3f |", f->total_seconds);
+      s += b;
+      if (e) std::snprintf(b, sizeof b, " %.3f |", e->total_seconds);
+      s += e ? std::string(b) : std::string(" - |");
+    }
+    s += "\n";
+  }
+  return s;
+}
+
 std::string fig10_table(const ReportResult& r, bool tetrahedron) {
   std::string s;
   const RegionsResult* first = nullptr;
@@ -320,7 +367,7 @@ std::string fig10_table(const ReportResult& r, bool tetrahedron) {
     }
     s += "\n";
   }
-  return s + fig10_times(r, tetrahedron);
+  return s + fig10_times(r, tetrahedron) + fig10_perturbed(r, tetrahedron);
 }
 
 std::string fig10(const ReportResult& r) { return fig10_table(r, true) + fig10_table(r, false); }
@@ -331,11 +378,12 @@ std::string table1(const ReportResult& r) {
   s += "\n### Table 1: the grasp-region polytope\n\nThe 18-variable LP of §3.3 (weights ½, ½): (2') written at the "
        "256 box vertices, one row per choice of ends of the parameters a facet involves. `ponce-regions` runs the "
        "paper's Dantzig simplex on the faithful projection (`ponce-projection-gauss`); `ponce-regions-exact` solves "
-       "the same LP exactly on the exact projection (QSopt_ex on its dual, the optimum certified over Q; "
-       "docs/ponce.md §Independent contact regions). Every box vertex is checked exactly "
+       "the same LP exactly on the exact projection (QSopt_ex on its dual, the optimum certified over Q, CGAL's "
+       "solver when the certificate fails: the solver column says which answered; docs/ponce.md §Independent contact "
+       "regions). Every box vertex is checked exactly "
        "against the unprojected (2). Paper's numbers (the tetrahedron's) in brackets.\n\n| object | m | planes | silhouette (exact) | float: box "
-       "rows | value | box vertices not grasps | exact: box rows | value | box vertices not grasps |\n"
-       "|---|---:|---|---:|---|---:|---:|---:|---:|---:|\n";
+       "rows | value | box vertices not grasps | exact: box rows | value | solver | box vertices not grasps |\n"
+       "|---|---:|---|---:|---|---:|---:|---:|---:|---|---:|\n";
   for (const auto& rr : r.ponce.regions) {
     const PatternResult& p = rr.patterns.at(0);
     const RegionRow* f = region_of(p, "ponce-regions");
@@ -352,8 +400,8 @@ std::string table1(const ReportResult& r) {
     const std::string line = "| " + mesh_name(rr) + " | " + std::to_string(rr.spec.m) + " | " + u(p.rows) +
                              br(t ? t->planes : 0) + " | " + u(p.reference_facets) + br(t ? t->silhouette : 0) + " | " +
                              u(f->box_rows) + br(t ? t->final_convex : 0) + " | " + b + " | " + u(f->vertices_infeasible) +
-                             " / 256 | " + (e ? u(e->box_rows) : "-") + " | " + ev + " | " +
-                             (e ? u(e->vertices_infeasible) + " / 256" : "-") + " |\n";
+                             " / 256 | " + (e ? u(e->box_rows) : "-") + " | " + ev + " | " + (e ? e->solver : "-") +
+                             " | " + (e ? u(e->vertices_infeasible) + " / 256" : "-") + " |\n";
     s += line;
   }
   return s;

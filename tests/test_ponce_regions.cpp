@@ -98,7 +98,7 @@ TEST(PonceProjection, FaithfulGaussianEliminationMissesFacetsInDoubleAndExactly)
   RegionsOptions o;
   o.spec = {3, false, false};
   o.methods = {"ponce-projection-gauss", "ponce-projection-gauss-exact", "ponce-projection-gauss-corrected",
-               "ppl-projection"};
+               "ppl-projection", "cdd-vertex-projection"};
   o.sample = 400;
   const RegionsResult r = run_regions(tetrahedron(), o);
   ASSERT_EQ(r.patterns.size(), 1u);
@@ -377,6 +377,82 @@ TEST(PonceRegions, ExactBoxIsInsideTheUnprojectedPolytope) {
   EXPECT_EQ(exr.vertices_infeasible, 0u);
   // the float LP runs on the faithful projection, which misses facets: its box leaves the polytope
   EXPECT_GT(fl.vertices_infeasible, 0u);
+}
+
+// The perturbed contour tracking walks the bases of the symbolically perturbed polytope, so it passes the degenerate
+// vertices where the printed tracking stops (the tetrahedron at m >= 5: more than 20 tight rows): over Q it gives
+// PPL's facet set; in double it misses no facet on the tetrahedron up to m = 6 and on polyhedron-18 at m = 3.
+TEST(PonceProjection, PerturbedContourTrackingPassesDegenerateVertices) {
+  for (int m : {3, 4}) {
+    const auto P = ponce::grasp_polytope<Q>(faces(tetrahedron()), 0.17632698070846498, ponce::PyramidSpec{m, false, false}, 0);
+    const auto ppl = orc::project_ppl(P);
+    ASSERT_TRUE(ppl.ok) << ppl.error;
+    const auto ours = ex::ponce_projection_exactly(P, ponce::ProjectionAlgorithm::ContourPerturbed);
+    EXPECT_EQ(canonical_of(ours.facets), ppl.facets) << "m = " << m;
+    EXPECT_EQ(ours.skipped_vertices, 0u);
+    EXPECT_GT(ours.vertices, 12u) << "m = " << m;  // bases: more than the polytope's 12 vertices
+  }
+  RegionsOptions o;
+  o.methods = {"ponce-projection-contour", "ponce-projection-contour-perturbed", "ppl-projection"};
+  o.sample = 200;
+  for (int m : {5, 6}) {
+    o.spec = {m, false, false};
+    const PatternResult p = run_regions(tetrahedron(), o).patterns.at(0);
+    const ProjectionRow *printed = nullptr, *perturbed = nullptr;
+    for (const auto& x : p.projections) {
+      if (x.name == "ponce-projection-contour") printed = &x;
+      if (x.name == "ponce-projection-contour-perturbed") perturbed = &x;
+    }
+    ASSERT_TRUE(printed && perturbed);
+    EXPECT_EQ(printed->vertices, 1u) << "m = " << m;  // the printed tracking stops at its first vertex
+    EXPECT_EQ(printed->missing, p.reference_facets);
+    EXPECT_EQ(perturbed->missing, 0u) << "m = " << m;
+    EXPECT_EQ(perturbed->unsafe, 0u) << "m = " << m;
+  }
+  o.spec = {3, false, false};
+  o.faces = {6, 9, 13, 16};
+  const PatternResult p18 =
+      run_regions(read_off_file(std::string(FCV_SOURCE_DIR) + "/corpus/3d/meshes/polyhedron-18.off"), o).patterns.at(0);
+  for (const auto& x : p18.projections)
+    if (x.name == "ponce-projection-contour-perturbed") {
+      EXPECT_EQ(x.missing + x.spurious + x.unsafe, 0u);
+      EXPECT_GT(x.vertices, 1000u);
+    }
+  EXPECT_EQ(p18.projections.size(), 3u);
+}
+
+// The oracles run by the method set: named alone, cddlib's block elimination is the reference (no vertices, so no
+// sample) and judges fcv's exact projection; a set that names no oracle is judged by PPL and cddlib's double
+// description; the exact regions LP says whose answer it is.
+TEST(PonceRegions, TheMethodSetChoosesTheOracles) {
+  RegionsOptions o;
+  o.spec = {3, false, false};
+  o.sample = 50;
+  o.methods = {"cdd-block-elimination", "ponce-projection-gauss-corrected-exact", "ponce-projection-gauss"};
+  const PatternResult block = run_regions(tetrahedron(), o).patterns.at(0);
+  EXPECT_EQ(block.reference_oracle, "cdd-block-elimination");
+  EXPECT_TRUE(block.compared.empty());
+  EXPECT_FALSE(block.oracles_agree);  // nothing to agree with
+  EXPECT_EQ(block.sample_points, 0u);
+  EXPECT_EQ(block.reference_facets, 93u);
+  ASSERT_EQ(block.projections.size(), 3u);
+  for (const auto& x : block.projections) {
+    EXPECT_EQ(x.unsafe + x.conservative, 0u) << x.name;  // nothing sampled
+    if (x.name == "ponce-projection-gauss-corrected-exact") EXPECT_EQ(x.missing + x.spurious, 0u);
+    if (x.name == "ponce-projection-gauss") EXPECT_GT(x.missing, 0u);  // judged by the block elimination's set
+  }
+
+  o.methods = {"ponce-projection-gauss", "ponce-regions-exact"};
+  const PatternResult none = run_regions(tetrahedron(), o).patterns.at(0);
+  EXPECT_EQ(none.reference_oracle, "ppl-projection");
+  EXPECT_EQ(none.compared, std::vector<std::string>{"cdd-vertex-projection"});
+  EXPECT_TRUE(none.oracles_agree);
+  EXPECT_EQ(none.reference_facets, 93u);
+  EXPECT_EQ(none.sample_points, 50u);
+  ASSERT_EQ(none.projections.size(), 1u);  // the judges have no rows of their own
+  ASSERT_EQ(none.regions.size(), 1u);
+  EXPECT_EQ(none.regions[0].solver, "qsopt-certified");
+  EXPECT_EQ(none.regions[0].vertices_infeasible, 0u);
 }
 
 TEST(OffMesh, BadInputIsOneLineWithItsLine) {
