@@ -37,11 +37,6 @@ ProjectionResult<T> project_contour_perturbed(const GraspPolytope<T>& P, const L
   const int d = P.d, k = P.k, n = static_cast<int>(P.rows.size());
   std::vector<T> scale;
   for (const auto& h : P.rows) scale.push_back(row_scale(h));
-  auto dot = [&](int i, const std::vector<T>& r) {
-    T s(0);
-    for (int c = 0; c < d; ++c) s = s + P.rows[static_cast<std::size_t>(i)].a[static_cast<std::size_t>(c)] * r[static_cast<std::size_t>(c)];
-    return s;
-  };
   auto tight_at = [&](const std::vector<T>& x) {
     std::uint64_t m = 0;
     for (int i = 0; i < n; ++i)
@@ -132,10 +127,11 @@ ProjectionResult<T> project_contour_perturbed(const GraspPolytope<T>& P, const L
     B.ok = true;
     return B;
   };
-  auto column = [&](const Basis& B, int p) {
-    std::vector<T> c(static_cast<std::size_t>(d));
-    for (int r = 0; r < d; ++r) c[static_cast<std::size_t>(r)] = B.inv[static_cast<std::size_t>(r)][static_cast<std::size_t>(p)];
-    return c;
+  auto dot_column = [&](int j, const Basis& B, int p) {  // a_j · (A_B⁻¹ e_p)
+    T s(0);
+    for (int c = 0; c < d; ++c)
+      s += P.rows[static_cast<std::size_t>(j)].a[static_cast<std::size_t>(c)] * B.inv[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)];
+    return s;
   };
   auto mask_of = [](const std::vector<int>& rows) {
     std::uint64_t m = 0;
@@ -144,8 +140,7 @@ ProjectionResult<T> project_contour_perturbed(const GraspPolytope<T>& P, const L
   };
   // The neighbour of B leaving its p-th row: the lexicographic ratio test on the perturbed slacks. 0: unbounded.
   auto pivot = [&](const Basis& B, int p) -> std::uint64_t {
-    std::vector<T> r = column(B, p);
-    for (auto& x : r) x = -x;  // a_i·r = −1, the other basic rows 0
+    // r = −A_B⁻¹ e_p: a_i·r = −1, the other basic rows 0
     const std::uint64_t bm = mask_of(B.rows);
     struct Cand {
       int j;
@@ -154,7 +149,7 @@ ProjectionResult<T> project_contour_perturbed(const GraspPolytope<T>& P, const L
     std::vector<Cand> cand;
     for (int j = 0; j < n; ++j) {
       if (bm >> j & 1) continue;
-      const T s = dot(j, r);
+      const T s = -dot_column(j, B, p);
       if (s > T(0) && !is_zero(s, scale[static_cast<std::size_t>(j)])) cand.push_back({j, s});
     }
     if (cand.empty()) return 0;
@@ -165,7 +160,7 @@ ProjectionResult<T> project_contour_perturbed(const GraspPolytope<T>& P, const L
       if (row == c.j) return T(T(1) / c.ar);
       const auto it = std::find(B.rows.begin(), B.rows.end(), row);
       if (it == B.rows.end()) return T(0);
-      return T(-dot(c.j, column(B, static_cast<int>(it - B.rows.begin()))) / c.ar);
+      return T(-dot_column(c.j, B, static_cast<int>(it - B.rows.begin())) / c.ar);
     };
     for (int pos = -1; pos < n && cand.size() > 1; ++pos) {
       std::vector<T> t;
