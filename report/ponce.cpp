@@ -53,9 +53,10 @@ struct RegionCase {
   std::array<int, 4> faces;
   unsigned m_max, block_m_max, corrected_m_max, regions_exact_m_max, contour_exact_m_max, perturbed_exact_m_max;
 };
-// The perturbed tracking over Q visits every basis of the perturbed polytope's contour (15,000 on the tetrahedron at
-// m = 5, 66 s; 3,000 on polyhedron-18 at m = 3, 41 s, its numbers larger): m ≤ 5 and m = 3.
-const RegionCase kRegionCases[] = {{"tetrahedron", {0, 1, 2, 3}, 8, 4, 5, 6, 3, 5},
+// The perturbed tracking over Q visits every basis of the perturbed polytope's contour: on the tetrahedron 28,000,
+// 51,000, 84,000 at m = 6, 7, 8 (59 s, 218 s, 392 s), so every m; on polyhedron-18, whose numbers are larger, 3,000
+// at m = 3 (41 s) and 8,000 at m = 4 (121 s): m = 3.
+const RegionCase kRegionCases[] = {{"tetrahedron", {0, 1, 2, 3}, 8, 4, 5, 6, 3, 8},
                                    {"polyhedron-18", {6, 9, 13, 16}, 6, 6, 4, 6, 0, 3}};
 
 CompareOptions sample_options(const ReportResult& r) {
