@@ -37,12 +37,7 @@ ProjectionResult<T> project_contour_perturbed(const GraspPolytope<T>& P, const L
   const int d = P.d, k = P.k, n = static_cast<int>(P.rows.size());
   std::vector<T> scale;
   for (const auto& h : P.rows) scale.push_back(row_scale(h));
-  auto tight_at = [&](const std::vector<T>& x) {
-    std::uint64_t m = 0;
-    for (int i = 0; i < n; ++i)
-      if (is_zero(value_at(P.rows[static_cast<std::size_t>(i)], x), scale[static_cast<std::size_t>(i)])) m |= std::uint64_t(1) << i;
-    return m;
-  };
+  auto tight_at = [&](const std::vector<T>& x) { return tight_rows(P, scale, x); };
   std::vector<T> obj(static_cast<std::size_t>(d), T(0));
   obj[static_cast<std::size_t>(k)] = T(1);
   const LpAnswer<T> start = lp11(P.rows, obj);

@@ -359,6 +359,15 @@ int affine_rank(const std::vector<std::vector<T>>& pts) {
   return rank;
 }
 
+// The rows of P tight at x (EPS relative to each row's size, `scale`), as a bit word: a vertex's identity (§4.1).
+template <class T>
+std::uint64_t tight_rows(const GraspPolytope<T>& P, const std::vector<T>& scale, const std::vector<T>& x) {
+  std::uint64_t m = 0;
+  for (std::size_t i = 0; i < P.rows.size(); ++i)
+    if (is_zero(value_at(P.rows[i], x), scale[i])) m |= std::uint64_t(1) << i;
+  return m;
+}
+
 // The support planes through a vertex or basis with rows H (§4.1.2): its vertical rows, and each 4-subset of its
 // non-vertical rows that `eliminate(ix, h)` turns into a plane h (added to `planes`). Returns the generating sets as
 // bit masks (a vertical row alone, or the four rows); `combos` counts the 4-subsets.
@@ -422,12 +431,7 @@ ProjectionResult<T> project_contour(const GraspPolytope<T>& P, const LpSolve<T>&
   const int d = P.d, k = P.k, n = static_cast<int>(P.rows.size());
   std::vector<T> scale;
   for (const auto& h : P.rows) scale.push_back(row_scale(h));
-  auto tight_at = [&](const std::vector<T>& x) {
-    std::uint64_t m = 0;
-    for (int i = 0; i < n; ++i)
-      if (is_zero(value_at(P.rows[static_cast<std::size_t>(i)], x), scale[static_cast<std::size_t>(i)])) m |= std::uint64_t(1) << i;
-    return m;
-  };
+  auto tight_at = [&](const std::vector<T>& x) { return tight_rows(P, scale, x); };
   std::vector<T> c(static_cast<std::size_t>(d), T(0));
   c[static_cast<std::size_t>(k)] = T(1);
   const LpAnswer<T> start = lp11(P.rows, c);

@@ -438,8 +438,12 @@ TEST(PonceRegions, TheMethodSetChoosesTheOracles) {
   ASSERT_EQ(block.projections.size(), 3u);
   for (const auto& x : block.projections) {
     EXPECT_EQ(x.unsafe + x.conservative, 0u) << x.name;  // nothing sampled
-    if (x.name == "ponce-projection-gauss-corrected-exact") EXPECT_EQ(x.missing + x.spurious, 0u);
-    if (x.name == "ponce-projection-gauss") EXPECT_GT(x.missing, 0u);  // judged by the block elimination's set
+    if (x.name == "ponce-projection-gauss-corrected-exact") {
+      EXPECT_EQ(x.missing + x.spurious, 0u);
+    }
+    if (x.name == "ponce-projection-gauss") {
+      EXPECT_GT(x.missing, 0u);  // judged by the block elimination's set
+    }
   }
 
   o.methods = {"ponce-projection-gauss", "ponce-regions-exact"};
